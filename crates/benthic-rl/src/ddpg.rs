@@ -456,7 +456,6 @@ impl Ddpg {
             loss += (e as f64) * (e as f64);
             sc.dq[k] = 2.0 * e / b as f32;
         }
-        sc.critic_grad.iter_mut().for_each(|x| *x = 0.0);
         st.critic.backward(
             &sc.sa,
             b,
@@ -465,7 +464,12 @@ impl Ddpg {
             Some(&mut sc.critic_grad),
             false,
         );
-        st.critic_opt.step(&mut st.critic.params, &sc.critic_grad);
+        let tau = self.config.tau as f32;
+        st.critic_opt.step_tracked(
+            &mut st.critic.params,
+            &sc.critic_grad,
+            Some((&mut st.critic_target.params, tau)),
+        );
         // Actor: maximise mean Q(s, mu(s)) through the updated critic.
         let mu = st.actor.forward(&sc.s, b, &mut sc.actor_ws);
         for k in 0..b {
@@ -479,7 +483,6 @@ impl Ddpg {
             sc.da[k * ad..(k + 1) * ad]
                 .copy_from_slice(&sc.critic_ws.d_input[k * cd + od..(k + 1) * cd]);
         }
-        sc.actor_grad.iter_mut().for_each(|x| *x = 0.0);
         st.actor.backward(
             &sc.s,
             b,
@@ -488,10 +491,11 @@ impl Ddpg {
             Some(&mut sc.actor_grad),
             false,
         );
-        st.actor_opt.step(&mut st.actor.params, &sc.actor_grad);
-        let tau = self.config.tau as f32;
-        st.actor_target.soft_update(&st.actor, tau);
-        st.critic_target.soft_update(&st.critic, tau);
+        st.actor_opt.step_tracked(
+            &mut st.actor.params,
+            &sc.actor_grad,
+            Some((&mut st.actor_target.params, tau)),
+        );
         st.updates += 1;
         Some(loss / b as f64)
     }

@@ -7,10 +7,12 @@
 //!    `min_distance` (leg lengths).
 //! 2. **One-legged**: one leg takes at least `one_leg_fraction` of the stances.
 //! 3. **Alternating periodic**: the last `tail` stances (at least `min_steps`; the whole episode if
-//!    shorter) alternate legs strictly, every one moves forward, and their forward displacements and
-//!    end-of-stance speeds each stay within `periodic_tolerance` (relative spread
-//!    `(max - min) / mean`) of each other: a period-2 orbit of the step map repeats the same
-//!    displacement and speed each step, mirrored.
+//!    shorter) alternate legs strictly, every one moves forward, and, leg by leg, their forward
+//!    displacements and end-of-stance speeds stay within `periodic_tolerance` (relative spread
+//!    `(max - min) / mean`) of each other. That is a left-right step pair that repeats: a fixed
+//!    point of the two-step map. The two legs may differ (the agent often pushes with one leg and
+//!    coasts on the other: an asymmetric period-2 gait); what is required is that each repeats, so
+//!    a gait that is still speeding up or slowing down is not yet periodic.
 //! 4. Otherwise **two-legged irregular**.
 
 use benthic_model::engine::{Leg, Stance};
@@ -130,11 +132,16 @@ pub fn classify(steps: &[StepSummary], rules: &GaitRules) -> GaitKind {
     let tail = &steps[n - rules.tail.max(rules.min_steps).min(n)..];
     let alternates = tail.windows(2).all(|w| w[0].leg != w[1].leg);
     let forward = tail.iter().all(|s| s.dy > 0.0);
+    let repeats = |leg: Leg| {
+        let own = tail.iter().filter(move |s| s.leg == leg);
+        spread(own.clone().map(|s| s.dy)) <= rules.periodic_tolerance
+            && spread(own.map(|s| s.speed)) <= rules.periodic_tolerance
+    };
     if tail.len() >= rules.min_steps
         && alternates
         && forward
-        && spread(tail.iter().map(|s| s.dy)) <= rules.periodic_tolerance
-        && spread(tail.iter().map(|s| s.speed)) <= rules.periodic_tolerance
+        && repeats(Leg::Left)
+        && repeats(Leg::Right)
     {
         GaitKind::AlternatingPeriodic
     } else {
@@ -205,10 +212,39 @@ mod tests {
             classify(&seq(&legs2, &[1.0], &[1.0]), &r),
             GaitKind::TwoLeggedIrregular
         );
-        // Period-2 speeds that differ by 30 %: not the symmetric gait.
+        // Period 2: the legs differ by 30 % but each repeats itself (push on one, coast on the
+        // other): periodic.
         assert_eq!(
-            classify(&seq(&alt, &[1.0], &[1.0, 1.3]), &r),
+            classify(&seq(&alt, &[1.0, 0.8], &[1.0, 1.3]), &r),
+            GaitKind::AlternatingPeriodic
+        );
+        // One leg's speed still growing (14 % over its five tail steps): not yet.
+        let speeds: Vec<f64> = (0..30)
+            .map(|i| {
+                if i % 2 == 0 {
+                    1.0
+                } else {
+                    1.0 + 0.03 * i as f64
+                }
+            })
+            .collect();
+        assert_eq!(
+            classify(&seq(&alt, &[1.0], &speeds), &r),
             GaitKind::TwoLeggedIrregular
+        );
+        // Slower growth (4 % over the tail) is within tolerance.
+        let slow: Vec<f64> = (0..30)
+            .map(|i| {
+                if i % 2 == 0 {
+                    1.0
+                } else {
+                    1.0 + 0.005 * i as f64
+                }
+            })
+            .collect();
+        assert_eq!(
+            classify(&seq(&alt, &[1.0], &slow), &r),
+            GaitKind::AlternatingPeriodic
         );
         // Random legs.
         let rnd = [R, L, L, R, L, R, R, R, L, L, R, L, L, L, R, R];

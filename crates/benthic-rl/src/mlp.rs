@@ -103,6 +103,20 @@ impl<F: Real> Workspace<F> {
     }
 }
 
+/// Runs an elementwise loop compiled for the widest instruction set the CPU has (AVX2 where
+/// available, through `pulp`, the dispatcher faer uses).
+///
+/// Why: faer's GEMM kernels run AVX-512 code, and legacy SSE code (what the compiler emits for
+/// the baseline x86-64 target) that runs after them pays a large penalty per instruction; measured
+/// here, Adam over 124k parameters took 0.1 ms before the first GEMM and 0.7 ms after. VEX-encoded
+/// code does not pay it, and is twice as wide besides. The arithmetic is the same IEEE operations
+/// element by element (no fused multiply-add is introduced), so results are identical bit for bit
+/// on every instruction set.
+#[inline(always)]
+pub fn vectorized<R>(f: impl FnOnce() -> R) -> R {
+    pulp::Arch::new().dispatch(f)
+}
+
 fn mat<F: Real>(s: &[F], r: usize, c: usize) -> MatRef<'_, F> {
     MatRef::from_row_major_slice(&s[..r * c], r, c)
 }
@@ -145,9 +159,11 @@ impl<F: Real> Mlp<F> {
             let (prev, rest) = ws.acts.split_at_mut(l);
             let input: &[F] = if l == 0 { x } else { &prev[l - 1] };
             let out = &mut rest[0][..rows * n_out];
-            for row in out.chunks_exact_mut(n_out) {
-                row.copy_from_slice(bias);
-            }
+            vectorized(|| {
+                for row in out.chunks_exact_mut(n_out) {
+                    row.copy_from_slice(bias);
+                }
+            });
             matmul(
                 mat_mut(out, rows, n_out),
                 Accum::Add,
@@ -157,9 +173,11 @@ impl<F: Real> Mlp<F> {
                 Par::Seq,
             );
             if l < last {
-                for v in out.iter_mut() {
-                    *v = v.relu();
-                }
+                vectorized(|| {
+                    for v in out.iter_mut() {
+                        *v = v.relu();
+                    }
+                });
             } else if sh.output == Output::Tanh {
                 for v in out.iter_mut() {
                     *v = v.tanh();
@@ -170,7 +188,8 @@ impl<F: Real> Mlp<F> {
     }
 
     /// Backward pass after [`Mlp::forward`] on the same `x` and `ws`: `d_out` is the gradient of
-    /// the loss with respect to the outputs. Adds the parameter gradient to `grad` (when given;
+    /// the loss with respect to the outputs. Stores the parameter gradient in `grad` (when given,
+    /// overwriting it, so no zeroing pass is needed;
     /// `None` skips the weight products, for gradients through the network only) and, when
     /// `want_input`, stores the input gradient in `ws.d_input`.
     pub fn backward(
@@ -205,18 +224,21 @@ impl<F: Real> Mlp<F> {
                 let delta = &ws.deltas[l];
                 matmul(
                     mat_mut(&mut g[wo..bo], n_in, n_out),
-                    Accum::Add,
+                    Accum::Replace,
                     mat(input, rows, n_in).transpose(),
                     mat(delta, rows, n_out),
                     F::ONE,
                     Par::Seq,
                 );
                 let gb = &mut g[bo..bo + n_out];
-                for row in delta[..rows * n_out].chunks_exact(n_out) {
-                    for (a, &d) in gb.iter_mut().zip(row) {
-                        *a = *a + d;
+                vectorized(|| {
+                    gb.fill(F::ZERO);
+                    for row in delta[..rows * n_out].chunks_exact(n_out) {
+                        for (a, &d) in gb.iter_mut().zip(row) {
+                            *a = *a + d;
+                        }
                     }
-                }
+                });
             }
             if l == 0 && !want_input {
                 break;
@@ -240,21 +262,87 @@ impl<F: Real> Mlp<F> {
             if l > 0 {
                 // ReLU derivative from the post-activation: 1 where it is positive.
                 let h = &ws.acts[l - 1][..rows * n_in];
-                for (d, &h) in target[..rows * n_in].iter_mut().zip(h) {
-                    if h <= F::ZERO {
-                        *d = F::ZERO;
+                vectorized(|| {
+                    for (d, &h) in target[..rows * n_in].iter_mut().zip(h) {
+                        if h <= F::ZERO {
+                            *d = F::ZERO;
+                        }
                     }
-                }
+                });
             }
         }
     }
 
     /// Soft target update `self <- tau * source + (1 - tau) * self` (Lillicrap et al. 2015).
+    ///
+    /// A target that has converged to within [`TINY`] of its source is set equal to it: left
+    /// alone, the gap decays into subnormal numbers, which cost x86 about a hundred cycles each.
     pub fn soft_update(&mut self, source: &Mlp<F>, tau: F) {
-        for (t, &s) in self.params.iter_mut().zip(&source.params) {
-            *t = *t + tau * (s - *t);
-        }
+        let tiny = F::from_f64(TINY);
+        vectorized(|| {
+            for (t, &s) in self.params.iter_mut().zip(&source.params) {
+                *t = soft_step(*t, s, tau, tiny);
+            }
+        });
     }
+}
+
+/// Magnitude below which the optimiser's moments, gradients and target gaps are set to zero.
+///
+/// Why: on x86 every arithmetic operation with a subnormal operand or result (below about
+/// 1.2e-38 in `f32`) takes a microcode assist of about a hundred cycles. In training a few per cent
+/// of Adam's first moments decay into that range, and that alone made Adam ten times slower (the
+/// profile in BENCHMARKS.md). The library forbids `unsafe`, so it cannot set the CPU's
+/// flush-to-zero flags; it flushes explicitly instead. Flushing changes a parameter step by at most
+/// `lr * TINY / eps`, i.e. nothing: Adam's step is `lr * m / (sqrt(v) + eps)` with `eps >= 1e-8`.
+pub const TINY: f64 = 1e-30;
+
+/// Square root of [`TINY`]: gradients below it are zeroed before they are squared into `v`.
+const TINY_GRAD: f64 = 1e-15;
+
+#[inline(always)]
+fn flush<F: Real>(x: F, tiny: F) -> F {
+    // Written as a select so the loop still vectorises.
+    if x < tiny && x > F::ZERO - tiny {
+        F::ZERO
+    } else {
+        x
+    }
+}
+
+#[inline(always)]
+fn soft_step<F: Real>(target: F, source: F, tau: F, tiny: F) -> F {
+    let gap = source - target;
+    if gap < tiny && gap > F::ZERO - tiny {
+        source
+    } else {
+        target + tau * gap
+    }
+}
+
+/// The per-step constants of one Adam step.
+struct AdamCoefficients<F> {
+    b1: F,
+    b2: F,
+    one_b1: F,
+    one_b2: F,
+    ic1: F,
+    ic2: F,
+    lr: F,
+    eps: F,
+    wd: F,
+    tiny: F,
+    tiny_grad: F,
+}
+
+/// One parameter's Adam step; returns the new parameter. A function, not a closure, so that it
+/// can be forced inline and the loop around it vectorises.
+#[inline(always)]
+fn adam_element<F: Real>(k: &AdamCoefficients<F>, p: F, g: F, m: &mut F, v: &mut F) -> F {
+    let gi = flush(g + k.wd * p, k.tiny_grad);
+    *m = flush(k.b1 * *m + k.one_b1 * gi, k.tiny);
+    *v = flush(k.b2 * *v + k.one_b2 * gi * gi, k.tiny);
+    p - k.lr * (*m * k.ic1) / ((*v * k.ic2).sqrt() + k.eps)
 }
 
 /// Adam (Kingma and Ba 2015) with bias correction, as in PyTorch, over one flat parameter vector.
@@ -292,8 +380,14 @@ impl<F: Real> Adam<F> {
     }
 
     /// One step: `p -= lr * m_hat / (sqrt(v_hat) + eps)`.
-    #[allow(clippy::needless_range_loop)]
     pub fn step(&mut self, params: &mut [F], grad: &[F]) {
+        self.step_tracked(params, grad, None);
+    }
+
+    /// One step, and then the soft update `target <- tau p + (1 - tau) target` of a target
+    /// network in the same pass (DDPG's target networks; one pass over memory instead of two).
+    #[allow(clippy::needless_range_loop)]
+    pub fn step_tracked(&mut self, params: &mut [F], grad: &[F], target: Option<(&mut [F], F)>) {
         self.t += 1;
         let t = self.t as i32;
         let (b1, b2) = (F::from_f64(self.beta1), F::from_f64(self.beta2));
@@ -306,14 +400,36 @@ impl<F: Real> Adam<F> {
         );
         let (one_b1, one_b2) = (F::ONE - b1, F::ONE - b2);
         // Indexed loop over equal-length slices: LLVM vectorises it (sqrt and division included).
+        let (tiny, tiny_grad) = (F::from_f64(TINY), F::from_f64(TINY_GRAD));
         let n = params.len();
         let (g, m, v) = (&grad[..n], &mut self.m[..n], &mut self.v[..n]);
-        for i in 0..n {
-            let gi = g[i] + wd * params[i];
-            m[i] = b1 * m[i] + one_b1 * gi;
-            v[i] = b2 * v[i] + one_b2 * gi * gi;
-            params[i] = params[i] - lr * (m[i] * ic1) / ((v[i] * ic2).sqrt() + eps);
-        }
+        let k = AdamCoefficients {
+            b1,
+            b2,
+            one_b1,
+            one_b2,
+            ic1,
+            ic2,
+            lr,
+            eps,
+            wd,
+            tiny,
+            tiny_grad,
+        };
+        vectorized(|| match target {
+            None => {
+                for i in 0..n {
+                    params[i] = adam_element(&k, params[i], g[i], &mut m[i], &mut v[i]);
+                }
+            }
+            Some((target, tau)) => {
+                let target = &mut target[..n];
+                for i in 0..n {
+                    params[i] = adam_element(&k, params[i], g[i], &mut m[i], &mut v[i]);
+                    target[i] = soft_step(target[i], params[i], tau, tiny);
+                }
+            }
+        })
     }
 }
 
@@ -346,6 +462,81 @@ mod tests {
         // Second step with the same gradient: m_hat = g, v_hat = g^2, so again lr * sign.
         a.step(&mut p, &[3.0, -0.5]);
         assert!((p[0] - 0.8).abs() < 1e-12 && (p[1] + 1.8).abs() < 1e-12);
+    }
+
+    #[test]
+    fn adam_equals_the_textbook_formula_bit_for_bit() {
+        // The dispatched (AVX2) loop must give exactly the scalar IEEE result.
+        let n = 1003;
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(5);
+        let mut p: Vec<f32> = (0..n).map(|_| rng.random_range(-1.0..1.0)).collect();
+        let mut q = p.clone();
+        let (mut m, mut v) = (vec![0f32; n], vec![0f32; n]);
+        let mut a = Adam::<f32>::new(n, 1e-3, 0.9, 0.999, 1e-8, 1e-4);
+        for t in 1..=5 {
+            let g: Vec<f32> = (0..n).map(|_| rng.random_range(-1.0..1.0)).collect();
+            a.step(&mut p, &g);
+            let (c1, c2) = (1.0 - 0.9f64.powi(t), 1.0 - 0.999f64.powi(t));
+            let (ic1, ic2) = ((1.0 / c1) as f32, (1.0 / c2) as f32);
+            for i in 0..n {
+                let gi = g[i] + 1e-4f32 * q[i];
+                m[i] = 0.9f32 * m[i] + (1.0 - 0.9f32) * gi;
+                v[i] = 0.999f32 * v[i] + (1.0 - 0.999f32) * gi * gi;
+                q[i] -= 1e-3f32 * (m[i] * ic1) / ((v[i] * ic2).sqrt() + 1e-8f32);
+            }
+        }
+        assert_eq!(p, q);
+    }
+
+    #[test]
+    fn tiny_moments_and_target_gaps_are_flushed_to_zero() {
+        let mut a = Adam::<f32>::new(2, 1e-3, 0.9, 0.999, 1e-8, 0.0);
+        let mut p = vec![0.5f32, 0.5];
+        // A gradient below TINY_GRAD counts as zero; a normal one is kept.
+        a.step(&mut p, &[1e-20, 1e-3]);
+        assert_eq!(p[0], 0.5);
+        assert!(p[1] < 0.5);
+        // Moments decay 0.9 per step; without the flush they would become subnormal.
+        for _ in 0..2000 {
+            a.step(&mut p, &[0.0, 0.0]);
+        }
+        assert!(a.m.iter().chain(&a.v).all(|x| !x.is_subnormal()));
+        assert_eq!(a.m[1], 0.0);
+        // A target within TINY of its source snaps onto it; a farther one moves by tau.
+        let shape = Shape {
+            sizes: vec![1, 1],
+            output: Output::Identity,
+        };
+        let src = Mlp::<f32> {
+            shape: shape.clone(),
+            params: vec![1.0, 2.0],
+        };
+        let mut tgt = Mlp::<f32> {
+            shape,
+            params: vec![1.0 + 1e-31, 0.0],
+        };
+        tgt.soft_update(&src, 0.5);
+        assert_eq!(tgt.params, vec![1.0, 1.0]);
+    }
+
+    #[test]
+    fn backward_overwrites_the_gradient() {
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(9);
+        let shape = Shape {
+            sizes: vec![3, 6, 2],
+            output: Output::Identity,
+        };
+        let net = Mlp::<f64>::new(shape.clone(), &mut rng);
+        let x: Vec<f64> = (0..12).map(|_| rng.random_range(-1.0..1.0)).collect();
+        let d: Vec<f64> = (0..8).map(|_| rng.random_range(-1.0..1.0)).collect();
+        let mut ws = Workspace::new(&shape, 4);
+        let mut clean = vec![0.0; net.params.len()];
+        net.forward(&x, 4, &mut ws);
+        net.backward(&x, 4, &mut ws, &d, Some(&mut clean), false);
+        let mut dirty = vec![7.0; net.params.len()];
+        net.backward(&x, 4, &mut ws, &d, Some(&mut dirty), false);
+        assert_eq!(clean, dirty);
+        assert!(clean.iter().any(|&g| g != 0.0));
     }
 
     #[test]
