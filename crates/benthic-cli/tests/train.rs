@@ -10,7 +10,7 @@ fn benthic() -> Command {
 }
 
 const SMALL: &str =
-    "seed = 5\nepisodes = 8\ncheckpoint_every = 2\n[agent]\nhidden = [24, 16]\nbatch_size = 16\n";
+    "seed = 5\nepisodes = 8\ncheckpoint_every = 2\neval_every = 2\n[agent]\nhidden = [24, 16]\nbatch_size = 16\n";
 
 fn train(dir: &Path, extra: &[&str]) {
     let cfg = dir.join("small.toml");
@@ -49,12 +49,19 @@ fn train_writes_every_output_and_rollout_replays_the_policy() {
         "best_controls.png",
         "best_on_bifurcation.png",
         "policy.json",
+        "policy_final.json",
+        "evaluations.csv",
         "summary.json",
         "config.toml",
         "checkpoint.bin",
     ] {
         assert!(run.join(f).exists(), "missing {f}");
     }
+    let evals = std::fs::read_to_string(run.join("evaluations.csv")).unwrap();
+    assert!(evals.starts_with("episode,reward,steps,distance,mean_torque,gait"));
+    assert_eq!(evals.lines().count(), 5, "evaluations at episodes 2, 4, 6, 8");
+    let summary: Value =
+        serde_json::from_str(&std::fs::read_to_string(run.join("summary.json")).unwrap()).unwrap();
     let curve = std::fs::read_to_string(run.join("learning_curve.csv")).unwrap();
     assert_eq!(curve.lines().count(), 9);
     assert!(curve
@@ -79,6 +86,11 @@ fn train_writes_every_output_and_rollout_replays_the_policy() {
     for k in ["x", "y", "vx", "vy", "reward"] {
         assert!(steps[0][k].is_number());
     }
+    // policy.json is the best evaluated actor: its replay earns the best evaluation's reward.
+    let replayed: f64 = steps.iter().map(|s| s["reward"].as_f64().unwrap()).sum();
+    let best = summary["best_evaluation"]["reward"].as_f64().unwrap();
+    assert!((replayed - best).abs() < 1e-9, "{replayed} vs {best}");
+    assert_eq!(summary["greedy"]["reward"].as_f64().unwrap(), best);
 }
 
 #[test]

@@ -47,7 +47,15 @@ pub struct DdpgConfig {
     pub noise_sigma: f64,
     /// Decay of the noise scale per step (MATLAB's `VarianceDecayRate`, 0).
     pub noise_decay: f64,
-    /// Observation scale: the network sees `obs * obs_scale` (1: the raw state, as in the paper).
+    /// Observation scale: the networks see `(x, y, vx, vy) * obs_scale`.
+    ///
+    /// Default `[1, 0, 1, 1]`: the forward position `y` is hidden. The dynamics are invariant under
+    /// forward translation, so `y` says nothing about the best action, but it grows to about 50 L
+    /// over a good episode, far outside the range of the other inputs. Measured (README, "Learning
+    /// the gait"): with `y` in view, seed 0's greedy policy walked the alternating gait in at most
+    /// 12 of 20 evaluations per 200 episodes and lost it by episode 1600; with `y` hidden, three
+    /// seeds of three found it by episode 170 to 280 and kept it in 20 of 20 for a thousand episodes.
+    /// `[1, 1, 1, 1]` is the raw state.
     pub obs_scale: [f64; 4],
 }
 
@@ -68,7 +76,7 @@ impl Default for DdpgConfig {
             noise_theta: 0.15,
             noise_sigma: 0.2,
             noise_decay: 0.0,
-            obs_scale: [1.0; 4],
+            obs_scale: [1.0, 0.0, 1.0, 1.0],
         }
     }
 }

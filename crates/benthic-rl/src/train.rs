@@ -44,6 +44,9 @@ pub struct TrainConfig {
     pub checkpoint_every: usize,
     /// Running-average window of the learning curve (episodes).
     pub average_window: usize,
+    /// Episodes between greedy (noise-free) evaluations of the policy (0: none). An evaluation
+    /// neither learns nor draws random numbers, so it does not change the run.
+    pub eval_every: usize,
     /// Environment.
     pub env: EnvConfig,
     /// Agent.
@@ -59,6 +62,7 @@ impl Default for TrainConfig {
             episodes: 5000,
             checkpoint_every: 250,
             average_window: 50,
+            eval_every: 10,
             env: EnvConfig::default(),
             agent: DdpgConfig::default(),
             gait: GaitRules::default(),
@@ -119,6 +123,23 @@ pub struct EpisodeRecord {
     pub gait: GaitKind,
     /// Mean critic loss over the episode's updates (NaN before learning starts).
     pub critic_loss: f64,
+}
+
+/// A greedy evaluation: one noise-free episode of the current policy.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct EvalRecord {
+    /// Training episodes done before it.
+    pub episode: usize,
+    /// Cumulative reward.
+    pub reward: f64,
+    /// Stances taken.
+    pub steps: usize,
+    /// Final forward position `y` (L).
+    pub distance: f64,
+    /// Mean torque over the stances (m L^2 / time^2).
+    pub mean_torque: f64,
+    /// Its gait.
+    pub gait: GaitKind,
 }
 
 /// An episode kept for the figures: its commands, so the deterministic environment replays it.
@@ -198,6 +219,9 @@ struct Saved {
     kept: Vec<KeptEpisode>,
     best: Option<KeptEpisode>,
     env_steps: u64,
+    evaluations: Vec<EvalRecord>,
+    first_seen_greedy: BTreeMap<GaitKind, usize>,
+    best_greedy: Option<(EvalRecord, Mlp<f32>)>,
 }
 
 /// A training run.
@@ -220,6 +244,12 @@ pub struct Trainer {
     pub best: Option<KeptEpisode>,
     /// Environment steps taken.
     pub env_steps: u64,
+    /// The greedy evaluations so far.
+    pub evaluations: Vec<EvalRecord>,
+    /// First evaluation at which the greedy policy showed each gait kind.
+    pub first_seen_greedy: BTreeMap<GaitKind, usize>,
+    /// The evaluation with the highest reward and the actor that earned it.
+    pub best_greedy: Option<(EvalRecord, Mlp<f32>)>,
     commands: Vec<StepCommand>,
     summaries: Vec<StepSummary>,
 }
@@ -241,6 +271,9 @@ impl Trainer {
             kept: Vec::new(),
             best: None,
             env_steps: 0,
+            evaluations: Vec::new(),
+            first_seen_greedy: BTreeMap::new(),
+            best_greedy: None,
             commands: Vec::with_capacity(config.env.max_steps),
             summaries: Vec::with_capacity(config.env.max_steps),
             config,
@@ -321,6 +354,10 @@ impl Trainer {
     ) -> Result<(), RlError> {
         while self.episode < self.config.episodes {
             let rec = self.run_episode()?;
+            let every = self.config.eval_every;
+            if every > 0 && self.episode.is_multiple_of(every) {
+                self.evaluate()?;
+            }
             on_episode(&rec, self);
             if let Some(p) = checkpoint {
                 let every = self.config.checkpoint_every;
@@ -334,12 +371,54 @@ impl Trainer {
         Ok(())
     }
 
-    /// The trained policy.
+    /// Runs one greedy evaluation of the current policy and records it.
+    pub fn evaluate(&mut self) -> Result<EvalRecord, RlError> {
+        let steps = self.policy().rollout()?;
+        let summaries: Vec<StepSummary> =
+            steps.iter().map(|r| StepSummary::of(&r.stance)).collect();
+        let last = steps.last().expect("an episode has at least one step");
+        let rec = EvalRecord {
+            episode: self.episode,
+            reward: steps.iter().map(|r| r.reward).sum(),
+            steps: steps.len(),
+            distance: last.obs[1],
+            mean_torque: steps.iter().map(|r| r.stance.command.torque).sum::<f64>()
+                / steps.len() as f64,
+            gait: classify(&summaries, &self.config.gait),
+        };
+        self.evaluations.push(rec);
+        self.first_seen_greedy
+            .entry(rec.gait)
+            .or_insert(rec.episode);
+        if self
+            .best_greedy
+            .as_ref()
+            .is_none_or(|(b, _)| rec.reward > b.reward)
+        {
+            self.best_greedy = Some((rec, self.agent.state.actor.clone()));
+        }
+        Ok(rec)
+    }
+
+    /// The trained policy (the actor as it is now).
     pub fn policy(&self) -> Policy {
         Policy {
             env: self.config.env.clone(),
             obs_scale: self.config.agent.obs_scale,
             actor: self.agent.state.actor.clone(),
+        }
+    }
+
+    /// The policy of the best greedy evaluation (the current one if there was none). DDPG's
+    /// policy can get worse late in a run; keeping the best evaluated actor is the usual remedy.
+    pub fn best_policy(&self) -> Policy {
+        match &self.best_greedy {
+            Some((_, actor)) => Policy {
+                env: self.config.env.clone(),
+                obs_scale: self.config.agent.obs_scale,
+                actor: actor.clone(),
+            },
+            None => self.policy(),
         }
     }
 
@@ -355,6 +434,9 @@ impl Trainer {
             kept: self.kept.clone(),
             best: self.best.clone(),
             env_steps: self.env_steps,
+            evaluations: self.evaluations.clone(),
+            first_seen_greedy: self.first_seen_greedy.clone(),
+            best_greedy: self.best_greedy.clone(),
         };
         bincode::serialize(&saved).map_err(|e| RlError::Checkpoint(e.to_string()))
     }
@@ -375,6 +457,9 @@ impl Trainer {
             kept: s.kept,
             best: s.best,
             env_steps: s.env_steps,
+            evaluations: s.evaluations,
+            first_seen_greedy: s.first_seen_greedy,
+            best_greedy: s.best_greedy,
             commands: Vec::with_capacity(s.config.env.max_steps),
             summaries: Vec::with_capacity(s.config.env.max_steps),
             config: s.config,

@@ -51,6 +51,7 @@ fn small(episodes: usize) -> TrainConfig {
         seed: 3,
         episodes,
         checkpoint_every: 4,
+        eval_every: 3,
         ..TrainConfig::default()
     }
 }
@@ -75,6 +76,15 @@ fn short_training_run_end_to_end() {
     // The greedy policy replays in the environment.
     let steps = t.policy().rollout().unwrap();
     assert!(!steps.is_empty() && steps.len() <= 30);
+    // Evaluations every 3 episodes; the best one's actor replays to its reward.
+    assert_eq!(
+        t.evaluations.iter().map(|e| e.episode).collect::<Vec<_>>(),
+        vec![3, 6, 9, 12, 15, 18, 21, 24]
+    );
+    let (best, _) = t.best_greedy.clone().unwrap();
+    assert!(t.evaluations.iter().all(|e| e.reward <= best.reward));
+    let replayed: f64 = t.best_policy().rollout().unwrap().iter().map(|s| s.reward).sum();
+    assert_eq!(replayed, best.reward);
     // The kept episodes replay to the same rewards.
     for k in &t.kept {
         let r = benthic_rl::train::replay(&t.config.env, &k.commands).unwrap();
@@ -102,6 +112,9 @@ fn same_seed_same_curve_and_resume_equals_uninterrupted() {
     let mut c = Trainer::new(small(12)).unwrap();
     for _ in 0..10 {
         c.run_episode().unwrap();
+        if c.episode.is_multiple_of(3) {
+            c.evaluate().unwrap();
+        }
         if c.episode.is_multiple_of(4) {
             c.save(&ck).unwrap();
         }
@@ -113,6 +126,9 @@ fn same_seed_same_curve_and_resume_equals_uninterrupted() {
     assert_eq!(curve(&a), curve(&d));
     assert_eq!(a.agent.state, d.agent.state);
     assert_eq!(a.best, d.best);
+    assert_eq!(a.evaluations.len(), 4);
+    assert_eq!(a.evaluations, d.evaluations);
+    assert_eq!(a.best_greedy, d.best_greedy);
     assert!(Trainer::load(&dir.path().join("missing")).is_err());
     std::fs::write(dir.path().join("junk"), b"not a checkpoint").unwrap();
     assert!(Trainer::load(&dir.path().join("junk")).is_err());

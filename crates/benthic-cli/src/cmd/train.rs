@@ -179,6 +179,8 @@ pub fn step_rows(steps: &[StepResult]) -> Vec<StepRow> {
 /// Learning curve (Fig. 5, S3): episode reward (grey) and running average (black).
 struct CurveFigure {
     points: Vec<(f64, f64, f64)>,
+    /// Greedy evaluations: (episode, reward).
+    greedy: Vec<(f64, f64)>,
     firsts: Vec<(String, f64)>,
     window: usize,
 }
@@ -195,6 +197,10 @@ impl Figure for CurveFigure {
             .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), p| {
                 (a.min(p.1), b.max(p.1))
             });
+        let (lo, hi) = self
+            .greedy
+            .iter()
+            .fold((lo, hi), |(a, b), p| (a.min(p.1), b.max(p.1)));
         let mut chart = ChartBuilder::on(root)
             .margin(20)
             .x_label_area_size(55)
@@ -226,6 +232,17 @@ impl Figure for CurveFigure {
             .map_err(perr)?
             .label(format!("running average ({} episodes)", self.window))
             .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], STABLE.stroke_width(2)));
+        if !self.greedy.is_empty() {
+            chart
+                .draw_series(
+                    self.greedy
+                        .iter()
+                        .map(|&p| Circle::new(p, 2, ACCENT.filled())),
+                )
+                .map_err(perr)?
+                .label("greedy policy (no noise)")
+                .legend(|(x, y)| Circle::new((x + 10, y), 3, ACCENT.filled()));
+        }
         let yr = plot::padded(lo, hi, 0.05);
         for (i, (label, e)) in self.firsts.iter().enumerate() {
             let c = PALETTE[(i + 1) % PALETTE.len()];
@@ -416,6 +433,9 @@ pub fn write_outputs(
     let curve_csv = out.join("learning_curve.csv");
     write_csv(&curve_csv, &t.curve)?;
     w.push(curve_csv);
+    let eval_csv = out.join("evaluations.csv");
+    write_csv(&eval_csv, &t.evaluations)?;
+    w.push(eval_csv);
     let firsts: Vec<(String, f64)> = GaitKind::ALL
         .iter()
         .filter_map(|k| {
@@ -430,6 +450,11 @@ pub fn write_outputs(
                 .curve
                 .iter()
                 .map(|e| (e.episode as f64, e.reward, e.average))
+                .collect(),
+            greedy: t
+                .evaluations
+                .iter()
+                .map(|e| (e.episode as f64, e.reward))
                 .collect(),
             firsts,
             window: t.config.average_window,
@@ -448,6 +473,21 @@ pub fn write_outputs(
     if let Some(b) = &t.best {
         chosen.push(("best".into(), b));
     }
+    let learned = KeptEpisode {
+        episode: t.best_greedy.as_ref().map_or(t.episode, |(e, _)| e.episode),
+        reward: t.best_greedy.as_ref().map_or(f64::NAN, |(e, _)| e.reward),
+        gait: t
+            .best_greedy
+            .as_ref()
+            .map_or(GaitKind::NoLocomotion, |(e, _)| e.gait),
+        commands: t
+            .best_policy()
+            .rollout()?
+            .iter()
+            .map(|s| s.stance.command)
+            .collect(),
+    };
+    chosen.push(("learned policy".into(), &learned));
     for (label, k) in &chosen {
         let p = panel(&t.config.env, k, label)?;
         for (i, s) in replay(&t.config.env, &k.commands)?.iter().enumerate() {
@@ -477,7 +517,9 @@ pub fn write_outputs(
         "env_steps": t.env_steps,
         "seed": t.config.seed,
         "first_episode": t.first_seen.iter().map(|(k, e)| (k.name().to_string(), json!(e))).collect::<serde_json::Map<_, _>>(),
+        "first_evaluation": t.first_seen_greedy.iter().map(|(k, e)| (k.name().to_string(), json!(e))).collect::<serde_json::Map<_, _>>(),
         "paper_first_episode": {"one-legged": 4, "two-legged": 200, "alternating-periodic": 600},
+        "best_evaluation": t.best_greedy.as_ref().map(|(e, _)| json!(e)),
         "final_average": t.curve.last().map(|e| e.average),
     });
     if let Some(s) = seconds {
@@ -485,69 +527,21 @@ pub fn write_outputs(
         summary["seconds_this_invocation"] = json!(s);
     }
     if let Some(best) = &t.best {
-        let steps = replay(&t.config.env, &best.commands)?;
-        let rows = step_rows(&steps);
+        let rows = step_rows(&replay(&t.config.env, &best.commands)?);
         let best_csv = out.join("best_episode.csv");
         write_csv(&best_csv, &rows)?;
         w.push(best_csv);
-        w.extend(plot::save(
-            &ControlsFigure {
-                rows: rows.clone(),
-                title: format!(
-                    "best episode {} (reward {:.2}, {})",
-                    best.episode,
-                    best.reward,
-                    best.gait.name()
-                ),
-            },
-            &out.join("best_controls"),
-            (900, 900),
-        )?);
-        // Its path in (gamma, v) on the bifurcation diagram at its median placement angle.
-        let tail = &rows[rows.len() / 2..];
-        let mut alphas: Vec<f64> = tail.iter().map(|r| r.alpha0).collect();
-        alphas.sort_by(f64::total_cmp);
-        let alpha = alphas[alphas.len() / 2].clamp(1.6, 3.1);
-        let last = rows.last().unwrap();
-        let gmax = rows.iter().map(|r| r.gamma).fold(1.2f64, f64::max).min(5.0);
-        let vmax = rows.iter().map(|r| r.v).fold(3.0f64, f64::max).min(10.0);
-        let v_star = 2.0 * alpha - std::f64::consts::PI;
-        match StepMap::ideal(alpha, 0.0)
-            .map_err(anyhow::Error::from)
-            .and_then(|m| {
-                Ok(bifurcation_diagram(
-                    &m,
-                    &DiagramSettings::gamma(gmax, vmax),
-                )?)
-            }) {
-            Ok(d) => {
-                let mut fig = DiagramFigure::new(&d, vmax);
-                fig.x_range = (0.0, gmax);
-                fig.title = format!("α0 = {alpha:.3} (median of the best episode's second half)");
-                fig.overlay = Some((
-                    format!("best RL episode {} (steps)", best.episode),
-                    rows.iter().map(|r| (r.gamma, r.v)).collect(),
-                ));
-                w.extend(plot::save(
-                    &fig,
-                    &out.join("best_on_bifurcation"),
-                    plot::SIZE,
-                )?);
-            }
-            Err(e) => eprintln!("warning: no bifurcation diagram at alpha0 = {alpha}: {e:#}"),
-        }
-        let legs: Vec<i32> = rows.iter().map(|r| r.leg).collect();
-        let alternating = legs.windows(2).filter(|w| w[0] != w[1]).count();
-        summary["best"] = json!({
+        let last = rows.last().expect("an episode has a step");
+        summary["best_training_episode"] = json!({
             "episode": best.episode, "reward": best.reward, "gait": best.gait.name(), "steps": rows.len(),
-            "leg_switches": alternating,
+            "leg_switches": rows.windows(2).filter(|w| w[0].leg != w[1].leg).count(),
             "final_gamma": last.gamma, "final_v": last.v, "final_alpha0": last.alpha0,
             "final_omega": last.omega, "final_torque": last.torque,
-            "median_alpha0_second_half": alpha, "zero_cost_v_at_median_alpha0": v_star,
         });
     }
-    // The learned policy without exploration noise.
-    let greedy = t.policy().rollout()?;
+    // The learned policy without exploration noise: the best evaluated actor (the final one is
+    // saved beside it). Its episode is the paper's "optimized policy" of Fig. 3 and Fig. S4.
+    let greedy = t.best_policy().rollout()?;
     let grows = step_rows(&greedy);
     let greedy_csv = out.join("greedy_episode.csv");
     write_csv(&greedy_csv, &grows)?;
@@ -556,19 +550,84 @@ pub fn write_outputs(
         .iter()
         .map(|s| benthic_rl::gait::StepSummary::of(&s.stance))
         .collect();
+    let greedy_gait = benthic_rl::gait::classify(&gsum, &t.config.gait);
+    let greedy_reward: f64 = grows.iter().map(|r| r.reward).sum();
+    let evaluated_at = t.best_greedy.as_ref().map_or(t.episode, |(e, _)| e.episode);
+    w.extend(plot::save(
+        &ControlsFigure {
+            rows: grows.clone(),
+            title: format!(
+                "learned policy (best evaluation, episode {evaluated_at}): reward {greedy_reward:.2}, {}",
+                greedy_gait.name()
+            ),
+        },
+        &out.join("best_controls"),
+        (900, 900),
+    )?);
+    // Its path in (gamma, v) on the bifurcation diagram at its median placement angle.
+    let tail = &grows[grows.len() / 2..];
+    let mut alphas: Vec<f64> = tail.iter().map(|r| r.alpha0).collect();
+    alphas.sort_by(f64::total_cmp);
+    let alpha = alphas[alphas.len() / 2].clamp(1.6, 3.1);
+    let gmax = grows
+        .iter()
+        .map(|r| r.gamma)
+        .fold(1.2f64, f64::max)
+        .min(5.0);
+    let vmax = grows.iter().map(|r| r.v).fold(3.0f64, f64::max).min(10.0);
+    match StepMap::ideal(alpha, 0.0)
+        .map_err(anyhow::Error::from)
+        .and_then(|m| {
+            Ok(bifurcation_diagram(
+                &m,
+                &DiagramSettings::gamma(gmax, vmax),
+            )?)
+        }) {
+        Ok(d) => {
+            let mut fig = DiagramFigure::new(&d, vmax);
+            fig.x_range = (0.0, gmax);
+            fig.title = format!("α0 = {alpha:.3} (median of the learned episode's second half)");
+            fig.overlay = Some((
+                format!("learned policy, episode {evaluated_at} (steps)"),
+                grows.iter().map(|r| (r.gamma, r.v)).collect(),
+            ));
+            w.extend(plot::save(
+                &fig,
+                &out.join("best_on_bifurcation"),
+                plot::SIZE,
+            )?);
+        }
+        Err(e) => eprintln!("warning: no bifurcation diagram at alpha0 = {alpha}: {e:#}"),
+    }
     let glast = grows.last().expect("an episode has a step");
     summary["greedy"] = json!({
-        "reward": grows.iter().map(|r| r.reward).sum::<f64>(),
-        "gait": benthic_rl::gait::classify(&gsum, &t.config.gait).name(),
+        "evaluated_at_episode": evaluated_at,
+        "reward": greedy_reward,
+        "gait": greedy_gait.name(),
         "steps": grows.len(),
         "leg_switches": grows.windows(2).filter(|w| w[0].leg != w[1].leg).count(),
+        "mean_torque": grows.iter().map(|r| r.torque).sum::<f64>() / grows.len() as f64,
         "final_gamma": glast.gamma, "final_v": glast.v, "final_alpha0": glast.alpha0,
         "final_omega": glast.omega, "final_torque": glast.torque,
-        "zero_cost_v_at_final_alpha0": 2.0 * glast.alpha0 - std::f64::consts::PI,
+        "median_alpha0_second_half": alpha,
+        "zero_cost_v_at_median_alpha0": 2.0 * alpha - std::f64::consts::PI,
+    });
+    let final_greedy = t.policy().rollout()?;
+    let fsum: Vec<benthic_rl::gait::StepSummary> = final_greedy
+        .iter()
+        .map(|s| benthic_rl::gait::StepSummary::of(&s.stance))
+        .collect();
+    summary["final_policy"] = json!({
+        "reward": final_greedy.iter().map(|r| r.reward).sum::<f64>(),
+        "gait": benthic_rl::gait::classify(&fsum, &t.config.gait).name(),
+        "steps": final_greedy.len(),
     });
     let policy = out.join("policy.json");
-    write_json(&policy, &t.policy())?;
+    write_json(&policy, &t.best_policy())?;
     w.push(policy);
+    let policy_final = out.join("policy_final.json");
+    write_json(&policy_final, &t.policy())?;
+    w.push(policy_final);
     let cfg = out.join("config.toml");
     write_text(&cfg, &toml::to_string(&t.config)?)?;
     w.push(cfg);
@@ -617,21 +676,24 @@ pub fn reproduce_entries(out: &Path, quick: bool) -> Result<Vec<Entry>> {
     let firsts = GaitKind::ALL
         .iter()
         .map(|k| {
+            let first = |m: &std::collections::BTreeMap<GaitKind, usize>| {
+                m.get(k).map_or("never".to_string(), |e| e.to_string())
+            };
             format!(
-                "| {} | {} |",
+                "| {} | {} | {} |",
                 k.name(),
-                t.first_seen
-                    .get(k)
-                    .map_or("never".into(), |e| e.to_string())
+                first(&t.first_seen),
+                first(&t.first_seen_greedy)
             )
         })
         .collect::<Vec<_>>()
         .join("\n");
     let body = format!(
-        "{} episodes (seed {}), {} environment steps, one DDPG update per step.\n\n| gait | first episode |\n|---|---|\n{firsts}\n\nPaper: one-legged by episode ~4, two-legged by ~200, alternating periodic by ~600.\n\nSummary:\n\n```json\n{}\n```\n",
+        "{} episodes (seed {}), {} environment steps, one DDPG update per step; the greedy (noise-free) policy evaluated every {} episodes.\n\n| gait | first training episode (with exploration noise) | first greedy evaluation |\n|---|---|---|\n{firsts}\n\nPaper: one-legged by episode ~4, two-legged by ~200, alternating periodic by ~600.\n\nSummary:\n\n```json\n{}\n```\n",
         t.episode,
         t.config.seed,
         t.env_steps,
+        t.config.eval_every,
         serde_json::to_string_pretty(&summary)?
     );
     Ok(vec![
@@ -643,17 +705,17 @@ pub fn reproduce_entries(out: &Path, quick: bool) -> Result<Vec<Entry>> {
             data: data.clone(),
         },
         Entry {
-            title: "Fig. S4: control parameters of the best learned episode".into(),
+            title: "Fig. S4: control parameters of the learned policy".into(),
             paper: "Control parameters of best episode learned from the DDPG agent as a function of step number. This solution corresponds to RL path shown in Fig.3.".into(),
             images: vec![img("best_controls.png")],
-            body: "Torque T, frequency omega, placement angle alpha0 and leg l per step of the highest-reward training episode (best_episode.csv).".into(),
+            body: "Torque T, frequency omega, placement angle alpha0 and leg l per step of one noise-free episode of the learned policy (the actor of the best greedy evaluation; greedy_episode.csv).".into(),
             data: data.clone(),
         },
         Entry {
-            title: "Fig. 3 circles: the best learned episode on the bifurcation diagram".into(),
+            title: "Fig. 3 circles: the learned policy on the bifurcation diagram".into(),
             paper: "Black circles show consecutive steps of the optimized reinforcement learning policy.".into(),
             images: vec![img("best_on_bifurcation.png")],
-            body: "Each step of the best episode at (gamma = T/(omega^2 L^2 m), v = post-impact speed/(omega L)), on the diagram at the episode's median placement angle (second half).".into(),
+            body: "Each step of the learned policy's noise-free episode at (gamma = T/(omega^2 L^2 m), v = post-impact speed/(omega L)), on the diagram at the episode's median placement angle (second half).".into(),
             data,
         },
     ])
