@@ -45,7 +45,12 @@ pub struct DdpgConfig {
     /// Ornstein-Uhlenbeck "variance", in fact the scale of the increments (paper's study: 0.1,
     /// 0.2, 0.3).
     pub noise_sigma: f64,
-    /// Decay of the noise scale per step (MATLAB's `VarianceDecayRate`, 0).
+    /// Decay of the noise scale per step (MATLAB's `VarianceDecayRate`).
+    ///
+    /// Default 2e-5, so that the scale falls to about 6 % of its start over a 5000-episode run
+    /// (about 140 000 steps). MATLAB's default is 0; measured here (README, "Learning the gait"),
+    /// with 0 the greedy policy finds the alternating gait as fast but loses it again after about
+    /// 1500 episodes, while with 2e-5 three seeds of three keep it to episode 5000.
     pub noise_decay: f64,
     /// Observation scale: the networks see `(x, y, vx, vy) * obs_scale`.
     ///
@@ -75,7 +80,7 @@ impl Default for DdpgConfig {
             tau: 1e-3,
             noise_theta: 0.15,
             noise_sigma: 0.2,
-            noise_decay: 0.0,
+            noise_decay: 2e-5,
             obs_scale: [1.0, 0.0, 1.0, 1.0],
         }
     }

@@ -1,0 +1,518 @@
+//! The step map (paper eqs. 1-5), its fixed points (eq. 4) and bifurcation diagram (Fig. 3), from
+//! `benthic_model::map` and `benthic_analysis`.
+
+use crate::convert::{
+    elementwise, finite, impact_name, parse_impact, parse_sweep, sweep_name, value_err,
+};
+use benthic_analysis::continuation::{Branch, ContinuationSettings, SpecialPoint};
+use benthic_analysis::diagram::{self, DiagramSettings};
+use benthic_analysis::fixed_points::{self as fp, FixedPoint, SearchOptions};
+use benthic_analysis::orbit::Parameter;
+use benthic_analysis::Stability;
+use benthic_model::map::{self as bmap, StepMap};
+use numpy::ndarray::Array2;
+use numpy::{IntoPyArray, PyArray1};
+use pyo3::prelude::*;
+use pyo3::types::{PyDict, PyList};
+use std::f64::consts::PI;
+
+/// Most steps one call iterates (a guard against a typo allocating gigabytes).
+const MAX_STEPS: usize = 100_000_000;
+
+/// The post-impact speed map `v_i = |cos d_i| (v_{i-1} + gamma)`, `d_i = 2 alpha0 - v_{i-1} -
+/// gamma/2 - pi` (paper eq. 2), with optional fluid drag `kappa` (MODEL.md section 4).
+#[pyclass(name = "StepMap", module = "benthic._benthic", frozen, eq)]
+#[derive(Clone, PartialEq)]
+pub struct PyStepMap {
+    pub inner: StepMap,
+}
+
+fn check_steps(steps: usize) -> PyResult<usize> {
+    if steps > MAX_STEPS {
+        return Err(value_err(format!(
+            "invalid steps = {steps}: expected 0 to {MAX_STEPS}"
+        )));
+    }
+    Ok(steps)
+}
+
+fn stability_name(s: Stability) -> &'static str {
+    match s {
+        Stability::Stable => "stable",
+        Stability::Unstable => "unstable",
+        Stability::Neutral => "neutral",
+    }
+}
+
+pub fn fixed_point_dict<'py>(py: Python<'py>, f: &FixedPoint) -> PyResult<Bound<'py, PyDict>> {
+    let d = PyDict::new(py);
+    d.set_item("v", f.v)?;
+    d.set_item("multiplier", f.multiplier)?;
+    d.set_item("stability", stability_name(f.stability))?;
+    d.set_item("family", f.family)?;
+    d.set_item("multiplicity", f.multiplicity)?;
+    d.set_item("delta", f.delta)?;
+    d.set_item("cost_of_transport", f.cost_of_transport)?;
+    d.set_item("residual", f.residual)?;
+    Ok(d)
+}
+
+fn search(map: &StepMap, v_min: f64, v_max: f64, samples: usize) -> PyResult<Vec<FixedPoint>> {
+    finite("v_min", v_min)?;
+    finite("v_max", v_max)?;
+    if v_min < 0.0 || v_max <= v_min {
+        return Err(value_err(format!(
+            "invalid speed range [{v_min}, {v_max}]: expected 0 <= v_min < v_max"
+        )));
+    }
+    if !(16..=10_000_000).contains(&samples) {
+        return Err(value_err(format!(
+            "invalid samples = {samples}: expected 16 to 10000000"
+        )));
+    }
+    Ok(fp::fixed_points(
+        map,
+        SearchOptions {
+            v_min,
+            v_max,
+            samples,
+        },
+    ))
+}
+
+#[pymethods]
+impl PyStepMap {
+    /// `StepMap(alpha0, gamma, kappa=0.0, sweep="consistent", impact="magnitude")`.
+    #[new]
+    #[pyo3(signature = (alpha0, gamma, kappa = 0.0, sweep = "consistent", impact = "magnitude"))]
+    fn new(alpha0: f64, gamma: f64, kappa: f64, sweep: &str, impact: &str) -> PyResult<Self> {
+        let sweep = parse_sweep(sweep).map_err(value_err)?;
+        let impact = parse_impact(impact).map_err(value_err)?;
+        let inner = StepMap::new(alpha0, gamma, kappa, sweep, impact).map_err(value_err)?;
+        Ok(PyStepMap { inner })
+    }
+
+    /// Foot placement angle (rad).
+    #[getter]
+    fn alpha0(&self) -> f64 {
+        self.inner.alpha0
+    }
+    /// Nondimensional torque `gamma = T / (m omega^2 L^2)`.
+    #[getter]
+    fn gamma(&self) -> f64 {
+        self.inner.gamma
+    }
+    /// Nondimensional drag `kappa = rho Cd A L / (2 m)`.
+    #[getter]
+    fn kappa(&self) -> f64 {
+        self.inner.kappa
+    }
+    /// Swept-angle model under drag.
+    #[getter]
+    fn sweep(&self) -> &'static str {
+        sweep_name(self.inner.sweep)
+    }
+    /// Impact rule.
+    #[getter]
+    fn impact(&self) -> &'static str {
+        impact_name(self.inner.impact)
+    }
+
+    /// A copy with some parameters changed (validated).
+    #[pyo3(signature = (*, alpha0 = None, gamma = None, kappa = None, sweep = None, impact = None))]
+    fn replace(
+        &self,
+        alpha0: Option<f64>,
+        gamma: Option<f64>,
+        kappa: Option<f64>,
+        sweep: Option<&str>,
+        impact: Option<&str>,
+    ) -> PyResult<Self> {
+        let m = self.inner;
+        let sweep = sweep.map_or(Ok(m.sweep), parse_sweep).map_err(value_err)?;
+        let impact = impact
+            .map_or(Ok(m.impact), parse_impact)
+            .map_err(value_err)?;
+        let inner = StepMap::new(
+            alpha0.unwrap_or(m.alpha0),
+            gamma.unwrap_or(m.gamma),
+            kappa.unwrap_or(m.kappa),
+            sweep,
+            impact,
+        )
+        .map_err(value_err)?;
+        Ok(PyStepMap { inner })
+    }
+
+    /// `P(v)`: the post-impact speed after one stance begun at post-impact speed `v` (float or
+    /// array).
+    fn next<'py>(&self, py: Python<'py>, v: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
+        elementwise(py, v, |x| self.inner.next(x))
+    }
+
+    /// The multiplier `dv_i / dv_{i-1}` (eq. 5), exact (dual numbers); float or array.
+    fn multiplier<'py>(
+        &self,
+        py: Python<'py>,
+        v: &Bound<'py, PyAny>,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        elementwise(py, v, |x| self.inner.multiplier(x))
+    }
+
+    /// The impact angle `d = 2 alpha0 - s - pi` at the end of a stance begun at `v`.
+    fn impact_angle<'py>(
+        &self,
+        py: Python<'py>,
+        v: &Bound<'py, PyAny>,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        elementwise(py, v, |x| self.inner.impact_angle(x))
+    }
+
+    /// The value and first derivatives of the map at `v`: `value`, `d_speed`, `d_gamma`,
+    /// `d_alpha0`, `d_kappa`.
+    fn partials<'py>(&self, py: Python<'py>, v: f64) -> PyResult<Bound<'py, PyDict>> {
+        let p = self.inner.partials(finite("v", v)?);
+        let d = PyDict::new(py);
+        d.set_item("value", p.value)?;
+        d.set_item("d_speed", p.d_speed)?;
+        d.set_item("d_gamma", p.d_gamma)?;
+        d.set_item("d_alpha0", p.d_alpha0)?;
+        d.set_item("d_kappa", p.d_kappa)?;
+        Ok(d)
+    }
+
+    /// Post-impact speeds `v_0, v_1, ..., v_steps` (an array of `steps + 1`).
+    fn iterate<'py>(
+        &self,
+        py: Python<'py>,
+        v0: f64,
+        steps: usize,
+    ) -> PyResult<Bound<'py, PyArray1<f64>>> {
+        finite("v0", v0)?;
+        check_steps(steps)?;
+        let m = self.inner;
+        let out = py.detach(|| m.iterate(v0, steps));
+        Ok(out.into_pyarray(py))
+    }
+
+    /// `steps` steps from `v0` with their energy bookkeeping: a dict of arrays (`index`,
+    /// `v_start`, `v_pre`, `v_post`, `delta`, `swept_angle`, `ke_start`, `ke_pre`, `ke_post`,
+    /// `impact_loss`, `torque_work`, `drag_loss`, `displacement`, `cost_of_transport`).
+    fn run<'py>(&self, py: Python<'py>, v0: f64, steps: usize) -> PyResult<Bound<'py, PyDict>> {
+        finite("v0", v0)?;
+        check_steps(steps)?;
+        let m = self.inner;
+        let recs = py.detach(|| m.run(v0, steps));
+        let d = PyDict::new(py);
+        d.set_item(
+            "index",
+            recs.iter()
+                .map(|r| r.index as i64)
+                .collect::<Vec<_>>()
+                .into_pyarray(py),
+        )?;
+        type Get = fn(&bmap::StepRecord) -> f64;
+        let cols: [(&str, Get); 13] = [
+            ("v_start", |r| r.v_start),
+            ("v_pre", |r| r.v_pre),
+            ("v_post", |r| r.v_post),
+            ("delta", |r| r.delta),
+            ("swept_angle", |r| r.swept_angle),
+            ("ke_start", |r| r.ke_start),
+            ("ke_pre", |r| r.ke_pre),
+            ("ke_post", |r| r.ke_post),
+            ("impact_loss", |r| r.impact_loss),
+            ("torque_work", |r| r.torque_work),
+            ("drag_loss", |r| r.drag_loss),
+            ("displacement", |r| r.displacement),
+            ("cost_of_transport", |r| r.cost_of_transport),
+        ];
+        for (name, get) in cols {
+            d.set_item(
+                name,
+                recs.iter().map(get).collect::<Vec<_>>().into_pyarray(py),
+            )?;
+        }
+        Ok(d)
+    }
+
+    /// Every fixed point in `[v_min, v_max]` (see `benthic.fixed_points`).
+    #[pyo3(signature = (v_min = 0.0, v_max = 10.0, samples = 4000))]
+    fn fixed_points<'py>(
+        &self,
+        py: Python<'py>,
+        v_min: f64,
+        v_max: f64,
+        samples: usize,
+    ) -> PyResult<Bound<'py, PyList>> {
+        let fps = search(&self.inner, v_min, v_max, samples)?;
+        let items = fps
+            .iter()
+            .map(|f| fixed_point_dict(py, f))
+            .collect::<PyResult<Vec<_>>>()?;
+        PyList::new(py, items)
+    }
+
+    fn __repr__(&self) -> String {
+        let m = self.inner;
+        format!(
+            "StepMap(alpha0={}, gamma={}, kappa={}, sweep={:?}, impact={:?})",
+            m.alpha0,
+            m.gamma,
+            m.kappa,
+            sweep_name(m.sweep),
+            impact_name(m.impact)
+        )
+    }
+}
+
+/// Every fixed point of the map at `(alpha0, gamma)` in `[v_min, v_max]`, sorted by speed, as
+/// dicts with `v`, `multiplier`, `stability` (`"stable"`, `"unstable"`, `"neutral"`), `family`
+/// (`n = 1` walking, others pirouettes), `multiplicity` (2: double root, a fold), `delta`,
+/// `cost_of_transport`, `residual` (the same fields as `benthic fixed-points --json`).
+#[pyfunction]
+#[pyo3(signature = (alpha0, gamma, *, kappa = 0.0, sweep = "consistent", impact = "magnitude", v_min = 0.0, v_max = 10.0, samples = 4000))]
+#[allow(clippy::too_many_arguments)]
+pub fn fixed_points<'py>(
+    py: Python<'py>,
+    alpha0: f64,
+    gamma: f64,
+    kappa: f64,
+    sweep: &str,
+    impact: &str,
+    v_min: f64,
+    v_max: f64,
+    samples: usize,
+) -> PyResult<Bound<'py, PyList>> {
+    PyStepMap::new(alpha0, gamma, kappa, sweep, impact)?.fixed_points(py, v_min, v_max, samples)
+}
+
+/// The zero-cost gaits at `gamma = 0`, `v = 2 alpha0 - n pi` in `(0, v_max]`, as `(n, v)` pairs.
+#[pyfunction]
+#[pyo3(signature = (alpha0, v_max = 10.0))]
+pub fn zero_cost_gaits(alpha0: f64, v_max: f64) -> PyResult<Vec<(i64, f64)>> {
+    benthic_model::params::validate_alpha0(alpha0).map_err(value_err)?;
+    finite("v_max", v_max)?;
+    Ok(bmap::zero_cost_gaits(alpha0, v_max))
+}
+
+fn parse_parameter(s: &str) -> PyResult<Parameter> {
+    match s {
+        "gamma" => Ok(Parameter::Gamma),
+        "alpha0" => Ok(Parameter::Alpha0),
+        "kappa" => Ok(Parameter::Kappa),
+        _ => Err(value_err(format!(
+            "invalid parameter = {s:?}: expected \"gamma\", \"alpha0\" or \"kappa\""
+        ))),
+    }
+}
+
+fn special_dict<'py>(
+    py: Python<'py>,
+    branch: usize,
+    p: &SpecialPoint,
+) -> PyResult<Bound<'py, PyDict>> {
+    let d = PyDict::new(py);
+    d.set_item("branch", branch)?;
+    let kind = serde_name(&p.kind);
+    d.set_item("kind", kind)?;
+    d.set_item("label", p.kind.label())?;
+    d.set_item("param", p.param)?;
+    d.set_item("v", p.v)?;
+    d.set_item("orbit", p.orbit.clone().into_pyarray(py))?;
+    d.set_item("multiplier", p.multiplier)?;
+    d.set_item("period", p.period)?;
+    d.set_item("param_tolerance", p.param_tolerance)?;
+    d.set_item("v_tolerance", p.v_tolerance)?;
+    Ok(d)
+}
+
+/// The name serde gives an enum variant (the names of the CLI's JSON).
+fn serde_name<T: serde::Serialize + std::fmt::Debug>(x: &T) -> String {
+    match serde_json::to_value(x) {
+        Ok(serde_json::Value::String(s)) => s,
+        _ => format!("{x:?}"),
+    }
+}
+
+fn branch_dict<'py>(py: Python<'py>, index: usize, b: &Branch) -> PyResult<Bound<'py, PyDict>> {
+    let d = PyDict::new(py);
+    let n = b.points.len();
+    d.set_item("period", b.period)?;
+    d.set_item(
+        "param",
+        b.points
+            .iter()
+            .map(|p| p.param)
+            .collect::<Vec<_>>()
+            .into_pyarray(py),
+    )?;
+    d.set_item(
+        "v",
+        b.points
+            .iter()
+            .map(|p| p.orbit[0])
+            .collect::<Vec<_>>()
+            .into_pyarray(py),
+    )?;
+    let mut orbit = Array2::<f64>::zeros((n, b.period));
+    for (i, p) in b.points.iter().enumerate() {
+        for (j, v) in p.orbit.iter().enumerate().take(b.period) {
+            orbit[[i, j]] = *v;
+        }
+    }
+    d.set_item("orbit", orbit.into_pyarray(py))?;
+    d.set_item(
+        "multiplier",
+        b.points
+            .iter()
+            .map(|p| p.multiplier)
+            .collect::<Vec<_>>()
+            .into_pyarray(py),
+    )?;
+    d.set_item(
+        "stable",
+        b.points
+            .iter()
+            .map(|p| p.stability.is_stable())
+            .collect::<Vec<_>>()
+            .into_pyarray(py),
+    )?;
+    d.set_item("ends", (serde_name(&b.ends.0), serde_name(&b.ends.1)))?;
+    let sp = b
+        .special_points
+        .iter()
+        .map(|p| special_dict(py, index, p))
+        .collect::<PyResult<Vec<_>>>()?;
+    d.set_item("special_points", PyList::new(py, sp)?)?;
+    Ok(d)
+}
+
+/// The bifurcation diagram (Fig. 3) of the map at `(alpha0, gamma, kappa)` in one parameter
+/// (`"gamma"`, `"alpha0"` or `"kappa"`; the map's own value of it is irrelevant): every fixed-point
+/// family, and period-doubled branches up to `max_period`, by pseudo-arclength continuation, with
+/// folds, period doublings and kinks refined by bisection.
+///
+/// Returns a dict: `parameter`, `alpha0`, `gamma`, `kappa`, `branches` (each a dict with `period`,
+/// `param`, `v`, `orbit` (n x period), `multiplier`, `stable` arrays, `ends` and its
+/// `special_points`) and `special_points` (all of them, each with `branch`, `kind` (`"fold"`,
+/// `"zero_cost_fold"`, `"branch_point"`, `"period_doubling"`, `"kink"`), `label`, `param`, `v`,
+/// `orbit`, `multiplier`, `period`, `param_tolerance`, `v_tolerance`).
+#[pyfunction]
+#[pyo3(signature = (alpha0 = 2.25, gamma = 0.0, *, kappa = 0.0, sweep = "consistent", impact = "magnitude", parameter = "gamma", p_min = None, p_max = None, v_min = 0.0, v_max = 3.0, max_period = 2, seeds = 16, h_init = 0.005, h_max = 0.02, max_points = 50_000))]
+#[allow(clippy::too_many_arguments)]
+pub fn bifurcation_diagram<'py>(
+    py: Python<'py>,
+    alpha0: f64,
+    gamma: f64,
+    kappa: f64,
+    sweep: &str,
+    impact: &str,
+    parameter: &str,
+    p_min: Option<f64>,
+    p_max: Option<f64>,
+    v_min: f64,
+    v_max: f64,
+    max_period: usize,
+    seeds: usize,
+    h_init: f64,
+    h_max: f64,
+    max_points: usize,
+) -> PyResult<Bound<'py, PyDict>> {
+    let map = PyStepMap::new(alpha0, gamma, kappa, sweep, impact)?.inner;
+    let param = parse_parameter(parameter)?;
+    let (lo, hi) = match param {
+        Parameter::Gamma => (0.0, 1.2),
+        Parameter::Alpha0 => (0.0, PI),
+        Parameter::Kappa => (0.0, 1.0),
+    };
+    let (p_min, p_max) = (p_min.unwrap_or(lo), p_max.unwrap_or(hi));
+    for (name, x) in [
+        ("p_min", p_min),
+        ("p_max", p_max),
+        ("v_min", v_min),
+        ("v_max", v_max),
+        ("h_init", h_init),
+        ("h_max", h_max),
+    ] {
+        finite(name, x)?;
+    }
+    if v_min < 0.0 || v_max <= v_min {
+        return Err(value_err(format!(
+            "invalid speed range [{v_min}, {v_max}]: expected 0 <= v_min < v_max"
+        )));
+    }
+    if !(1..=8).contains(&max_period) {
+        return Err(value_err(format!(
+            "invalid max_period = {max_period}: expected 1 to 8"
+        )));
+    }
+    if !(1..=10_000).contains(&seeds) {
+        return Err(value_err(format!(
+            "invalid seeds = {seeds}: expected 1 to 10000"
+        )));
+    }
+    if !(h_init > 0.0 && h_max >= h_init) {
+        return Err(value_err(format!(
+            "invalid steps h_init = {h_init}, h_max = {h_max}: expected 0 < h_init <= h_max"
+        )));
+    }
+    if !(10..=10_000_000).contains(&max_points) {
+        return Err(value_err(format!(
+            "invalid max_points = {max_points}: expected 10 to 10000000"
+        )));
+    }
+    let settings = DiagramSettings {
+        parameter: param,
+        continuation: ContinuationSettings {
+            p_min,
+            p_max,
+            v_min,
+            v_max,
+            h_init,
+            h_max,
+            max_points,
+            ..ContinuationSettings::default()
+        },
+        max_period,
+        seeds,
+    };
+    let dia = py
+        .detach(|| diagram::bifurcation_diagram(&map, &settings))
+        .map_err(value_err)?;
+    let out = PyDict::new(py);
+    out.set_item("parameter", param.name())?;
+    out.set_item("alpha0", map.alpha0)?;
+    out.set_item("gamma", map.gamma)?;
+    out.set_item("kappa", map.kappa)?;
+    let branches = dia
+        .branches
+        .iter()
+        .enumerate()
+        .map(|(i, b)| branch_dict(py, i, b))
+        .collect::<PyResult<Vec<_>>>()?;
+    out.set_item("branches", PyList::new(py, branches)?)?;
+    let sp = dia
+        .special_points()
+        .iter()
+        .map(|p| special_dict(py, p.branch, &p.point))
+        .collect::<PyResult<Vec<_>>>()?;
+    out.set_item("special_points", PyList::new(py, sp)?)?;
+    Ok(out)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use benthic_analysis::continuation::{BranchEnd, SpecialKind};
+
+    #[test]
+    fn serde_names_match_the_cli_json() {
+        // The CLI's JSON uses serde's snake_case names; the Python dicts must use the same ones.
+        assert_eq!(serde_name(&SpecialKind::ZeroCostFold), "zero_cost_fold");
+        assert_eq!(serde_name(&SpecialKind::PeriodDoubling), "period_doubling");
+        assert_eq!(serde_name(&SpecialKind::Fold), "fold");
+        assert_eq!(serde_name(&BranchEnd::StepTooSmall), "step_too_small");
+        assert_eq!(serde_name(&BranchEnd::ParameterBound), "parameter_bound");
+    }
+}

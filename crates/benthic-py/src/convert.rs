@@ -1,0 +1,173 @@
+//! Conversions between Python values and the Rust crates' types, with the error messages the
+//! Python API promises (`ValueError` naming the value and what is allowed).
+
+use benthic_model::engine::Leg;
+use benthic_model::map::ImpactRule;
+use benthic_model::stance::SweepModel;
+use numpy::{IntoPyArray, PyReadonlyArrayDyn};
+use pyo3::exceptions::PyValueError;
+use pyo3::prelude::*;
+use pyo3::types::PyBool;
+
+/// A `ValueError` carrying an error's message.
+pub fn value_err(e: impl std::fmt::Display) -> PyErr {
+    PyValueError::new_err(e.to_string())
+}
+
+/// `--sweep` of the CLI: `"consistent"` or `"velocity-only"` (`_` accepted for `-`).
+pub fn parse_sweep(s: &str) -> Result<SweepModel, String> {
+    match s.replace('_', "-").as_str() {
+        "consistent" => Ok(SweepModel::Consistent),
+        "velocity-only" => Ok(SweepModel::VelocityOnly),
+        _ => Err(format!(
+            "invalid sweep = {s:?}: expected \"consistent\" or \"velocity-only\""
+        )),
+    }
+}
+
+/// `--impact` of the CLI: `"magnitude"` (paper eq. 2) or `"signed"` (the engine's rule).
+pub fn parse_impact(s: &str) -> Result<ImpactRule, String> {
+    match s {
+        "magnitude" => Ok(ImpactRule::Magnitude),
+        "signed" => Ok(ImpactRule::Signed),
+        _ => Err(format!(
+            "invalid impact = {s:?}: expected \"magnitude\" or \"signed\""
+        )),
+    }
+}
+
+/// The name of a sweep model, as accepted by [`parse_sweep`].
+pub fn sweep_name(s: SweepModel) -> &'static str {
+    match s {
+        SweepModel::Consistent => "consistent",
+        SweepModel::VelocityOnly => "velocity-only",
+    }
+}
+
+/// The name of an impact rule, as accepted by [`parse_impact`].
+pub fn impact_name(r: ImpactRule) -> &'static str {
+    match r {
+        ImpactRule::Magnitude => "magnitude",
+        ImpactRule::Signed => "signed",
+    }
+}
+
+/// A leg given as `-1` / `+1` or `"left"` / `"right"`.
+pub fn leg_of_number(x: f64) -> Result<Leg, String> {
+    if x == -1.0 {
+        Ok(Leg::Left)
+    } else if x == 1.0 {
+        Ok(Leg::Right)
+    } else {
+        Err(format!(
+            "invalid leg = {x}: expected -1 (left) or 1 (right)"
+        ))
+    }
+}
+
+/// A leg from a Python value: `-1`, `1`, `"left"` or `"right"`.
+pub fn extract_leg(v: &Bound<'_, PyAny>) -> PyResult<Leg> {
+    if let Ok(s) = v.extract::<String>() {
+        return match s.as_str() {
+            "left" => Ok(Leg::Left),
+            "right" => Ok(Leg::Right),
+            _ => Err(value_err(format!(
+                "invalid leg = {s:?}: expected -1, 1, \"left\" or \"right\""
+            ))),
+        };
+    }
+    let x = v.extract::<f64>().map_err(|_| {
+        value_err(format!(
+            "invalid leg = {}: expected -1, 1, \"left\" or \"right\"",
+            repr(v)
+        ))
+    })?;
+    leg_of_number(x).map_err(value_err)
+}
+
+/// `repr(v)` for messages.
+pub fn repr(v: &Bound<'_, PyAny>) -> String {
+    v.repr()
+        .map(|r| r.to_string())
+        .unwrap_or_else(|_| "<unprintable>".into())
+}
+
+/// A float argument (bools refused: `True` is not a number here).
+pub fn extract_f64(name: &str, v: &Bound<'_, PyAny>, allowed: &str) -> PyResult<f64> {
+    if v.is_instance_of::<PyBool>() {
+        return Err(value_err(format!(
+            "invalid {name} = {}: expected {allowed}",
+            repr(v)
+        )));
+    }
+    v.extract::<f64>()
+        .map_err(|_| value_err(format!("invalid {name} = {}: expected {allowed}", repr(v))))
+}
+
+/// Checks a finite float, naming it otherwise.
+pub fn finite(name: &str, x: f64) -> PyResult<f64> {
+    if x.is_finite() {
+        Ok(x)
+    } else {
+        Err(value_err(format!(
+            "invalid {name} = {x}: expected a finite number"
+        )))
+    }
+}
+
+/// Applies `f` to a float (returning a float) or elementwise to an array-like (returning a
+/// float64 array of the same shape).
+pub fn elementwise<'py>(
+    py: Python<'py>,
+    v: &Bound<'py, PyAny>,
+    f: impl Fn(f64) -> f64,
+) -> PyResult<Bound<'py, PyAny>> {
+    if let Ok(x) = v.extract::<f64>() {
+        return Ok(f(x).into_pyobject(py)?.into_any());
+    }
+    let arr = as_f64_array(py, v)?;
+    let out = arr.as_array().mapv(f);
+    Ok(out.into_pyarray(py).into_any())
+}
+
+/// `numpy.asarray(v, dtype=float64)`.
+pub fn as_f64_array<'py>(
+    py: Python<'py>,
+    v: &Bound<'py, PyAny>,
+) -> PyResult<PyReadonlyArrayDyn<'py, f64>> {
+    let np = py.import("numpy")?;
+    let arr = np
+        .call_method1("asarray", (v, "float64"))
+        .map_err(|e| value_err(format!("invalid array {}: {e}", repr(v))))?;
+    arr.extract().map_err(value_err)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn names_round_trip() {
+        for s in [SweepModel::Consistent, SweepModel::VelocityOnly] {
+            assert_eq!(parse_sweep(sweep_name(s)).unwrap(), s);
+        }
+        assert_eq!(
+            parse_sweep("velocity_only").unwrap(),
+            SweepModel::VelocityOnly
+        );
+        for r in [ImpactRule::Magnitude, ImpactRule::Signed] {
+            assert_eq!(parse_impact(impact_name(r)).unwrap(), r);
+        }
+        let e = parse_impact("abs").unwrap_err();
+        assert!(e.contains("\"abs\"") && e.contains("magnitude"), "{e}");
+        assert!(parse_sweep("").is_err());
+    }
+
+    #[test]
+    fn legs() {
+        assert_eq!(leg_of_number(-1.0).unwrap(), Leg::Left);
+        assert_eq!(leg_of_number(1.0).unwrap(), Leg::Right);
+        let e = leg_of_number(0.5).unwrap_err();
+        assert!(e.contains("0.5") && e.contains("-1 (left)"), "{e}");
+    }
+}

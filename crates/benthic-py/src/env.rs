@@ -1,0 +1,511 @@
+//! The learning environment (`benthic_rl::env`, paper Methods "Reinforcement learning framework",
+//! MODEL.md section 5) and a vector of them stepped in one call.
+
+use crate::convert::{extract_f64, extract_leg, repr, value_err};
+use crate::walker::{footfalls, frame, sample, samples_dict, stance_dict, stances_dict};
+use benthic_model::engine::StepCommand;
+use benthic_rl::env::{Env, EnvConfig, Range, Scaling, StepResult};
+use numpy::ndarray::{Array1, Array2};
+use numpy::{IntoPyArray, PyArray1, PyArray2, PyArray3};
+use pyo3::prelude::*;
+use pyo3::types::{PyBool, PyDict, PyList, PyTuple};
+
+/// Every setting of `EnvConfig`, by its field name (the keys of the `[env]` TOML section).
+pub const SETTINGS: [&str; 8] = [
+    "target_speed",
+    "speed_weight",
+    "progress_weight",
+    "torque",
+    "omega",
+    "alpha0",
+    "lateral_bound",
+    "max_steps",
+];
+
+/// Most environments in one vector.
+const MAX_ENVS: usize = 1_000_000;
+
+fn scaling_name(s: Scaling) -> &'static str {
+    match s {
+        Scaling::Linear => "linear",
+        Scaling::Log => "log",
+    }
+}
+
+fn parse_scaling(name: &str, v: &Bound<'_, PyAny>) -> PyResult<Scaling> {
+    match v.extract::<String>().ok().as_deref() {
+        Some("linear") => Ok(Scaling::Linear),
+        Some("log") => Ok(Scaling::Log),
+        _ => Err(value_err(format!(
+            "invalid {name} scaling = {}: expected \"linear\" or \"log\"",
+            repr(v)
+        ))),
+    }
+}
+
+/// A range from `(lo, hi)`, `(lo, hi, scaling)` or a dict with some of `lo`, `hi`, `scaling`.
+fn parse_range(name: &str, v: &Bound<'_, PyAny>, default: Range) -> PyResult<Range> {
+    let allowed = "a finite number";
+    let what = || {
+        value_err(format!(
+            "invalid {name} = {}: expected (lo, hi), (lo, hi, \"linear\" | \"log\") or a dict with keys lo, hi, scaling",
+            repr(v)
+        ))
+    };
+    let mut r = default;
+    if let Ok(d) = v.cast::<PyDict>() {
+        for (k, x) in d.iter() {
+            match k.extract::<String>().ok().as_deref() {
+                Some("lo") => r.lo = extract_f64(&format!("{name} lo"), &x, allowed)?,
+                Some("hi") => r.hi = extract_f64(&format!("{name} hi"), &x, allowed)?,
+                Some("scaling") => r.scaling = parse_scaling(name, &x)?,
+                _ => {
+                    return Err(value_err(format!(
+                        "invalid {name} key {}: expected lo, hi or scaling",
+                        repr(&k)
+                    )))
+                }
+            }
+        }
+        return Ok(r);
+    }
+    if v.is_instance_of::<PyTuple>() || v.is_instance_of::<PyList>() {
+        let items: Vec<Bound<'_, PyAny>> = v.try_iter()?.collect::<PyResult<_>>()?;
+        if !(2..=3).contains(&items.len()) {
+            return Err(what());
+        }
+        r.lo = extract_f64(&format!("{name} lo"), &items[0], allowed)?;
+        r.hi = extract_f64(&format!("{name} hi"), &items[1], allowed)?;
+        r.scaling = match items.get(2) {
+            Some(s) => parse_scaling(name, s)?,
+            None => Scaling::Linear,
+        };
+        return Ok(r);
+    }
+    Err(what())
+}
+
+/// An `EnvConfig` from keyword arguments named as its fields; unknown names and bad values raise
+/// `ValueError` naming the value and what is allowed.
+pub fn config_from_kwargs(kwargs: Option<&Bound<'_, PyDict>>) -> PyResult<EnvConfig> {
+    let mut c = EnvConfig::default();
+    let Some(kwargs) = kwargs else {
+        return Ok(c);
+    };
+    for (k, v) in kwargs.iter() {
+        let key: String = k.extract()?;
+        let num = |name: &str| extract_f64(name, &v, "a finite number");
+        match key.as_str() {
+            "target_speed" => c.target_speed = num(&key)?,
+            "speed_weight" => c.speed_weight = num(&key)?,
+            "progress_weight" => c.progress_weight = num(&key)?,
+            "lateral_bound" => c.lateral_bound = num(&key)?,
+            "torque" => c.torque = parse_range(&key, &v, c.torque)?,
+            "omega" => c.omega = parse_range(&key, &v, c.omega)?,
+            "alpha0" => c.alpha0 = parse_range(&key, &v, c.alpha0)?,
+            "max_steps" => {
+                let bad = || {
+                    value_err(format!(
+                        "invalid max_steps = {}: expected an integer 1 to 100000",
+                        repr(&v)
+                    ))
+                };
+                if v.is_instance_of::<PyBool>() {
+                    return Err(bad());
+                }
+                let n: i64 = v.extract().map_err(|_| bad())?;
+                c.max_steps = usize::try_from(n).map_err(|_| bad())?;
+            }
+            _ => {
+                return Err(value_err(format!(
+                    "unknown keyword argument {key:?}: expected one of {}",
+                    SETTINGS.join(", ")
+                )))
+            }
+        }
+    }
+    c.validate().map_err(value_err)?;
+    Ok(c)
+}
+
+fn range_dict<'py>(py: Python<'py>, r: &Range) -> PyResult<Bound<'py, PyDict>> {
+    let d = PyDict::new(py);
+    d.set_item("lo", r.lo)?;
+    d.set_item("hi", r.hi)?;
+    d.set_item("scaling", scaling_name(r.scaling))?;
+    Ok(d)
+}
+
+/// Every setting as a dict (accepted back as keyword arguments).
+pub fn config_dict<'py>(py: Python<'py>, c: &EnvConfig) -> PyResult<Bound<'py, PyDict>> {
+    let d = PyDict::new(py);
+    d.set_item("target_speed", c.target_speed)?;
+    d.set_item("speed_weight", c.speed_weight)?;
+    d.set_item("progress_weight", c.progress_weight)?;
+    d.set_item("torque", range_dict(py, &c.torque)?)?;
+    d.set_item("omega", range_dict(py, &c.omega)?)?;
+    d.set_item("alpha0", range_dict(py, &c.alpha0)?)?;
+    d.set_item("lateral_bound", c.lateral_bound)?;
+    d.set_item("max_steps", c.max_steps)?;
+    Ok(d)
+}
+
+fn obs_array<'py>(py: Python<'py>, obs: [f64; 4]) -> Bound<'py, PyArray1<f64>> {
+    Array1::from(obs.to_vec()).into_pyarray(py)
+}
+
+fn action_of(py: Python<'_>, action: &Bound<'_, PyAny>) -> PyResult<[f64; 4]> {
+    let a = crate::convert::as_f64_array(py, action)?;
+    let a = a.as_array();
+    if a.shape() != [4] {
+        return Err(value_err(format!(
+            "invalid action shape {:?}: expected (4,) = (torque, omega, alpha0, leg) in [-1, 1]",
+            a.shape()
+        )));
+    }
+    Ok([a[0], a[1], a[2], a[3]])
+}
+
+/// The Gymnasium `info` of a step: the physical command and the stance.
+fn info_dict<'py>(py: Python<'py>, r: &StepResult, steps: usize) -> PyResult<Bound<'py, PyDict>> {
+    let c = r.stance.command;
+    let d = PyDict::new(py);
+    d.set_item("step", steps)?;
+    d.set_item("leg", c.leg.sign() as i64)?;
+    d.set_item("torque", c.torque)?;
+    d.set_item("omega", c.frequency)?;
+    d.set_item("alpha0", c.alpha0)?;
+    d.set_item("gamma", c.torque / (c.frequency * c.frequency))?;
+    d.set_item("v", r.stance.w_start / c.frequency)?;
+    d.set_item("foot", (r.stance.foot.x, r.stance.foot.y))?;
+    d.set_item(
+        "delta_y",
+        r.stance.end.position.y - r.stance.before.position.y,
+    )?;
+    d.set_item("swept_angle", r.stance.swept_angle)?;
+    d.set_item("impact_loss", r.stance.impact_loss)?;
+    d.set_item("torque_work", r.stance.torque_work)?;
+    Ok(d)
+}
+
+type StepTuple<'py> = (
+    Bound<'py, PyArray1<f64>>,
+    f64,
+    bool,
+    bool,
+    Bound<'py, PyDict>,
+);
+
+/// The stepping environment of the paper on the shared engine: observation `(x, y, vx, vy)` of the
+/// centre of mass after each stance, action `(T, omega, alpha0, l)` in `[-1, 1]^4`, reward (eq. 8)
+/// `-w_v |vy - vT| + w_d dy (1 - T/Tmax)`. Keyword arguments are the `EnvConfig` settings.
+#[pyclass(name = "Env", module = "benthic._benthic")]
+pub struct PyEnv {
+    pub inner: Env,
+}
+
+#[pymethods]
+impl PyEnv {
+    /// `Env(**settings)`: `target_speed`, `speed_weight`, `progress_weight`, `torque`, `omega`,
+    /// `alpha0` (ranges: `(lo, hi)`, `(lo, hi, "linear" | "log")` or a dict), `lateral_bound`,
+    /// `max_steps`.
+    #[new]
+    #[pyo3(signature = (**kwargs))]
+    fn new(kwargs: Option<&Bound<'_, PyDict>>) -> PyResult<Self> {
+        let c = config_from_kwargs(kwargs)?;
+        Ok(PyEnv {
+            inner: Env::new(c).map_err(value_err)?,
+        })
+    }
+
+    /// Every setting as a dict.
+    #[getter]
+    fn config<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        config_dict(py, &self.inner.config)
+    }
+
+    /// Puts the body at the origin at rest; returns the observation. The dynamics are
+    /// deterministic: `seed` is accepted for the Gymnasium interface.
+    #[pyo3(signature = (seed = None))]
+    fn reset<'py>(&mut self, py: Python<'py>, seed: Option<u64>) -> Bound<'py, PyArray1<f64>> {
+        obs_array(py, self.inner.reset(seed))
+    }
+
+    /// One stance from an action in `[-1, 1]^4` (clipped): `(obs, reward, terminated, truncated,
+    /// info)`.
+    fn step<'py>(
+        &mut self,
+        py: Python<'py>,
+        action: &Bound<'py, PyAny>,
+    ) -> PyResult<StepTuple<'py>> {
+        let a = action_of(py, action)?;
+        let r = self.inner.step(&a).map_err(value_err)?;
+        self.result(py, &r)
+    }
+
+    /// One stance from a physical command (as in `benthic rollout --actions`): torque `T`,
+    /// frequency `omega`, placement `alpha0` (rad) within the configured ranges, leg -1 / 1 or
+    /// "left" / "right".
+    fn step_command<'py>(
+        &mut self,
+        py: Python<'py>,
+        torque: f64,
+        omega: f64,
+        alpha0: f64,
+        leg: &Bound<'py, PyAny>,
+    ) -> PyResult<StepTuple<'py>> {
+        let c = StepCommand {
+            leg: extract_leg(leg)?,
+            torque,
+            frequency: omega,
+            alpha0,
+        };
+        let r = self.inner.step_command(&c).map_err(value_err)?;
+        self.result(py, &r)
+    }
+
+    /// The physical command `(torque, omega, alpha0, leg)` of an action in `[-1, 1]^4`.
+    fn command(&self, py: Python<'_>, action: &Bound<'_, PyAny>) -> PyResult<(f64, f64, f64, i64)> {
+        let c = self.inner.config.command(&action_of(py, action)?);
+        Ok((c.torque, c.frequency, c.alpha0, c.leg.sign() as i64))
+    }
+
+    /// The action in `[-1, 1]^4` of a physical command (inverse of `command`).
+    fn action<'py>(
+        &self,
+        py: Python<'py>,
+        torque: f64,
+        omega: f64,
+        alpha0: f64,
+        leg: &Bound<'py, PyAny>,
+    ) -> PyResult<Bound<'py, PyArray1<f64>>> {
+        let c = StepCommand {
+            leg: extract_leg(leg)?,
+            torque,
+            frequency: omega,
+            alpha0,
+        };
+        Ok(obs_array(py, self.inner.config.action(&c)))
+    }
+
+    /// The current observation.
+    #[getter]
+    fn observation<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        obs_array(py, self.inner.observation())
+    }
+
+    /// Stances taken in this episode.
+    #[getter]
+    fn steps(&self) -> usize {
+        self.inner.steps()
+    }
+
+    /// The episode's stances as a dict of arrays.
+    fn stances<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        stances_dict(py, &self.inner.walker.stances)
+    }
+
+    /// The feet of the episode's stances, `(n, 2)`.
+    fn footfalls<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
+        footfalls(py, &self.inner.walker.stances)
+    }
+
+    /// The episode's motion sampled at `per_stance` points per stance (see `Walker.sample`).
+    #[pyo3(signature = (per_stance = 20))]
+    fn sample<'py>(&self, py: Python<'py>, per_stance: usize) -> PyResult<Bound<'py, PyDict>> {
+        samples_dict(py, &sample(&self.inner.walker, per_stance)?)
+    }
+
+    /// The last stance as a dict (`None` right after reset).
+    fn last_stance<'py>(&self, py: Python<'py>) -> PyResult<Option<Bound<'py, PyDict>>> {
+        self.inner
+            .walker
+            .stances
+            .last()
+            .map(|s| stance_dict(py, s))
+            .transpose()
+    }
+
+    /// The episode drawn as an `(height, width, 3)` uint8 array: the lateral bounds, footfalls
+    /// (left blue, right orange), the path of the centre of mass, the body and both legs.
+    #[pyo3(signature = (width = 600, height = 400))]
+    fn render<'py>(
+        &self,
+        py: Python<'py>,
+        width: u32,
+        height: u32,
+    ) -> PyResult<Bound<'py, PyArray3<u8>>> {
+        frame(
+            py,
+            &self.inner.walker,
+            Some(self.inner.config.lateral_bound),
+            width,
+            height,
+        )
+    }
+}
+
+impl PyEnv {
+    fn result<'py>(&self, py: Python<'py>, r: &StepResult) -> PyResult<StepTuple<'py>> {
+        Ok((
+            obs_array(py, r.obs),
+            r.reward,
+            r.terminated,
+            r.truncated,
+            info_dict(py, r, self.inner.steps())?,
+        ))
+    }
+}
+
+type VecStep<'py> = (
+    Bound<'py, PyArray2<f64>>,
+    Bound<'py, PyArray1<f64>>,
+    Bound<'py, PyArray1<bool>>,
+    Bound<'py, PyArray1<bool>>,
+    Bound<'py, PyArray1<bool>>,
+);
+
+/// `num_envs` environments with the same settings, stepped in one call (Gymnasium's
+/// "next-step" autoreset: the step after an episode ends resets that environment and returns
+/// its first observation with reward 0).
+#[pyclass(name = "VecEnv", module = "benthic._benthic")]
+pub struct PyVecEnv {
+    envs: Vec<Env>,
+    needs_reset: Vec<bool>,
+}
+
+fn obs_matrix<'py>(py: Python<'py>, rows: &[[f64; 4]]) -> Bound<'py, PyArray2<f64>> {
+    let mut a = Array2::<f64>::zeros((rows.len(), 4));
+    for (i, r) in rows.iter().enumerate() {
+        for k in 0..4 {
+            a[[i, k]] = r[k];
+        }
+    }
+    a.into_pyarray(py)
+}
+
+#[pymethods]
+impl PyVecEnv {
+    /// `VecEnv(num_envs, **settings)` (the settings of `Env`).
+    #[new]
+    #[pyo3(signature = (num_envs, **kwargs))]
+    fn new(num_envs: usize, kwargs: Option<&Bound<'_, PyDict>>) -> PyResult<Self> {
+        if !(1..=MAX_ENVS).contains(&num_envs) {
+            return Err(value_err(format!(
+                "invalid num_envs = {num_envs}: expected 1 to {MAX_ENVS}"
+            )));
+        }
+        let c = config_from_kwargs(kwargs)?;
+        let env = Env::new(c).map_err(value_err)?;
+        Ok(PyVecEnv {
+            envs: vec![env; num_envs],
+            needs_reset: vec![false; num_envs],
+        })
+    }
+
+    /// Number of environments.
+    #[getter]
+    fn num_envs(&self) -> usize {
+        self.envs.len()
+    }
+
+    /// Every setting as a dict.
+    #[getter]
+    fn config<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        config_dict(py, &self.envs[0].config)
+    }
+
+    /// Resets every environment; returns the `(num_envs, 4)` observations.
+    #[pyo3(signature = (seed = None))]
+    fn reset<'py>(&mut self, py: Python<'py>, seed: Option<u64>) -> Bound<'py, PyArray2<f64>> {
+        let obs: Vec<[f64; 4]> = self
+            .envs
+            .iter_mut()
+            .enumerate()
+            .map(|(i, e)| e.reset(seed.map(|s| s.wrapping_add(i as u64))))
+            .collect();
+        self.needs_reset.iter_mut().for_each(|r| *r = false);
+        obs_matrix(py, &obs)
+    }
+
+    /// Steps every environment with a row of `actions` (`(num_envs, 4)` in `[-1, 1]`): returns
+    /// `(obs, rewards, terminated, truncated, reset)` arrays; `reset[i]` marks an environment that
+    /// was reset by this call instead of stepped.
+    fn step<'py>(
+        &mut self,
+        py: Python<'py>,
+        actions: &Bound<'py, PyAny>,
+    ) -> PyResult<VecStep<'py>> {
+        let a = crate::convert::as_f64_array(py, actions)?;
+        let a = a.as_array();
+        let n = self.envs.len();
+        if a.shape() != [n, 4] {
+            return Err(value_err(format!(
+                "invalid actions shape {:?}: expected ({n}, 4)",
+                a.shape()
+            )));
+        }
+        let acts: Vec<[f64; 4]> = a.outer_iter().map(|r| [r[0], r[1], r[2], r[3]]).collect();
+        if let Some((i, _)) = acts
+            .iter()
+            .enumerate()
+            .find(|(_, r)| r.iter().any(|x| !x.is_finite()))
+        {
+            return Err(value_err(format!(
+                "invalid actions row {i} = {:?}: expected finite numbers in [-1, 1]",
+                acts[i]
+            )));
+        }
+        let (envs, needs) = (&mut self.envs, &mut self.needs_reset);
+        let out = py.detach(|| {
+            let mut obs = vec![[0.0; 4]; n];
+            let mut rew = vec![0.0; n];
+            let mut term = vec![false; n];
+            let mut trunc = vec![false; n];
+            let mut reset = vec![false; n];
+            for i in 0..n {
+                if needs[i] {
+                    obs[i] = envs[i].reset(None);
+                    needs[i] = false;
+                    reset[i] = true;
+                    continue;
+                }
+                let r = envs[i].step(&acts[i])?;
+                obs[i] = r.obs;
+                rew[i] = r.reward;
+                term[i] = r.terminated;
+                trunc[i] = r.truncated;
+                needs[i] = r.terminated || r.truncated;
+            }
+            Ok::<_, benthic_rl::RlError>((obs, rew, term, trunc, reset))
+        });
+        let (obs, rew, term, trunc, reset) = out.map_err(value_err)?;
+        Ok((
+            obs_matrix(py, &obs),
+            rew.into_pyarray(py),
+            term.into_pyarray(py),
+            trunc.into_pyarray(py),
+            reset.into_pyarray(py),
+        ))
+    }
+
+    /// Frames of every environment (see `Env.render`).
+    #[pyo3(signature = (width = 600, height = 400))]
+    fn render<'py>(
+        &self,
+        py: Python<'py>,
+        width: u32,
+        height: u32,
+    ) -> PyResult<Vec<Bound<'py, PyArray3<u8>>>> {
+        self.envs
+            .iter()
+            .map(|e| frame(py, &e.walker, Some(e.config.lateral_bound), width, height))
+            .collect()
+    }
+
+    /// The physical command of an action (see `Env.command`).
+    fn command(&self, py: Python<'_>, action: &Bound<'_, PyAny>) -> PyResult<(f64, f64, f64, i64)> {
+        let c = self.envs[0].config.command(&action_of(py, action)?);
+        Ok((c.torque, c.frequency, c.alpha0, c.leg.sign() as i64))
+    }
+}

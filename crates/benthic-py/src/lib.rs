@@ -1,0 +1,36 @@
+//! Python bindings of the benthic walker (`import benthic`): the step map and its analysis, the
+//! stance-and-impact engine, fluid drag and the learning environment, all computed by the
+//! workspace's Rust crates (no second implementation of the physics), returning NumPy arrays.
+//!
+//! The compiled module is `benthic._benthic`; the Python package (`python/benthic/`) re-exports it
+//! and adds the Gymnasium environments (`benthic.envs`). Built by maturin (`pyproject.toml`);
+//! the stable ABI (`abi3-py39`) gives one wheel for Python 3.9 and later.
+#![forbid(unsafe_code)]
+
+mod analysis;
+mod convert;
+mod drag;
+mod env;
+mod render;
+mod walker;
+
+use pyo3::prelude::*;
+
+/// The compiled module `benthic._benthic`.
+#[pymodule]
+fn _benthic(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add("__version__", env!("CARGO_PKG_VERSION"))?;
+    m.add_class::<analysis::PyStepMap>()?;
+    m.add_function(wrap_pyfunction!(analysis::fixed_points, m)?)?;
+    m.add_function(wrap_pyfunction!(analysis::bifurcation_diagram, m)?)?;
+    m.add_function(wrap_pyfunction!(analysis::zero_cost_gaits, m)?)?;
+    m.add_class::<walker::PyWalker>()?;
+    m.add_class::<drag::PyDragBody>()?;
+    m.add_function(wrap_pyfunction!(drag::stance_motion, m)?)?;
+    m.add_function(wrap_pyfunction!(drag::terminal_speed, m)?)?;
+    m.add_function(wrap_pyfunction!(drag::critical_drag, m)?)?;
+    m.add_class::<env::PyEnv>()?;
+    m.add_class::<env::PyVecEnv>()?;
+    m.add("ENV_SETTINGS", env::SETTINGS.to_vec())?;
+    Ok(())
+}
