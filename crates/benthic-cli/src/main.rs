@@ -30,6 +30,7 @@ enum Command {
     Robot(cmd::robot::Args),
     Train(cmd::train::Args),
     Rollout(cmd::rollout::Args),
+    Sweep(cmd::sweep::Args),
 }
 
 fn main() -> ExitCode {
@@ -48,6 +49,7 @@ fn main() -> ExitCode {
         Command::Robot(a) => cmd::robot::run(&a),
         Command::Train(a) => cmd::train::run(&a),
         Command::Rollout(a) => cmd::rollout::run(&a),
+        Command::Sweep(a) => cmd::sweep::run(&a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -59,7 +59,11 @@ fn train_writes_every_output_and_rollout_replays_the_policy() {
     }
     let evals = std::fs::read_to_string(run.join("evaluations.csv")).unwrap();
     assert!(evals.starts_with("episode,reward,steps,distance,mean_torque,gait"));
-    assert_eq!(evals.lines().count(), 5, "evaluations at episodes 2, 4, 6, 8");
+    assert_eq!(
+        evals.lines().count(),
+        5,
+        "evaluations at episodes 2, 4, 6, 8"
+    );
     let summary: Value =
         serde_json::from_str(&std::fs::read_to_string(run.join("summary.json")).unwrap()).unwrap();
     let curve = std::fs::read_to_string(run.join("learning_curve.csv")).unwrap();

@@ -4,7 +4,9 @@ use benthic_rl::gait::GaitKind;
 use benthic_rl::train::{TrainConfig, Trainer};
 
 fn main() {
-    let path = std::env::args().nth(1).expect("usage: study_config CONFIG.toml");
+    let path = std::env::args()
+        .nth(1)
+        .expect("usage: study_config CONFIG.toml");
     let text = std::fs::read_to_string(&path).expect("readable config");
     let config: TrainConfig = toml::from_str(&text).expect("valid config");
     let block = (config.episodes / 10).max(1);
@@ -32,7 +34,9 @@ fn main() {
     println!(
         "first greedy: {:?}; best greedy {:?}; {} steps in {:.0} s",
         t.first_seen_greedy,
-        t.best_greedy.as_ref().map(|(e, _)| (e.episode, e.reward, e.gait)),
+        t.best_greedy
+            .as_ref()
+            .map(|(e, _)| (e.episode, e.reward, e.gait)),
         t.env_steps,
         started.elapsed().as_secs_f64()
     );

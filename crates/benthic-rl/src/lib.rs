@@ -27,6 +27,7 @@ pub mod env;
 pub mod gait;
 pub mod mlp;
 pub mod real;
+pub mod sweep;
 pub mod train;
 
 /// Errors of the learning crate.

@@ -17,6 +17,8 @@ fn ddpg_learns_a_task_with_a_known_optimum() {
         weight_decay: 0.0,
         tau: 0.01,
         buffer_size: 5000,
+        // The bandit's optimum depends on every state component (the walker's default hides y).
+        obs_scale: [1.0; 4],
         ..DdpgConfig::default()
     };
     let mut rng = ChaCha8Rng::seed_from_u64(7);
@@ -83,7 +85,13 @@ fn short_training_run_end_to_end() {
     );
     let (best, _) = t.best_greedy.clone().unwrap();
     assert!(t.evaluations.iter().all(|e| e.reward <= best.reward));
-    let replayed: f64 = t.best_policy().rollout().unwrap().iter().map(|s| s.reward).sum();
+    let replayed: f64 = t
+        .best_policy()
+        .rollout()
+        .unwrap()
+        .iter()
+        .map(|s| s.reward)
+        .sum();
     assert_eq!(replayed, best.reward);
     // The kept episodes replay to the same rewards.
     for k in &t.kept {

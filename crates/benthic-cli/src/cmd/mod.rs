@@ -11,6 +11,7 @@ pub mod reproduce;
 pub mod robot;
 pub mod rollout;
 pub mod simulate;
+pub mod sweep;
 pub mod train;
 pub mod two_param;
 

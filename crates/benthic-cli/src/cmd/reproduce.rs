@@ -287,6 +287,10 @@ pub fn run(a: &Args) -> Result<()> {
         Box::new(move |o: &Path| super::train::reproduce_entries(o, quick)),
     ));
     jobs.push((
+        "Methods: the learning study",
+        Box::new(move |o: &Path| super::sweep::reproduce_entries(o, quick)),
+    ));
+    jobs.push((
         "Fig. 6: the robot rig",
         Box::new(move |o: &Path| super::robot::reproduce_entries(o, quick)),
     ));
