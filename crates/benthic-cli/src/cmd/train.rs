@@ -430,6 +430,9 @@ pub fn write_outputs(
     seconds: Option<f64>,
 ) -> Result<(Written, serde_json::Value)> {
     let mut w = Written::default();
+    // The learned policy without exploration noise: the best evaluated actor (the final one is
+    // saved beside it). Its episode is the paper's "optimized policy" of Fig. 3 and Fig. S4.
+    let greedy = t.best_policy().rollout()?;
     let curve_csv = out.join("learning_curve.csv");
     write_csv(&curve_csv, &t.curve)?;
     w.push(curve_csv);
@@ -480,12 +483,7 @@ pub fn write_outputs(
             .best_greedy
             .as_ref()
             .map_or(GaitKind::NoLocomotion, |(e, _)| e.gait),
-        commands: t
-            .best_policy()
-            .rollout()?
-            .iter()
-            .map(|s| s.stance.command)
-            .collect(),
+        commands: greedy.iter().map(|s| s.stance.command).collect(),
     };
     chosen.push(("learned policy".into(), &learned));
     for (label, k) in &chosen {
@@ -539,9 +537,6 @@ pub fn write_outputs(
             "final_omega": last.omega, "final_torque": last.torque,
         });
     }
-    // The learned policy without exploration noise: the best evaluated actor (the final one is
-    // saved beside it). Its episode is the paper's "optimized policy" of Fig. 3 and Fig. S4.
-    let greedy = t.best_policy().rollout()?;
     let grows = step_rows(&greedy);
     let greedy_csv = out.join("greedy_episode.csv");
     write_csv(&greedy_csv, &grows)?;
