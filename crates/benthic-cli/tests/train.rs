@@ -222,28 +222,19 @@ fn bad_input_exits_with_code_2() {
         .assert()
         .code(2);
     let cfg = d.path().join("c.toml");
-    std::fs::write(&cfg, "[agent]\ndiscount = 1.5\n").unwrap();
-    benthic()
-        .args([
-            "train",
-            "--config",
-            cfg.to_str().unwrap(),
-            "--out",
-            d.path().to_str().unwrap(),
-        ])
-        .assert()
-        .code(2);
-    std::fs::write(&cfg, "[agent]\nunknown_key = 1\n").unwrap();
-    benthic()
-        .args([
-            "train",
-            "--config",
-            cfg.to_str().unwrap(),
-            "--out",
-            d.path().to_str().unwrap(),
-        ])
-        .assert()
-        .code(2);
+    for bad in ["[agent]\ndiscount = 1.5\n", "[agent]\nunknown_key = 1\n"] {
+        std::fs::write(&cfg, bad).unwrap();
+        benthic()
+            .args([
+                "train",
+                "--config",
+                cfg.to_str().unwrap(),
+                "--out",
+                d.path().to_str().unwrap(),
+            ])
+            .assert()
+            .code(2);
+    }
     benthic()
         .args([
             "train",
