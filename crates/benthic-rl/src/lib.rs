@@ -8,6 +8,8 @@
 //! * [`ddpg`]: DDPG (Lillicrap et al. 2015): replay buffer, target networks, Ornstein-Uhlenbeck noise.
 //! * [`gait`]: the gait classifier (no locomotion, one-legged, two-legged irregular, alternating).
 //! * [`train`]: the training loop, learning curve, checkpoints and resume (paper Fig. 5, S3, S4).
+//! * [`study`] (also [`sweep`]): the paper's learning studies (Methods: the 27-run hyperparameter
+//!   grid, the reward weightings): plan, resumable and shardable runs, convergence report.
 //!
 //! ```
 //! use benthic_rl::train::{TrainConfig, Trainer};
@@ -27,7 +29,9 @@ pub mod env;
 pub mod gait;
 pub mod mlp;
 pub mod real;
-pub mod sweep;
+pub mod study;
+/// The learning studies under their former name (`benthic_rl::sweep::X` = `benthic_rl::study::X`).
+pub use study as sweep;
 pub mod train;
 
 /// Errors of the learning crate.

@@ -1,0 +1,451 @@
+//! A study directory on disk: the plan, one result file per finished run, checkpoints of the
+//! unfinished ones; resume, parallel runs and the merge of shards.
+//!
+//! # Files of a study directory
+//! * `sweep.json`: the plan (study, episodes, base configuration, rule, every run's id, seed and
+//!   settings). A restarted study must have the same plan.
+//! * `runs/<id>.json`: one [`RunResult`] per finished run, written atomically (temporary file,
+//!   rename), so a file that exists is complete.
+//! * `checkpoints/<id>.bin`: the [`Trainer`] checkpoint of an unfinished run (every
+//!   `checkpoint_every` episodes), removed once the result is written.
+//!
+//! A restarted study skips runs with a result and resumes the others from their checkpoints;
+//! [`merge`] joins the directories of shards ([`Shard`](super::Shard)) into one.
+
+use super::report::best_average;
+use super::{io_err, report, Plan, Report, RunSpec, Shard, SweepError, FORMAT};
+use crate::gait::{classify, GaitKind, StepSummary};
+use crate::train::Trainer;
+use crate::RlError;
+use benthic_model::engine::StepCommand;
+use rayon::prelude::*;
+use serde::{Deserialize, Serialize};
+use std::collections::BTreeMap;
+use std::io::Write;
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+/// The greedy policy's episode at the end of a run.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Greedy {
+    /// Cumulative reward.
+    pub reward: f64,
+    /// Gait class.
+    pub gait: GaitKind,
+    /// Stances taken.
+    pub steps: usize,
+    /// Consecutive stances on different legs.
+    pub leg_switches: usize,
+    /// Final forward position (L).
+    pub distance: f64,
+    /// Final lateral position (L).
+    pub final_x: f64,
+    /// The commands, to replay it with [`crate::train::replay`].
+    pub commands: Vec<StepCommand>,
+}
+
+/// The result of a finished run (`runs/<id>.json`).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RunResult {
+    /// Its plan entry.
+    pub spec: RunSpec,
+    /// Episodes run.
+    pub episodes: usize,
+    /// Environment steps (stances) taken in training.
+    pub env_steps: u64,
+    /// Reward of the last training episode.
+    pub final_reward: f64,
+    /// Running average at the last episode.
+    pub final_average: f64,
+    /// Highest running average over full windows.
+    pub best_average: f64,
+    /// Its episode.
+    pub best_average_episode: usize,
+    /// Highest training-episode reward.
+    pub best_reward: f64,
+    /// First episode of each gait kind in training.
+    pub first_seen: BTreeMap<GaitKind, usize>,
+    /// First greedy evaluation (training episodes done) at which the noise-free policy showed each
+    /// gait kind ([`Trainer::first_seen_greedy`]; empty for runs without evaluations).
+    #[serde(default)]
+    pub first_seen_greedy: BTreeMap<GaitKind, usize>,
+    /// The greedy policy's episode.
+    pub greedy: Greedy,
+    /// Whether the run converged (the plan's rule).
+    pub converged: bool,
+    /// Episode rewards.
+    pub rewards: Vec<f64>,
+    /// Running averages (window `average_window`).
+    pub averages: Vec<f64>,
+    /// Wall seconds of the invocation that finished the run (from its start or resume point).
+    /// Never part of the report.
+    pub seconds: f64,
+}
+
+/// Summarises a finished trainer.
+pub fn summarize(
+    plan: &Plan,
+    spec: &RunSpec,
+    t: &Trainer,
+    seconds: f64,
+) -> Result<RunResult, RlError> {
+    let steps = t.policy().rollout()?;
+    let summaries: Vec<StepSummary> = steps.iter().map(|s| StepSummary::of(&s.stance)).collect();
+    let gait = classify(&summaries, &t.config.gait);
+    let last = steps.last().map(|s| s.obs).unwrap_or([0.0; 4]);
+    let greedy = Greedy {
+        reward: steps.iter().map(|s| s.reward).sum(),
+        gait,
+        steps: steps.len(),
+        leg_switches: steps
+            .windows(2)
+            .filter(|w| w[0].stance.command.leg != w[1].stance.command.leg)
+            .count(),
+        distance: last[1],
+        final_x: last[0],
+        commands: steps.iter().map(|s| s.stance.command).collect(),
+    };
+    let rewards: Vec<f64> = t.curve.iter().map(|e| e.reward).collect();
+    let averages: Vec<f64> = t.curve.iter().map(|e| e.average).collect();
+    let window = t.config.average_window;
+    let (best_average, best_average_episode) = best_average(&averages, window);
+    Ok(RunResult {
+        spec: spec.clone(),
+        episodes: t.episode,
+        env_steps: t.env_steps,
+        final_reward: rewards.last().copied().unwrap_or(f64::NAN),
+        final_average: averages.last().copied().unwrap_or(f64::NAN),
+        best_average,
+        best_average_episode,
+        best_reward: rewards.iter().copied().fold(f64::NEG_INFINITY, f64::max),
+        first_seen: t.first_seen.clone(),
+        first_seen_greedy: t.first_seen_greedy.clone(),
+        converged: plan.rule.converged(gait, &averages, window),
+        greedy,
+        rewards,
+        averages,
+        seconds,
+    })
+}
+
+/// What a running study reports (from several threads at once).
+#[derive(Debug, Clone, PartialEq)]
+pub enum Event<'a> {
+    /// A run starts (`from_episode > 0`: resumed from its checkpoint).
+    Started {
+        /// The run.
+        spec: &'a RunSpec,
+        /// Episodes already done.
+        from_episode: usize,
+    },
+    /// A run finished an episode.
+    Episode {
+        /// The run.
+        spec: &'a RunSpec,
+        /// Its episode number.
+        episode: usize,
+    },
+    /// A run finished and its result is written.
+    Finished {
+        /// The result.
+        result: &'a RunResult,
+    },
+}
+
+/// A study directory and its plan (module documentation).
+#[derive(Debug, Clone)]
+pub struct Sweep {
+    /// The directory.
+    pub dir: PathBuf,
+    /// The plan.
+    pub plan: Plan,
+}
+
+/// Writes `bytes` to `path` through a temporary file in the same folder and a rename.
+pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), SweepError> {
+    let parent = path
+        .parent()
+        .filter(|p| !p.as_os_str().is_empty())
+        .unwrap_or(Path::new("."));
+    std::fs::create_dir_all(parent).map_err(io_err(parent))?;
+    let name = path
+        .file_name()
+        .map(|n| n.to_string_lossy().into_owned())
+        .unwrap_or_default();
+    let tmp = parent.join(format!(".{name}.{}.tmp", std::process::id()));
+    {
+        let mut f = std::fs::File::create(&tmp).map_err(io_err(&tmp))?;
+        f.write_all(bytes).map_err(io_err(&tmp))?;
+        f.sync_all().map_err(io_err(&tmp))?;
+    }
+    std::fs::rename(&tmp, path).map_err(io_err(path))
+}
+
+impl Sweep {
+    /// Opens `dir` for `plan`: writes `sweep.json` in a new directory, or checks that an existing
+    /// one holds the same plan.
+    pub fn create(dir: &Path, plan: Plan) -> Result<Sweep, SweepError> {
+        let manifest = dir.join("sweep.json");
+        let text = plan.to_json();
+        match std::fs::read_to_string(&manifest) {
+            Ok(old) if old == text => {}
+            Ok(old) => {
+                let what = serde_json::from_str::<Plan>(&old)
+                    .map(|p| format!("study {}, {} episodes", p.study.name(), p.episodes))
+                    .unwrap_or_else(|_| "something else".into());
+                return Err(SweepError::Input(format!(
+                    "{} holds another sweep ({what}): use another --out or the same settings",
+                    dir.display()
+                )));
+            }
+            Err(e) if e.kind() == std::io::ErrorKind::NotFound => {
+                write_atomic(&manifest, text.as_bytes())?;
+            }
+            Err(e) => return Err(io_err(&manifest)(e)),
+        }
+        Ok(Sweep {
+            dir: dir.to_path_buf(),
+            plan,
+        })
+    }
+
+    /// Opens an existing study directory.
+    pub fn open(dir: &Path) -> Result<Sweep, SweepError> {
+        let manifest = dir.join("sweep.json");
+        let text = std::fs::read_to_string(&manifest).map_err(|e| {
+            SweepError::Input(format!(
+                "{} is not a sweep directory (cannot read {}: {e})",
+                dir.display(),
+                manifest.display()
+            ))
+        })?;
+        let plan: Plan = serde_json::from_str(&text)
+            .map_err(|e| SweepError::Input(format!("invalid {}: {e}", manifest.display())))?;
+        // Settings added to the configuration since the sweep was planned take their defaults,
+        // so finished sweeps stay readable; `create` still refuses to mix plans.
+        if plan.format != FORMAT {
+            return Err(SweepError::Input(format!(
+                "{}: format {} of another version (expected {FORMAT})",
+                manifest.display(),
+                plan.format
+            )));
+        }
+        Ok(Sweep {
+            dir: dir.to_path_buf(),
+            plan,
+        })
+    }
+
+    /// Path of a run's result.
+    pub fn result_path(&self, spec: &RunSpec) -> PathBuf {
+        self.dir.join("runs").join(format!("{}.json", spec.id))
+    }
+
+    /// Path of a run's checkpoint.
+    pub fn checkpoint_path(&self, spec: &RunSpec) -> PathBuf {
+        self.dir
+            .join("checkpoints")
+            .join(format!("{}.bin", spec.id))
+    }
+
+    /// Whether a run has its result.
+    pub fn is_finished(&self, spec: &RunSpec) -> bool {
+        self.result_path(spec).is_file()
+    }
+
+    /// The unfinished runs of a shard, in plan order.
+    pub fn todo(&self, shard: Shard) -> Vec<&RunSpec> {
+        self.plan
+            .runs
+            .iter()
+            .filter(|s| shard.contains(s.index) && !self.is_finished(s))
+            .collect()
+    }
+
+    /// Episodes already done by a run (from its checkpoint; 0 if none).
+    pub fn done_episodes(&self, spec: &RunSpec) -> usize {
+        Trainer::load(&self.checkpoint_path(spec)).map_or(0, |t| t.episode)
+    }
+
+    /// Runs (or resumes) one run and writes its result.
+    pub fn run_one(
+        &self,
+        spec: &RunSpec,
+        on: &(dyn Fn(Event) + Sync),
+    ) -> Result<RunResult, SweepError> {
+        let ck = self.checkpoint_path(spec);
+        let cfg = self.plan.config(spec);
+        let mut t = if ck.is_file() {
+            let t = Trainer::load(&ck)?;
+            if t.config != cfg {
+                return Err(SweepError::Input(format!(
+                    "checkpoint {} belongs to other settings: remove it",
+                    ck.display()
+                )));
+            }
+            t
+        } else {
+            Trainer::new(cfg)?
+        };
+        on(Event::Started {
+            spec,
+            from_episode: t.episode,
+        });
+        let started = Instant::now();
+        t.run(Some(&ck), |rec, _| {
+            on(Event::Episode {
+                spec,
+                episode: rec.episode,
+            })
+        })?;
+        let result = summarize(&self.plan, spec, &t, started.elapsed().as_secs_f64())?;
+        let mut text = serde_json::to_string(&result)
+            .map_err(|e| SweepError::Io(format!("{}: {e}", spec.id)))?;
+        text.push('\n');
+        write_atomic(&self.result_path(spec), text.as_bytes())?;
+        match std::fs::remove_file(&ck) {
+            Err(e) if e.kind() != std::io::ErrorKind::NotFound => return Err(io_err(&ck)(e)),
+            _ => {}
+        }
+        on(Event::Finished { result: &result });
+        Ok(result)
+    }
+
+    /// Runs every unfinished run of `shard` on a pool of `threads` threads, one run per thread.
+    /// Returns the number of runs it ran.
+    pub fn run(
+        &self,
+        shard: Shard,
+        threads: usize,
+        on: &(dyn Fn(Event) + Sync),
+    ) -> Result<usize, SweepError> {
+        let todo = self.todo(shard);
+        // Leftovers of a run finished just before a kill.
+        for s in &self.plan.runs {
+            if self.is_finished(s) {
+                let _ = std::fs::remove_file(self.checkpoint_path(s));
+            }
+        }
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(threads.max(1))
+            .build()
+            .map_err(|e| SweepError::Io(format!("thread pool: {e}")))?;
+        pool.install(|| {
+            todo.par_iter()
+                .with_max_len(1)
+                .try_for_each(|s| self.run_one(s, on).map(|_| ()))
+        })?;
+        Ok(todo.len())
+    }
+
+    /// The results present, in plan order (each checked against its plan entry).
+    pub fn results(&self) -> Result<Vec<RunResult>, SweepError> {
+        let mut out = Vec::new();
+        for s in &self.plan.runs {
+            if let Some(r) = self.read_result(s)? {
+                out.push(r);
+            }
+        }
+        Ok(out)
+    }
+
+    fn read_result(&self, spec: &RunSpec) -> Result<Option<RunResult>, SweepError> {
+        let p = self.result_path(spec);
+        let text = match std::fs::read_to_string(&p) {
+            Ok(t) => t,
+            Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Ok(None),
+            Err(e) => return Err(io_err(&p)(e)),
+        };
+        let mut r: RunResult = serde_json::from_str(&text)
+            .map_err(|e| SweepError::Input(format!("invalid {}: {e}", p.display())))?;
+        // The report applies the plan's rule to the stored curve and gait, so it never depends
+        // on which version of the rule wrote the file.
+        r.converged =
+            self.plan
+                .rule
+                .converged(r.greedy.gait, &r.averages, self.plan.base.average_window);
+        if &r.spec != spec {
+            return Err(SweepError::Input(format!(
+                "{} is not the result of run {} of this plan",
+                p.display(),
+                spec.id
+            )));
+        }
+        Ok(Some(r))
+    }
+
+    /// The study report of the results present.
+    pub fn report(&self) -> Result<Report, SweepError> {
+        Ok(report(&self.plan, &self.results()?))
+    }
+}
+
+/// Joins study directories of one plan (shards) into `out`: copies each finished run's result
+/// (and the checkpoint of a run finished nowhere, so `out` can be resumed). Two copies of one run
+/// must agree in everything but timing.
+pub fn merge(dirs: &[PathBuf], out: &Path) -> Result<Sweep, SweepError> {
+    let first = dirs
+        .first()
+        .ok_or_else(|| SweepError::Input("merge: expected at least one directory".into()))?;
+    let base = Sweep::open(first)?;
+    let mut sweeps = vec![base.clone()];
+    for d in &dirs[1..] {
+        let s = Sweep::open(d)?;
+        if s.plan != base.plan {
+            return Err(SweepError::Input(format!(
+                "{} holds another sweep than {} (study, episodes, settings or rule differ)",
+                d.display(),
+                first.display()
+            )));
+        }
+        sweeps.push(s);
+    }
+    let target = Sweep::create(out, base.plan.clone())?;
+    for spec in &base.plan.runs {
+        let mut found: Option<(RunResult, &Sweep)> = None;
+        for s in &sweeps {
+            if let Some(r) = s.read_result(spec)? {
+                match &found {
+                    Some((f, fs)) => {
+                        let (mut a, mut b) = (f.clone(), r.clone());
+                        a.seconds = 0.0;
+                        b.seconds = 0.0;
+                        if a != b {
+                            return Err(SweepError::Input(format!(
+                                "run {} differs between {} and {}",
+                                spec.id,
+                                fs.dir.display(),
+                                s.dir.display()
+                            )));
+                        }
+                    }
+                    None => found = Some((r, s)),
+                }
+            }
+        }
+        match found {
+            Some((_, s)) if s.dir != target.dir => {
+                let src = s.result_path(spec);
+                let bytes = std::fs::read(&src).map_err(io_err(&src))?;
+                write_atomic(&target.result_path(spec), &bytes)?;
+                let _ = std::fs::remove_file(target.checkpoint_path(spec));
+            }
+            Some(_) => {}
+            None => {
+                // The most advanced checkpoint, if any.
+                let best = sweeps
+                    .iter()
+                    .filter(|s| s.dir != target.dir && s.checkpoint_path(spec).is_file())
+                    .max_by_key(|s| s.done_episodes(spec));
+                if let Some(s) = best {
+                    let src = s.checkpoint_path(spec);
+                    let bytes = std::fs::read(&src).map_err(io_err(&src))?;
+                    write_atomic(&target.checkpoint_path(spec), &bytes)?;
+                }
+            }
+        }
+    }
+    Ok(target)
+}
