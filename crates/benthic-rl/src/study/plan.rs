@@ -11,7 +11,7 @@
 //!   `runs_per_weighting` runs each (default 20), index `K i_weighting + repeat`. The other
 //!   settings are the base configuration's (discount 0.99, noise 0.2, learning rate 5e-4 by
 //!   default). Paper: "We ran 20 learning routines ... and weighted the terms 1:3, 1:1, and 3:1.
-//!   The solution yielding the highest reward was again of the [alternating] type ... and was found
+//!   The solution yielding the highest reward was again of the \[alternating\] type ... and was found
 //!   in 16 of 20 cases". Read literally with "about 50 runs in all" (27 + 20 = 47) the 20 are the
 //!   whole reward study, about 7 per weighting (`runs_per_weighting = 7` comes closest); read as 20
 //!   per weighting (the default here, 60 runs) the 16 of 20 belong to the best weighting. The

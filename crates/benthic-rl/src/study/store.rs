@@ -10,7 +10,7 @@
 //!   `checkpoint_every` episodes), removed once the result is written.
 //!
 //! A restarted study skips runs with a result and resumes the others from their checkpoints;
-//! [`merge`] joins the directories of shards ([`Shard`](super::Shard)) into one.
+//! [`merge`] joins the directories of shards ([`Shard`]) into one.
 
 use super::report::best_average;
 use super::{io_err, report, Plan, Report, RunSpec, Shard, SweepError, FORMAT};
