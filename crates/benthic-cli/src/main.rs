@@ -2,6 +2,7 @@
 
 mod cmd;
 mod files;
+mod output;
 mod plot;
 
 use clap::{Parser, Subcommand};

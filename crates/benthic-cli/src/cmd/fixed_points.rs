@@ -1,9 +1,9 @@
 //! `benthic fixed-points`: every fixed point of the step map at one torque.
 
-use super::{check_range, MapOptions};
-use crate::files::print_json;
+use super::MapOptions;
+use crate::output::print_json;
 use anyhow::Result;
-use benthic_analysis::fixed_points::{fixed_points, SearchOptions};
+use benthic_tasks::fixed_points::{self as task, FixedPointSettings};
 use serde_json::json;
 
 /// Every fixed point (periodic gait) in a speed range, with multiplier, stability and family.
@@ -31,25 +31,30 @@ pub struct Args {
     pub json: bool,
 }
 
-/// Runs the subcommand.
-pub fn run(a: &Args) -> Result<()> {
-    let map = a.map.map(a.gamma)?;
-    check_range("v-min", a.v_min, 0.0, 1e6)?;
-    check_range("v-max", a.v_max, a.v_min + 1e-9, 1e6)?;
-    let fps = fixed_points(
-        &map,
-        SearchOptions {
+impl TryFrom<&Args> for FixedPointSettings {
+    type Error = benthic_tasks::TaskError;
+    fn try_from(a: &Args) -> Result<Self, Self::Error> {
+        let s = FixedPointSettings {
+            map: a.map.settings(),
+            gamma: a.gamma,
             v_min: a.v_min,
             v_max: a.v_max,
-            samples: 4000,
-        },
-    );
+        };
+        s.validate()?;
+        Ok(s)
+    }
+}
+
+/// Runs the subcommand.
+pub fn run(a: &Args) -> Result<()> {
+    let r = task::run(&FixedPointSettings::try_from(a)?)?;
+    let (map, fps) = (r.map, &r.fixed_points);
     if a.json {
         print_json(&json!({
             "alpha0": map.alpha0,
             "gamma": map.gamma,
             "kappa": map.kappa,
-            "v_range": [a.v_min, a.v_max],
+            "v_range": r.v_range,
             "fixed_points": fps,
         }))
     } else {
@@ -66,7 +71,7 @@ pub fn run(a: &Args) -> Result<()> {
             "{:>16} {:>12} {:>9} {:>7} {:>5} {:>10}",
             "v*", "multiplier", "stability", "family", "root", "CoT"
         );
-        for f in &fps {
+        for f in fps {
             println!(
                 "{:>16.12} {:>12.6} {:>9} {:>7} {:>5} {:>10.4}",
                 f.v,

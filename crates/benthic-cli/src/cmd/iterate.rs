@@ -1,8 +1,9 @@
 //! `benthic iterate`: the post-impact speed of every step from an initial speed.
 
-use super::{check_range, MapOptions};
-use crate::files::print_json;
+use super::MapOptions;
+use crate::output::print_json;
 use anyhow::Result;
+use benthic_tasks::iterate::{self as task, IterateSettings};
 use serde_json::json;
 
 /// Iterates the step map (eq. 2) and prints every step with its energy bookkeeping.
@@ -20,7 +21,7 @@ pub struct Args {
     /// Initial post-impact speed v0 >= 0 (0: from rest).
     #[arg(long, default_value_t = 0.0)]
     pub v0: f64,
-    /// Number of steps, 1 to 10^7.
+    /// Number of steps, 1 to 10^6.
     #[arg(long, default_value_t = 30)]
     pub steps: usize,
     /// Print JSON on stdout.
@@ -28,19 +29,31 @@ pub struct Args {
     pub json: bool,
 }
 
+impl TryFrom<&Args> for IterateSettings {
+    type Error = benthic_tasks::TaskError;
+    fn try_from(a: &Args) -> Result<Self, Self::Error> {
+        let s = IterateSettings {
+            map: a.map.settings(),
+            gamma: a.gamma,
+            v0: a.v0,
+            steps: a.steps,
+        };
+        s.validate()?;
+        Ok(s)
+    }
+}
+
 /// Runs the subcommand.
 pub fn run(a: &Args) -> Result<()> {
-    let map = a.map.map(a.gamma)?;
-    check_range("v0", a.v0, 0.0, 1e6)?;
-    check_range("steps", a.steps as f64, 1.0, 1e7)?;
-    let records = map.run(a.v0, a.steps);
+    let r = task::run(&IterateSettings::try_from(a)?)?;
+    let (map, records) = (r.map, &r.steps);
     if a.json {
         print_json(&json!({
             "alpha0": map.alpha0,
             "gamma": map.gamma,
             "kappa": map.kappa,
             "v0": a.v0,
-            "speeds": std::iter::once(a.v0).chain(records.iter().map(|r| r.v_post)).collect::<Vec<_>>(),
+            "speeds": r.speeds(),
             "steps": records,
         }))
     } else {
@@ -48,7 +61,7 @@ pub fn run(a: &Args) -> Result<()> {
             "{:>5} {:>14} {:>14} {:>14} {:>12} {:>12} {:>10}",
             "step", "v_start", "v_pre", "v_post", "impact_loss", "torque_work", "CoT"
         );
-        for r in &records {
+        for r in records {
             println!(
                 "{:>5} {:>14.10} {:>14.10} {:>14.10} {:>12.6} {:>12.6} {:>10.4}",
                 r.index,

@@ -2,7 +2,7 @@
 //! Table 1 and Fig. 1C-D of the paper, and the synthetic test dataset.
 
 use super::input_error;
-use crate::files::{print_json, write_csv, write_json, write_text, Written};
+use crate::files::{print_json, write_csv, write_json, write_text, ReportWritten, Written};
 use crate::plot::{self, perr, Figure, ACCENT, MUTED, STABLE, UNSTABLE};
 use anyhow::Result;
 use benthic_kinematics::reduce::Analysis;
@@ -487,7 +487,7 @@ impl PathFigure {
 }
 
 impl Figure for PathFigure {
-    fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<()>
+    fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> benthic_figures::Result<()>
     where
         DB::ErrorType: 'static,
     {
@@ -603,7 +603,7 @@ fn range_of(v: &[(f64, f64)]) -> (f64, f64, f64, f64) {
 }
 
 impl Figure for AngleFigure {
-    fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<()>
+    fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> benthic_figures::Result<()>
     where
         DB::ErrorType: 'static,
     {

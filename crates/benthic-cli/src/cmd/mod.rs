@@ -8,6 +8,7 @@ pub mod iterate;
 pub mod kinematics;
 pub mod orbit_diagram;
 pub mod reproduce;
+pub mod reproduce_dynamics;
 pub mod robot;
 pub mod rollout;
 pub mod simulate;
@@ -17,6 +18,7 @@ pub mod two_param;
 
 use benthic_model::map::{ImpactRule, StepMap};
 use benthic_model::stance::SweepModel;
+use benthic_tasks::map::MapSettings;
 
 /// Bad input from the user: reported on one line with exit code 2.
 #[derive(Debug)]
@@ -38,7 +40,12 @@ pub fn input_error(msg: impl Into<String>) -> anyhow::Error {
 /// Whether an error is the user's input (exit code 2) rather than a failure (exit code 1).
 pub fn is_input_error(e: &anyhow::Error) -> bool {
     e.chain().any(|c| {
-        c.is::<InputError>()
+        c.downcast_ref::<benthic_tasks::TaskError>()
+            .is_some_and(|t| t.is_input())
+            || c.downcast_ref::<benthic_report::ReportError>()
+                .is_some_and(|t| t.is_input())
+            || c.is::<benthic_io::IoError>()
+            || c.is::<InputError>()
             || c.is::<benthic_model::ModelError>()
             || c.is::<benthic_analysis::AnalysisError>()
             || c.is::<benthic_kinematics::KinematicsError>()
@@ -95,6 +102,22 @@ pub enum ImpactArg {
 }
 
 impl MapOptions {
+    /// The map settings these options stand for.
+    pub fn settings(&self) -> MapSettings {
+        MapSettings {
+            alpha0: self.alpha0,
+            kappa: self.kappa,
+            sweep: match self.sweep {
+                SweepArg::Consistent => SweepModel::Consistent,
+                SweepArg::VelocityOnly => SweepModel::VelocityOnly,
+            },
+            impact: match self.impact {
+                ImpactArg::Magnitude => ImpactRule::Magnitude,
+                ImpactArg::Signed => ImpactRule::Signed,
+            },
+        }
+    }
+
     /// The validated map at torque `gamma`.
     pub fn map(&self, gamma: f64) -> anyhow::Result<StepMap> {
         Ok(StepMap::new(
@@ -110,5 +133,15 @@ impl MapOptions {
                 ImpactArg::Signed => ImpactRule::Signed,
             },
         )?)
+    }
+}
+
+impl SweepArg {
+    /// The model's swept-angle rule.
+    pub fn model(self) -> SweepModel {
+        match self {
+            SweepArg::Consistent => SweepModel::Consistent,
+            SweepArg::VelocityOnly => SweepModel::VelocityOnly,
+        }
     }
 }

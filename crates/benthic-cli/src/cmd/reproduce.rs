@@ -1,12 +1,15 @@
 //! `benthic reproduce`: every figure and table the project can make, into one folder with an index.
 
-use super::bifurcation::{special_points_json, DiagramFigure};
 use crate::files::{write_csv, write_json, write_text, Written};
 use anyhow::Result;
 use benthic_analysis::continuation::SpecialKind;
-use benthic_analysis::diagram::{bifurcation_diagram, Diagram, DiagramSettings};
+use benthic_analysis::diagram::Diagram;
 use benthic_analysis::fixed_points::{fixed_points, SearchOptions};
+use benthic_figures::bifurcation::DiagramFigure;
 use benthic_model::map::{zero_cost_gaits, StepMap};
+use benthic_report::bifurcation::special_points_json;
+use benthic_tasks::bifurcation::BifurcationSettings;
+use benthic_tasks::simulate::SimulateSettings;
 use indicatif::{ProgressBar, ProgressStyle};
 use serde_json::json;
 use std::path::{Path, PathBuf};
@@ -75,12 +78,9 @@ fn special(d: &Diagram, kind: SpecialKind, period: usize) -> Vec<(f64, f64)> {
 }
 
 fn fig3(out: &Path, alpha0: f64, gamma_max: f64, folder: &str) -> Result<(Diagram, Written)> {
-    let map = StepMap::ideal(alpha0, 0.0)?;
-    let mut s = DiagramSettings::gamma(gamma_max, 3.0);
-    s.max_period = 2;
-    let d = bifurcation_diagram(&map, &s)?;
+    let d = benthic_tasks::bifurcation::run(&BifurcationSettings::fig3(alpha0, gamma_max))?;
     let fig = DiagramFigure::new(&d, 3.0);
-    let w = super::bifurcation::write_outputs(&d, &out.join(folder), &fig)?;
+    let w = benthic_report::bifurcation::write_outputs(&d, &out.join(folder), &fig)?;
     Ok((d, w))
 }
 
@@ -296,7 +296,7 @@ pub fn run(a: &Args) -> Result<()> {
     ));
     jobs.push((
         "Fig. S2 and beyond: drag, two-parameter diagrams, basins, orbit diagram",
-        Box::new(move |o: &Path| super::drag::reproduce_entries(o, quick)),
+        Box::new(move |o: &Path| super::reproduce_dynamics::reproduce_entries(o, quick)),
     ));
     let pb = ProgressBar::new(jobs.len() as u64);
     pb.set_style(
@@ -317,35 +317,26 @@ pub fn run(a: &Args) -> Result<()> {
     Ok(())
 }
 
-fn sim_args(gamma: f64, v0: f64, steps: usize, out: &Path) -> super::simulate::Args {
-    super::simulate::Args {
+fn sim_settings(gamma: f64, v0: f64, steps: usize) -> SimulateSettings {
+    SimulateSettings {
         alpha0: 2.25,
         gamma,
         v0,
         steps,
-        first_leg: super::simulate::LegArg::Right,
-        inertia_ratio: 0.5,
-        no_decouple: false,
-        kappa: 0.0,
-        mass: None,
-        leg_length: None,
-        frequency: None,
-        torque: None,
-        samples_per_step: 40,
-        no_gif: false,
-        out: out.to_path_buf(),
-        json: false,
+        ..SimulateSettings::default()
     }
 }
 
 /// The simulator's entries: the fast gait (path, leg angles, energy, animation), Fig. 2B
 /// snapshots, and the two coexisting gaits at one bistable torque.
 fn simulation_entries(out: &Path) -> Result<Vec<Entry>> {
-    use super::simulate::{simulate, write_outputs, SnapshotFigure, TrajectoryFigure};
+    use benthic_figures::simulate::{SnapshotFigure, TrajectoryFigure};
+    use benthic_report::simulate::write_outputs;
+    use benthic_tasks::simulate::run as simulate;
     let gamma = 0.1;
     let v_fast = 1.648269625020;
     let dir = out.join("simulate-fast-gait");
-    let fast = simulate(&sim_args(gamma, v_fast, 20, &dir))?;
+    let fast = simulate(&sim_settings(gamma, v_fast, 20))?;
     let w = write_outputs(&fast, &dir, true)?;
     let (images, data) = rel(out, &w);
     let m = &fast.metrics;
@@ -360,8 +351,8 @@ fn simulation_entries(out: &Path) -> Result<Vec<Entry>> {
     };
     let snaps = crate::plot::save(&snap, &out.join("fig2b/snapshots"), (1200, 560))?;
     // Two coexisting gaits at gamma = 0.1: from rest, and from a flying start.
-    let rest = simulate(&sim_args(gamma, 0.0, 30, &out.join("fig-bistable")))?;
-    let flying = simulate(&sim_args(gamma, 2.4, 30, &out.join("fig-bistable")))?;
+    let rest = simulate(&sim_settings(gamma, 0.0, 30))?;
+    let flying = simulate(&sim_settings(gamma, 2.4, 30))?;
     let mut fig = TrajectoryFigure::of(&rest, "γ = 0.1, α0 = 2.25: two coexisting gaits");
     let f2 = TrajectoryFigure::of(&flying, "");
     let shift = 4.0;

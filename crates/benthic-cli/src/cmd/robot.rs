@@ -1,12 +1,12 @@
 //! `benthic robot`: the robot experiment of Fig. 6 on the simulated rig (`benthic-robot`).
 
-use super::bifurcation::DiagramFigure;
 use super::input_error;
 use super::reproduce::Entry;
-use crate::files::{print_json, write_csv, write_json, write_text, Written};
+use crate::files::{print_json, write_csv, write_json, write_text, ReportWritten, Written};
 use crate::plot::{self, perr, Figure, ACCENT, MUTED, STABLE, UNSTABLE};
 use anyhow::{Context, Result};
 use benthic_analysis::diagram::{bifurcation_diagram, DiagramSettings};
+use benthic_figures::bifurcation::DiagramFigure;
 use benthic_model::map::StepMap;
 use benthic_robot::config::RigConfig;
 use benthic_robot::protocol::{run_experiment, Experiment, Summary};
@@ -359,7 +359,7 @@ impl Fig6c {
 }
 
 impl Figure for Fig6c {
-    fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<()>
+    fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> benthic_figures::Result<()>
     where
         DB::ErrorType: 'static,
     {
@@ -524,7 +524,7 @@ impl Fig6b {
 }
 
 impl Figure for Fig6b {
-    fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<()>
+    fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> benthic_figures::Result<()>
     where
         DB::ErrorType: 'static,
     {

@@ -4,7 +4,7 @@
 
 use super::input_error;
 use super::reproduce::Entry;
-use crate::files::{print_json, write_csv, write_json, write_text, Written};
+use crate::files::{print_json, write_csv, write_json, write_text, ReportWritten, Written};
 use crate::plot::{self, perr, Figure, MUTED, PALETTE, STABLE};
 use anyhow::Result;
 use benthic_rl::gait::GaitKind;
@@ -606,7 +606,7 @@ impl CurvesFigure {
 }
 
 impl Figure for CurvesFigure {
-    fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<()>
+    fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> benthic_figures::Result<()>
     where
         DB::ErrorType: 'static,
     {
@@ -677,7 +677,7 @@ fn cell_colour(r: Option<&RunResult>) -> RGBColor {
 }
 
 impl Figure for TableFigure<'_> {
-    fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<()>
+    fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> benthic_figures::Result<()>
     where
         DB::ErrorType: 'static,
     {

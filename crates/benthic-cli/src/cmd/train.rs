@@ -1,12 +1,12 @@
 //! `benthic train`: DDPG on the paper's stepping environment (Fig. 5, S3, S4, the circles of Fig. 3).
 
-use super::bifurcation::DiagramFigure;
 use super::reproduce::Entry;
 use super::{check_range, input_error};
-use crate::files::{write_csv, write_json, write_text, Written};
+use crate::files::{write_csv, write_json, write_text, ReportWritten, Written};
 use crate::plot::{self, perr, Figure, ACCENT, MUTED, PALETTE, STABLE};
 use anyhow::{Context, Result};
 use benthic_analysis::diagram::{bifurcation_diagram, DiagramSettings};
+use benthic_figures::bifurcation::DiagramFigure;
 use benthic_model::engine::Leg;
 use benthic_model::map::StepMap;
 use benthic_rl::env::StepResult;
@@ -186,7 +186,7 @@ struct CurveFigure {
 }
 
 impl Figure for CurveFigure {
-    fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<()>
+    fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> benthic_figures::Result<()>
     where
         DB::ErrorType: 'static,
     {
@@ -274,7 +274,7 @@ struct PathsFigure {
 }
 
 impl Figure for PathsFigure {
-    fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<()>
+    fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> benthic_figures::Result<()>
     where
         DB::ErrorType: 'static,
     {
@@ -341,7 +341,7 @@ struct ControlsFigure {
 }
 
 impl Figure for ControlsFigure {
-    fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<()>
+    fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> benthic_figures::Result<()>
     where
         DB::ErrorType: 'static,
     {

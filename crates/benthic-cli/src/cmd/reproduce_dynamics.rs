@@ -1,0 +1,210 @@
+//! The `benthic reproduce` entries of Fig. S2 and beyond: drag and the critical drag, the
+//! two-parameter diagrams, the basins and the orbit diagram.
+
+use super::reproduce::Entry;
+use anyhow::Result;
+use benthic_io::{write_text, Written};
+use benthic_model::stance::SweepModel;
+use benthic_report::drag::case_row;
+use benthic_tasks::basins::BasinsSettings;
+use benthic_tasks::drag::{self as task_drag, DragSettings};
+use benthic_tasks::orbit_diagram::OrbitDiagramSettings;
+use benthic_tasks::two_param::{Plane, TwoParamSettings};
+use serde_json::Value;
+use std::path::{Path, PathBuf};
+
+fn rel(out: &Path, files: &Written) -> (Vec<PathBuf>, Vec<PathBuf>) {
+    let mut images = Vec::new();
+    let mut data = Vec::new();
+    for f in &files.0 {
+        let r = f.strip_prefix(out).unwrap_or(f).to_path_buf();
+        match r.extension().and_then(|e| e.to_str()) {
+            Some("png") => images.push(r),
+            Some("svg") => {}
+            _ => data.push(r),
+        }
+    }
+    (images, data)
+}
+
+/// The `benthic reproduce` entries of issue 4: Fig. S2 and the critical drag, the two-parameter
+/// diagrams, the basins and the orbit diagram, written under `out/`.
+pub fn reproduce_entries(out: &Path, quick: bool) -> Result<Vec<Entry>> {
+    let mut entries = Vec::new();
+    // Fig. S2 and the critical drag.
+    let a = DragSettings::default();
+    let crit = task_drag::critical(&a)?;
+    let body = crit.body;
+    let mut table = String::from("| sweep model | critical kappa (cusp) | gamma at cusp | v* at cusp | Cd for the default skate body | paper |\n|---|---|---|---|---|---|\n");
+    for (s, c) in &crit.by_sweep {
+        table += &format!(
+            "| {} | {:.12} | {:.10} | {:.10} | {:.4} | Cd ~ 1.08 |\n",
+            s,
+            c.kappa,
+            c.gamma,
+            c.v,
+            body.cd_for_kappa(c.kappa)
+        );
+    }
+    let mut w = Written::default();
+    for (sweep, folder) in [
+        (SweepModel::Consistent, "drag"),
+        (SweepModel::VelocityOnly, "drag-velocity-only"),
+    ] {
+        let aa = DragSettings { sweep, ..a.clone() };
+        let mut r = task_drag::run(&aa)?;
+        // drag.json keeps the critical drag of the default (consistent) sweep first.
+        r.critical = crit.clone();
+        let cases = &r.cases;
+        w.extend(benthic_report::drag::write_outputs(&r, &out.join(folder))?.0);
+        table += &format!("\n{} sweep, diagrams per Cd (default body, kappa = {:.6} Cd):\n\n| Cd | kappa | upper fold gamma | lower fold gamma | PD gamma |\n|---|---|---|---|---|\n", sweep, body.kappa_per_cd());
+        let f = |x: Option<f64>| x.map_or("-".to_string(), |v| format!("{v:.6}"));
+        for c in cases {
+            let r = case_row(c);
+            table += &format!(
+                "| {} | {:.6} | {} | {} | {} |\n",
+                r.cd,
+                r.kappa,
+                f(r.upper_fold_gamma),
+                f(r.lower_fold_gamma),
+                f(r.period_doubling_gamma)
+            );
+        }
+    }
+    let f = out.join("drag/critical.md");
+    write_text(&f, &table)?;
+    w.push(f);
+    let (images, data) = rel(out, &w);
+    entries.push(Entry {
+        title: "Fig. S2: bifurcation diagrams with fluid drag, and the critical drag".into(),
+        paper: "Bifurcation diagram with fluid drag for various drag coefficients. Bifurcation diagram as a function of nondimensional torque gamma = T/omega^2 L^2 m. Black lines are stable fixed-point velocities v*/omega L and blue lines unstable ones. Equations for the fixed points are obtained by using (7) in (2). As Cd -> 0 the bifurcation diagram approaches the result shown in Fig. 3. (Main text: around Cd ~ 1.08 the bistable region disappears completely.)".into(),
+        images,
+        body: format!("{table}\nDefault body (our estimate; the paper does not state it): seawater rho = 1025 kg/m^3, juvenile little skate with L = 1.15 cm, frontal area A = 4 cm^2, mass m = 12 g, so kappa = {:.4} Cd. The critical kappa is the model-level result; Cd_c scales with m / (A L).", body.kappa_per_cd()),
+        data,
+    });
+    // Two-parameter diagrams.
+    let grid = if quick { [200, 150] } else { [600, 450] };
+    for (plane, folder, range) in [
+        (Plane::GammaAlpha0, "two-param-alpha0", [1.8, 2.7]),
+        (Plane::GammaKappa, "two-param-kappa", [0.0, 0.4]),
+    ] {
+        let ta = TwoParamSettings {
+            plane,
+            range: Some(range),
+            grid,
+            ..TwoParamSettings::default()
+        };
+        let t = benthic_tasks::two_param::run(&ta)?;
+        let w = benthic_report::two_param::write_outputs(&t, &out.join(folder))?;
+        let (images, data) = rel(out, &w);
+        let mut body = String::from("| curve | period | events (cusp / kink) |\n|---|---|---|\n");
+        for c in &t.curves {
+            let ev: Vec<String> = c
+                .events
+                .iter()
+                .map(|e| {
+                    format!(
+                        "{:?} at gamma = {:.10}, {} = {:.10}",
+                        e.kind,
+                        e.a,
+                        t.second.name(),
+                        e.b
+                    )
+                })
+                .collect();
+            body += &format!(
+                "| {} | {} | {} |\n",
+                c.kind.label(),
+                c.period,
+                if ev.is_empty() {
+                    "-".into()
+                } else {
+                    ev.join("; ")
+                }
+            );
+        }
+        entries.push(Entry {
+            title: format!("Two-parameter diagram in (gamma, {})", t.second.name()),
+            paper: "Not in the paper: the fold (saddle-node) and period-doubling bifurcations of Fig. 3 continued in two parameters; the heat map counts stable fixed points and the period of the attractor reached from rest.".into(),
+            images,
+            body,
+            data,
+        });
+    }
+    // Basins.
+    let ba = BasinsSettings {
+        grid: if quick { [200, 200] } else { [600, 600] },
+        ..BasinsSettings::default()
+    };
+    let r = benthic_tasks::basins::run(&ba)?;
+    let w = benthic_report::basins::write_outputs(&r, &out.join("basins"))?;
+    let (images, data) = rel(out, &w);
+    let mut body = String::new();
+    if let Some(t) = &r.threshold {
+        body += &format!("| alpha0 = 2.25, gamma = 0.1 | value |\n|---|---|\n| slow gait v* | {:.10} |\n| threshold (unstable fixed point) | {:.12} |\n| threshold found by iterating starts | {} |\n| fast gait v* | {:.10} |\n", t.slow, t.unstable, r.threshold_by_iteration.map_or("-".into(), |x| format!("{x:.12}")), t.fast);
+    }
+    for (v0, end, n) in &r.convergence {
+        body += &format!(
+            "| steps to converge from v0 = {v0:.4} (to v = {end:.6}, tol 1e-6) | {} |\n",
+            n.map_or("-".into(), |n| n.to_string())
+        );
+    }
+    entries.push(Entry {
+        title: "Basins of the slow and fast gaits".into(),
+        paper: "The coexistence of fixed points at gamma < 0.13 was tested by initializing the robot from rest and with a flying start, i.e. an initial nonzero velocity. As expected we observed two steady solutions: a slow and a fast gait.".into(),
+        images,
+        body,
+        data,
+    });
+    // Orbit diagram.
+    let oa = OrbitDiagramSettings {
+        columns: if quick { 800 } else { 1600 },
+        ..OrbitDiagramSettings::default()
+    };
+    let r = benthic_tasks::orbit_diagram::run(&oa)?;
+    let w = benthic_report::orbit_diagram::write_outputs(&r, &out.join("orbit-diagram"))?;
+    let (images, data) = rel(out, &w);
+    let summary: Value = serde_json::from_str(&std::fs::read_to_string(
+        out.join("orbit-diagram/orbit_diagram.json"),
+    )?)?;
+    let mut body =
+        String::from("| doubling | gamma (continuation) | Feigenbaum ratio |\n|---|---|---|\n");
+    if let Some(rows) = summary["cascade"].as_array() {
+        for c in rows {
+            body += &format!(
+                "| {} -> {} | {:.12} | {} |\n",
+                c["from_period"],
+                c["to_period"],
+                c["gamma"].as_f64().unwrap_or(f64::NAN),
+                c["feigenbaum_ratio"]
+                    .as_f64()
+                    .map_or("-".into(), |x| format!("{x:.4}"))
+            );
+        }
+    }
+    body += &format!(
+        "\nChaos (Lyapunov exponent > 1e-3) first at gamma = {}; periodic windows: {}.",
+        r.summary
+            .chaos_onset
+            .map_or("-".into(), |g| format!("{g:.4}")),
+        r.summary
+            .windows
+            .iter()
+            .map(|w| format!(
+                "period {} at gamma in [{:.3}, {:.3}]",
+                w.period.map_or("?".into(), |p| p.to_string()),
+                w.gamma_start,
+                w.gamma_end
+            ))
+            .collect::<Vec<_>>()
+            .join(", ")
+    );
+    entries.push(Entry {
+        title: "Orbit diagram and Lyapunov exponent past the period doubling".into(),
+        paper: "Lastly, at around gamma ~ 0.75 a period doubling bifurcation occurs, and the system jumps between two solution branches for gamma > 0.75. (What lies beyond is not in the paper.)".into(),
+        images,
+        body,
+        data,
+    });
+    Ok(entries)
+}

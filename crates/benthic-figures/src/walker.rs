@@ -1,0 +1,185 @@
+//! The walker drawn once: a scene of primitives (path so far, footfalls, stance and swing legs, the
+//! body with its heading) that the snapshot figure (Fig. 2B), the GIF and Python's `render()` all
+//! draw through [`WalkerScene::draw`].
+
+use crate::style::{self as plot, leg_colour, perr, MUTED, STABLE};
+use crate::Result;
+use benthic_model::engine::Leg;
+use benthic_model::vec2::Vec2;
+use benthic_tasks::simulate::Simulation;
+use plotters::coord::types::RangedCoordf64;
+use plotters::prelude::*;
+
+/// What one frame of the walker shows, in nondimensional lengths (units of L).
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct WalkerScene {
+    /// The centre-of-mass path so far.
+    pub trail: Vec<(f64, f64)>,
+    /// Feet placed so far, with their legs.
+    pub feet: Vec<(f64, f64, Leg)>,
+    /// The centre of mass.
+    pub body: (f64, f64),
+    /// The heading (rad from +y, counter-clockwise).
+    pub heading: f64,
+    /// The stance leg and its foot, if a leg is on the ground.
+    pub stance: Option<(Leg, (f64, f64))>,
+    /// The swing leg and the tip it points to, if drawn.
+    pub swing: Option<(Leg, (f64, f64))>,
+    /// Lateral bounds `|x| <= b` drawn as dashed lines (the learning environment's).
+    pub lateral_bound: Option<f64>,
+}
+
+impl WalkerScene {
+    /// The scene of a simulation at sample `idx`, with the path so far if `trail`.
+    pub fn of_simulation(sim: &Simulation, idx: usize, trail: bool) -> Self {
+        let l = sim.length_unit;
+        let s = &sim.samples[idx];
+        let body = (s.x / l, s.y / l);
+        let swing = s.stance_leg.other();
+        let alpha = if swing == Leg::Left {
+            s.alpha_left
+        } else {
+            s.alpha_right
+        };
+        let (sa, ca) = alpha.sin_cos();
+        let dir = Vec2::new(swing.sign() * sa, -ca).rotated(s.heading);
+        WalkerScene {
+            trail: if trail {
+                sim.samples[..=idx]
+                    .iter()
+                    .map(|q| (q.x / l, q.y / l))
+                    .collect()
+            } else {
+                Vec::new()
+            },
+            feet: sim
+                .walker
+                .stances
+                .iter()
+                .filter(|st| st.start.time <= s.time + 1e-12)
+                .map(|st| (st.foot.x / l, st.foot.y / l, st.command.leg))
+                .collect(),
+            body,
+            heading: s.heading,
+            stance: Some((s.stance_leg, (s.foot_x / l, s.foot_y / l))),
+            swing: Some((swing, (body.0 + dir.x, body.1 + dir.y))),
+            lateral_bound: None,
+        }
+    }
+
+    /// Draws the scene on a chart in lengths of L.
+    pub fn draw<DB: DrawingBackend>(
+        &self,
+        chart: &mut ChartContext<'_, DB, Cartesian2d<RangedCoordf64, RangedCoordf64>>,
+    ) -> Result<()>
+    where
+        DB::ErrorType: 'static,
+    {
+        if let Some(b) = self.lateral_bound {
+            let (y0, y1) = {
+                let r = chart.y_range();
+                (r.start, r.end)
+            };
+            for x in [-b, b] {
+                chart
+                    .draw_series(DashedLineSeries::new(
+                        vec![(x, y0), (x, y1)],
+                        6,
+                        4,
+                        MUTED.stroke_width(1),
+                    ))
+                    .map_err(perr)?;
+            }
+        }
+        if !self.trail.is_empty() {
+            chart
+                .draw_series(LineSeries::new(
+                    self.trail.iter().copied(),
+                    MUTED.stroke_width(1),
+                ))
+                .map_err(perr)?;
+        }
+        chart
+            .draw_series(
+                self.feet
+                    .iter()
+                    .map(|&(x, y, leg)| Circle::new((x, y), 4, leg_colour(leg).stroke_width(1))),
+            )
+            .map_err(perr)?;
+        if let Some((leg, foot)) = self.stance {
+            let c = leg_colour(leg);
+            chart
+                .draw_series(std::iter::once(PathElement::new(
+                    vec![self.body, foot],
+                    c.stroke_width(3),
+                )))
+                .map_err(perr)?;
+            chart
+                .draw_series(std::iter::once(Circle::new(foot, 5, c.filled())))
+                .map_err(perr)?;
+        }
+        if let Some((leg, tip)) = self.swing {
+            chart
+                .draw_series(DashedLineSeries::new(
+                    vec![self.body, tip],
+                    5,
+                    4,
+                    leg_colour(leg).stroke_width(2),
+                ))
+                .map_err(perr)?;
+        }
+        let head = Vec2::new(0.0, 0.35).rotated(self.heading);
+        chart
+            .draw_series(std::iter::once(Circle::new(self.body, 9, STABLE.filled())))
+            .map_err(perr)?;
+        chart
+            .draw_series(std::iter::once(PathElement::new(
+                vec![self.body, (self.body.0 + head.x, self.body.1 + head.y)],
+                STABLE.stroke_width(3),
+            )))
+            .map_err(perr)?;
+        Ok(())
+    }
+}
+
+/// One frame of the walker as a figure: the scene in a window of the given ranges.
+pub struct WalkerFrame {
+    /// The scene.
+    pub scene: WalkerScene,
+    /// Lateral range (L).
+    pub x_range: (f64, f64),
+    /// Forward range (L).
+    pub y_range: (f64, f64),
+    /// Caption.
+    pub title: String,
+    /// Size in pixels.
+    pub size: (u32, u32),
+}
+
+impl crate::Figure for WalkerFrame {
+    fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, plotters::coord::Shift>) -> Result<()>
+    where
+        DB::ErrorType: 'static,
+    {
+        let mut chart = ChartBuilder::on(root)
+            .margin(10)
+            .caption(&self.title, plot::label_font(18))
+            .x_label_area_size(30)
+            .y_label_area_size(40)
+            .build_cartesian_2d(
+                self.x_range.0..self.x_range.1,
+                self.y_range.0..self.y_range.1,
+            )
+            .map_err(perr)?;
+        chart
+            .configure_mesh()
+            .disable_mesh()
+            .label_style(plot::label_font(12))
+            .draw()
+            .map_err(perr)?;
+        self.scene.draw(&mut chart)
+    }
+    fn size(&self) -> (u32, u32) {
+        self.size
+    }
+}

@@ -1,0 +1,190 @@
+//! Output files for every benthic crate.
+//!
+//! Every file is written to a uniquely named temporary file in the destination's folder and then
+//! renamed over the destination, so an interrupted run never leaves a partial file under the final
+//! name, and two writers never share a temporary file. Stale temporaries of a killed process carry
+//! the [`TEMP_PREFIX`] and can be removed with [`remove_stale_temporaries`].
+//!
+//! ```
+//! let dir = tempfile::tempdir().unwrap();
+//! let path = dir.path().join("a/b.json");
+//! benthic_io::write_json(&path, &serde_json::json!({"v": 1.5})).unwrap();
+//! assert_eq!(std::fs::read_to_string(&path).unwrap(), "{\n  \"v\": 1.5\n}\n");
+//! ```
+
+#![forbid(unsafe_code)]
+
+use serde::Serialize;
+use std::io::Write;
+use std::path::{Path, PathBuf};
+
+/// The prefix of every temporary file this crate makes.
+pub const TEMP_PREFIX: &str = ".benthic-tmp-";
+
+/// A failed write, naming the path.
+#[derive(Debug, thiserror::Error)]
+pub enum IoError {
+    /// The file or folder could not be written.
+    #[error("cannot write {path}: {source}")]
+    Write {
+        /// The destination.
+        path: PathBuf,
+        /// The operating system's reason.
+        source: std::io::Error,
+    },
+    /// The value could not be serialised.
+    #[error("cannot serialise {path}: {message}")]
+    Serialise {
+        /// The destination.
+        path: PathBuf,
+        /// What failed.
+        message: String,
+    },
+}
+
+fn write_err(path: &Path) -> impl FnOnce(std::io::Error) -> IoError + '_ {
+    move |source| IoError::Write {
+        path: path.to_path_buf(),
+        source,
+    }
+}
+
+/// Writes `bytes` to `path` atomically (temporary file in the same folder, fsync, rename),
+/// creating parent folders. The finished file is readable by everyone (0644 on Unix).
+pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), IoError> {
+    let parent = path
+        .parent()
+        .filter(|p| !p.as_os_str().is_empty())
+        .unwrap_or(Path::new("."));
+    std::fs::create_dir_all(parent).map_err(write_err(parent))?;
+    let mut tmp = tempfile::Builder::new()
+        .prefix(TEMP_PREFIX)
+        .tempfile_in(parent)
+        .map_err(write_err(path))?;
+    tmp.write_all(bytes).map_err(write_err(path))?;
+    tmp.as_file().sync_all().map_err(write_err(path))?;
+    tmp.persist(path).map_err(|e| IoError::Write {
+        path: path.to_path_buf(),
+        source: e.error,
+    })?;
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::PermissionsExt;
+        std::fs::set_permissions(path, std::fs::Permissions::from_mode(0o644))
+            .map_err(write_err(path))?;
+    }
+    Ok(())
+}
+
+/// Removes the temporaries a killed writer left in `dir` (not recursive); returns how many.
+pub fn remove_stale_temporaries(dir: &Path) -> usize {
+    let Ok(entries) = std::fs::read_dir(dir) else {
+        return 0;
+    };
+    entries
+        .flatten()
+        .filter(|e| e.file_name().to_string_lossy().starts_with(TEMP_PREFIX))
+        .filter(|e| std::fs::remove_file(e.path()).is_ok())
+        .count()
+}
+
+/// Rows as CSV bytes, with a header from the row type's field names.
+pub fn csv_bytes<T: Serialize>(rows: impl IntoIterator<Item = T>) -> Result<Vec<u8>, String> {
+    let mut w = csv::Writer::from_writer(Vec::new());
+    for r in rows {
+        w.serialize(r).map_err(|e| e.to_string())?;
+    }
+    w.into_inner().map_err(|e| e.to_string())
+}
+
+/// Writes rows as CSV with a header from the row type's field names.
+pub fn write_csv<T: Serialize>(
+    path: &Path,
+    rows: impl IntoIterator<Item = T>,
+) -> Result<(), IoError> {
+    let bytes = csv_bytes(rows).map_err(|message| IoError::Serialise {
+        path: path.to_path_buf(),
+        message,
+    })?;
+    write_atomic(path, &bytes)
+}
+
+/// Writes a value as pretty JSON with a final newline.
+pub fn write_json<T: Serialize + ?Sized>(path: &Path, value: &T) -> Result<(), IoError> {
+    let mut s = serde_json::to_string_pretty(value).map_err(|e| IoError::Serialise {
+        path: path.to_path_buf(),
+        message: e.to_string(),
+    })?;
+    s.push('\n');
+    write_atomic(path, s.as_bytes())
+}
+
+/// Writes text.
+pub fn write_text(path: &Path, text: &str) -> Result<(), IoError> {
+    write_atomic(path, text.as_bytes())
+}
+
+/// The files a job wrote, in order.
+#[derive(Debug, Default, Clone, Serialize, PartialEq)]
+pub struct Written(pub Vec<PathBuf>);
+
+impl Written {
+    /// Records a path.
+    pub fn push(&mut self, p: impl Into<PathBuf>) {
+        self.0.push(p.into());
+    }
+    /// Records several.
+    pub fn extend(&mut self, ps: impl IntoIterator<Item = PathBuf>) {
+        self.0.extend(ps);
+    }
+    /// The paths with one of the given extensions, relative to `root` where they lie under it.
+    pub fn with_extensions(&self, root: &Path, exts: &[&str]) -> Vec<PathBuf> {
+        self.0
+            .iter()
+            .filter(|f| {
+                f.extension()
+                    .and_then(|e| e.to_str())
+                    .is_some_and(|e| exts.contains(&e))
+            })
+            .map(|f| f.strip_prefix(root).unwrap_or(f).to_path_buf())
+            .collect()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn writes_atomically_and_leaves_no_temporary() {
+        let dir = tempfile::tempdir().unwrap();
+        let p = dir.path().join("x/y.csv");
+        #[derive(Serialize)]
+        struct Row {
+            a: u32,
+            b: f64,
+        }
+        write_csv(&p, [Row { a: 1, b: 0.5 }, Row { a: 2, b: -1.0 }]).unwrap();
+        assert_eq!(std::fs::read_to_string(&p).unwrap(), "a,b\n1,0.5\n2,-1.0\n");
+        let names: Vec<_> = std::fs::read_dir(dir.path().join("x"))
+            .unwrap()
+            .map(|e| e.unwrap().file_name())
+            .collect();
+        assert_eq!(names.len(), 1);
+    }
+
+    #[test]
+    fn stale_temporaries_are_removed() {
+        let dir = tempfile::tempdir().unwrap();
+        std::fs::write(dir.path().join(format!("{TEMP_PREFIX}abc")), b"partial").unwrap();
+        std::fs::write(dir.path().join("keep.txt"), b"x").unwrap();
+        assert_eq!(remove_stale_temporaries(dir.path()), 1);
+        assert!(dir.path().join("keep.txt").exists());
+    }
+
+    #[test]
+    fn an_unwritable_path_is_named() {
+        let e = write_text(Path::new("/proc/benthic/x.txt"), "x").unwrap_err();
+        assert!(e.to_string().contains("/proc/benthic"), "{e}");
+    }
+}

@@ -1,0 +1,109 @@
+//! The paper's items and numbers, in one place.
+//!
+//! Every number the paper states that the project reproduces is here as data, with the sentence it
+//! comes from; figures, reports and `benthic reproduce` quote these constants and never a copy.
+
+use serde::Serialize;
+
+/// A number the paper states, with its context.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct PaperNumber {
+    /// A short stable name.
+    pub id: &'static str,
+    /// The value as the paper gives it (a rounded number, a count, a bound).
+    pub value: f64,
+    /// What it is and where the paper says it.
+    pub what: &'static str,
+}
+
+/// "Around Cd ~ 1.08 the bistable region disappears completely" (main text, drag).
+pub const PAPER_CRITICAL_CD: f64 = 1.08;
+
+/// Every number of the paper the project compares with.
+pub const NUMBERS: &[PaperNumber] = &[
+    PaperNumber {
+        id: "fold_gamma",
+        value: 0.2,
+        what: "Fig. 3: two branches coexist for gamma <= 0.2 (alpha0 = 2.25)",
+    },
+    PaperNumber {
+        id: "period_doubling_gamma",
+        value: 0.75,
+        what: "Fig. 3: a period-doubling bifurcation around gamma ~ 0.75",
+    },
+    PaperNumber {
+        id: "robot_fold_gamma",
+        value: 0.13,
+        what: "Fig. 6C: from rest the robot stays slow below gamma ~ 0.13 (alpha0 = 2.15)",
+    },
+    PaperNumber {
+        id: "critical_cd",
+        value: PAPER_CRITICAL_CD,
+        what: "Fig. S2: around Cd ~ 1.08 the bistable region disappears",
+    },
+    PaperNumber {
+        id: "skate_speed_low",
+        value: 1.1,
+        what: "Discussion: steady skate speeds v* in [1.1, 1.26]",
+    },
+    PaperNumber {
+        id: "skate_speed_high",
+        value: 1.26,
+        what: "Discussion: steady skate speeds v* in [1.1, 1.26]",
+    },
+    PaperNumber {
+        id: "hyperparameter_converged",
+        value: 17.0,
+        what: "Methods: convergence to the bipedal gait in 17 of 27 hyperparameter runs",
+    },
+    PaperNumber {
+        id: "hyperparameter_runs",
+        value: 27.0,
+        what: "Methods: noise x discount x learning rate, 3 x 3 x 3 runs",
+    },
+    PaperNumber {
+        id: "weights_best_converged",
+        value: 16.0,
+        what: "Methods: the best reward weighting found the gait in 16 of 20 runs",
+    },
+    PaperNumber {
+        id: "weights_runs",
+        value: 20.0,
+        what: "Methods: 20 runs of 5000 episodes over the weightings 1:3, 1:1, 3:1",
+    },
+    PaperNumber {
+        id: "alternating_fraction",
+        value: 0.7,
+        what: "Results: about 70 % of about 50 runs alternating",
+    },
+    PaperNumber {
+        id: "episode_one_legged",
+        value: 4.0,
+        what: "Fig. 5: a one-legged gait by episode ~4",
+    },
+    PaperNumber {
+        id: "episode_two_legged",
+        value: 200.0,
+        what: "Fig. 5: a two-legged gait by episode ~200",
+    },
+    PaperNumber {
+        id: "episode_alternating",
+        value: 600.0,
+        what: "Fig. 5: a periodic alternating gait by episode ~600",
+    },
+    PaperNumber {
+        id: "robot_flying_start_mean",
+        value: 2.4,
+        what: "Methods: flying starts at v = 2.4 on average",
+    },
+    PaperNumber {
+        id: "robot_flying_start_sd",
+        value: 0.4,
+        what: "Methods: flying starts with standard deviation 0.4",
+    },
+];
+
+/// The paper's number with this id.
+pub fn number(id: &str) -> Option<f64> {
+    NUMBERS.iter().find(|n| n.id == id).map(|n| n.value)
+}

@@ -1,0 +1,116 @@
+//! One-parameter bifurcation diagrams in gamma (Fig. 3) or alpha0, special points refined.
+
+use crate::map::{MapSettings, GAMMA_MAX};
+use crate::{check_range, input, Result};
+use benthic_analysis::diagram::{bifurcation_diagram, Diagram, DiagramSettings};
+use benthic_analysis::orbit::Parameter;
+use serde::{Deserialize, Serialize};
+
+/// What to continue.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct BifurcationSettings {
+    /// The map (its alpha0 is the fixed angle when `param` is gamma).
+    #[serde(flatten)]
+    pub map: MapSettings,
+    /// The continuation parameter: `gamma` or `alpha0`.
+    pub param: Parameter,
+    /// Upper end of the gamma range (with `param = gamma`).
+    pub gamma_max: f64,
+    /// Fixed torque (with `param = alpha0`).
+    pub gamma: f64,
+    /// Parameter range `[lo, hi]` (with `param = alpha0`; default `[1.65, 3.1]`).
+    pub range: Option<[f64; 2]>,
+    /// Highest speed followed (3 keeps the walking family; raise it for pirouettes).
+    pub v_max: f64,
+    /// Highest orbit period followed through period doublings (1, 2, 4, ...).
+    pub max_period: usize,
+}
+
+impl Default for BifurcationSettings {
+    fn default() -> Self {
+        BifurcationSettings {
+            map: MapSettings::default(),
+            param: Parameter::Gamma,
+            gamma_max: 1.2,
+            gamma: 0.1,
+            range: None,
+            v_max: 3.0,
+            max_period: 2,
+        }
+    }
+}
+
+impl BifurcationSettings {
+    /// Fig. 3 at placement angle `alpha0`: gamma in `[0, gamma_max]`, period 1 and 2.
+    pub fn fig3(alpha0: f64, gamma_max: f64) -> Self {
+        BifurcationSettings {
+            map: MapSettings {
+                alpha0,
+                ..MapSettings::default()
+            },
+            gamma_max,
+            ..BifurcationSettings::default()
+        }
+    }
+
+    /// The alpha0 range continued (with `param = alpha0`).
+    pub fn alpha0_range(&self) -> [f64; 2] {
+        self.range.unwrap_or([1.65, 3.1])
+    }
+
+    /// Checks every field.
+    pub fn validate(&self) -> Result<()> {
+        self.map.validate()?;
+        check_range("v-max", self.v_max, 1e-6, 1e4)?;
+        if self.max_period == 0 || !self.max_period.is_power_of_two() || self.max_period > 64 {
+            return Err(input(format!(
+                "invalid max-period = {}: expected 1, 2, 4, ... up to 64",
+                self.max_period
+            )));
+        }
+        match self.param {
+            Parameter::Gamma => {
+                check_range("gamma-max", self.gamma_max, 1e-6, GAMMA_MAX)?;
+                if let Some([lo, hi]) = self.range {
+                    return Err(input(format!(
+                        "invalid range = {lo} {hi} with param = gamma: the range is for param = alpha0 (use gamma-max)"
+                    )));
+                }
+            }
+            Parameter::Alpha0 => {
+                check_range("gamma", self.gamma, 0.0, GAMMA_MAX)?;
+                let pi = std::f64::consts::PI;
+                let [lo, hi] = self.alpha0_range();
+                check_range("range LO", lo, 1e-6, pi - 1e-6)?;
+                check_range("range HI", hi, lo + 1e-6, pi - 1e-6)?;
+            }
+            Parameter::Kappa => return Err(input(
+                "invalid param = kappa: expected gamma or alpha0 (kappa is continued by two-param)",
+            )),
+        }
+        Ok(())
+    }
+}
+
+/// Builds the diagram: pseudo-arclength continuation through the turning points, special points
+/// refined by bisection to better than 1e-12 in the parameter.
+pub fn run(s: &BifurcationSettings) -> Result<Diagram> {
+    s.validate()?;
+    let (map, mut settings) = match s.param {
+        Parameter::Alpha0 => {
+            let mut d = DiagramSettings::gamma(1.0, s.v_max);
+            d.parameter = Parameter::Alpha0;
+            let [lo, hi] = s.alpha0_range();
+            d.continuation.p_min = lo;
+            d.continuation.p_max = hi;
+            (s.map.map(s.gamma)?.with_alpha0(lo), d)
+        }
+        _ => (
+            s.map.map(0.0)?,
+            DiagramSettings::gamma(s.gamma_max, s.v_max),
+        ),
+    };
+    settings.max_period = s.max_period;
+    Ok(bifurcation_diagram(&map, &settings)?)
+}

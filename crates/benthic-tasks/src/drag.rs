@@ -1,0 +1,189 @@
+//! Bifurcation diagrams under fluid drag for several drag coefficients (paper Fig. S2), and the
+//! critical drag where bistability vanishes: the cusp where the two folds meet (docs/model.md
+//! section 4). The cusp's `kappa_c` is the model's result; its `Cd` depends on the assumed body.
+
+use crate::map::KAPPA_MAX;
+use crate::{check_range, input, Progress, Result};
+use benthic_analysis::critical::{critical_drag, Cusp};
+use benthic_analysis::diagram::{bifurcation_diagram, Diagram, DiagramSettings};
+use benthic_model::drag::{
+    DragBody, SEAWATER_DENSITY, SKATE_FRONTAL_AREA, SKATE_LEG_LENGTH, SKATE_MASS,
+};
+use benthic_model::map::{ImpactRule, StepMap};
+use benthic_model::stance::SweepModel;
+use serde::{Deserialize, Serialize};
+
+/// The drag values, the body that converts Cd to kappa, and the diagrams' ranges.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct DragSettings {
+    /// Drag coefficients (converted to kappa with the body below).
+    pub cd: Vec<f64>,
+    /// Nondimensional drags kappa = rho Cd A L / (2 m), instead of `cd`.
+    pub kappa: Option<Vec<f64>>,
+    /// Fluid density rho (kg/m^3); default seawater.
+    pub rho: f64,
+    /// Frontal (reference) area A (m^2); default: a juvenile little skate, estimated.
+    pub area: f64,
+    /// Body mass m (kg); default: a juvenile little skate, estimated.
+    pub mass: f64,
+    /// Leg length L (m); default the skate's 1.15 cm (paper Methods).
+    pub leg_length: f64,
+    /// Foot placement angle alpha0 (rad).
+    pub alpha0: f64,
+    /// Swept angle under drag: `consistent` (default) or `velocity-only` (the paper's).
+    pub sweep: SweepModel,
+    /// Upper end of the gamma range of the diagrams.
+    pub gamma_max: f64,
+    /// Highest speed of the diagrams.
+    pub v_max: f64,
+}
+
+impl Default for DragSettings {
+    fn default() -> Self {
+        DragSettings {
+            cd: vec![0.0, 0.1, 0.5, 1.0],
+            kappa: None,
+            rho: SEAWATER_DENSITY,
+            area: SKATE_FRONTAL_AREA,
+            mass: SKATE_MASS,
+            leg_length: SKATE_LEG_LENGTH,
+            alpha0: 2.25,
+            sweep: SweepModel::Consistent,
+            gamma_max: 1.5,
+            v_max: 3.0,
+        }
+    }
+}
+
+impl DragSettings {
+    /// The validated body.
+    pub fn body(&self) -> Result<DragBody> {
+        Ok(DragBody::new(
+            self.rho,
+            0.0,
+            self.area,
+            self.mass,
+            self.leg_length,
+        )?)
+    }
+
+    /// Checks every field and returns the `(Cd, kappa)` pairs, each checked as the user gave it.
+    pub fn validate(&self) -> Result<Vec<(f64, f64)>> {
+        let body = self.body()?;
+        check_range("alpha0", self.alpha0, 1e-6, std::f64::consts::PI - 1e-6)?;
+        check_range("gamma-max", self.gamma_max, 1e-3, crate::map::GAMMA_MAX)?;
+        check_range("v-max", self.v_max, 0.1, 100.0)?;
+        let pairs: Vec<(f64, f64)> = match &self.kappa {
+            Some(ks) => ks
+                .iter()
+                .map(|&k| {
+                    check_range("kappa", k, 0.0, KAPPA_MAX).map(|k| (body.cd_for_kappa(k), k))
+                })
+                .collect::<Result<_>>()?,
+            None => self
+                .cd
+                .iter()
+                .map(|&cd| {
+                    check_range("cd", cd, 0.0, 1e4)?;
+                    let k = body.with_cd(cd).kappa();
+                    check_range("kappa (from cd)", k, 0.0, KAPPA_MAX)?;
+                    Ok((cd, k))
+                })
+                .collect::<Result<_>>()?,
+        };
+        if pairs.is_empty() || pairs.len() > 12 {
+            return Err(input(format!(
+                "invalid drag list of {} values: expected 1 to 12 values",
+                pairs.len()
+            )));
+        }
+        Ok(pairs)
+    }
+}
+
+/// One drag value's diagram.
+pub struct DragCase {
+    /// Drag coefficient (for the body given).
+    pub cd: f64,
+    /// Nondimensional drag.
+    pub kappa: f64,
+    /// The diagram.
+    pub diagram: Diagram,
+}
+
+/// The critical drag of both swept-angle models, the chosen one first.
+#[derive(Debug, Clone)]
+pub struct CriticalDrag {
+    /// Placement angle.
+    pub alpha0: f64,
+    /// The body used for `Cd`.
+    pub body: DragBody,
+    /// The chosen swept-angle model and its cusp.
+    pub chosen: (SweepModel, Cusp),
+    /// Every swept-angle model and its cusp.
+    pub by_sweep: Vec<(SweepModel, Cusp)>,
+}
+
+/// The diagrams of every drag value and the critical drag.
+pub struct DragResult {
+    /// The settings' sweep model.
+    pub sweep: SweepModel,
+    /// Upper end of the gamma range drawn.
+    pub gamma_max: f64,
+    /// Highest speed drawn.
+    pub v_max: f64,
+    /// One diagram per drag value.
+    pub cases: Vec<DragCase>,
+    /// The cusp.
+    pub critical: CriticalDrag,
+}
+
+/// Locates the cusp (Newton on F = F_v = F_vv = 0) for both swept-angle models.
+pub fn critical(s: &DragSettings) -> Result<CriticalDrag> {
+    let body = s.body()?;
+    check_range("alpha0", s.alpha0, 1e-6, std::f64::consts::PI - 1e-6)?;
+    let mut by_sweep = Vec::new();
+    for &m in SweepModel::ALL {
+        let map = StepMap::new(s.alpha0, 0.0, 0.0, m, ImpactRule::Magnitude)?;
+        by_sweep.push((m, critical_drag(&map)?));
+    }
+    let chosen = by_sweep
+        .iter()
+        .find(|(m, _)| *m == s.sweep)
+        .cloned()
+        .ok_or_else(|| input(format!("invalid sweep = {}", s.sweep)))?;
+    Ok(CriticalDrag {
+        alpha0: s.alpha0,
+        body,
+        chosen,
+        by_sweep,
+    })
+}
+
+/// Fig. S2: the diagrams and the critical drag, with no progress reports.
+pub fn run(s: &DragSettings) -> Result<DragResult> {
+    run_with(s, &crate::Silent)
+}
+
+/// Fig. S2, reporting one unit of progress per diagram.
+pub fn run_with(s: &DragSettings, progress: &dyn Progress) -> Result<DragResult> {
+    let pairs = s.validate()?;
+    let critical = critical(s)?;
+    let mut cases = Vec::new();
+    let n = pairs.len() as u64;
+    for (i, (cd, kappa)) in pairs.into_iter().enumerate() {
+        progress.update(i as u64, n, &format!("diagram at kappa = {kappa:.4}"));
+        let map = StepMap::new(s.alpha0, 0.0, kappa, s.sweep, ImpactRule::Magnitude)?;
+        let diagram = bifurcation_diagram(&map, &DiagramSettings::gamma(s.gamma_max, s.v_max))?;
+        cases.push(DragCase { cd, kappa, diagram });
+    }
+    progress.update(n, n, "done");
+    Ok(DragResult {
+        sweep: s.sweep,
+        gamma_max: s.gamma_max,
+        v_max: s.v_max,
+        cases,
+        critical,
+    })
+}

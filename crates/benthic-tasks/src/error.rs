@@ -1,0 +1,76 @@
+//! The one error type of the tasks: bad input (the user's, exit code 2 in the CLI) or a failure.
+
+/// What a task can fail with.
+#[derive(Debug, thiserror::Error)]
+pub enum TaskError {
+    /// A setting or an input is invalid; the message names the value and what is allowed.
+    #[error("{0}")]
+    Input(String),
+    /// The model refused a parameter.
+    #[error(transparent)]
+    Model(#[from] benthic_model::ModelError),
+    /// The analysis refused a setting.
+    #[error(transparent)]
+    Analysis(#[from] benthic_analysis::AnalysisError),
+    /// The learning crate failed.
+    #[cfg(feature = "learning")]
+    #[error(transparent)]
+    Learning(#[from] benthic_rl::RlError),
+    /// A learning study failed.
+    #[cfg(feature = "learning")]
+    #[error(transparent)]
+    Study(#[from] benthic_rl::study::SweepError),
+    /// The robot rig refused its configuration.
+    #[cfg(feature = "robot")]
+    #[error(transparent)]
+    Robot(#[from] benthic_robot::RobotError),
+    /// A tracking file or a kinematics setting is bad.
+    #[cfg(feature = "kinematics")]
+    #[error(transparent)]
+    Kinematics(#[from] benthic_kinematics::KinematicsError),
+    /// A computation failed for a reason that is not the input's.
+    #[error("{0}")]
+    Failed(String),
+}
+
+impl TaskError {
+    /// Whether the error is the user's input (as opposed to a failure of the machine or the code).
+    pub fn is_input(&self) -> bool {
+        match self {
+            TaskError::Failed(_) => false,
+            #[cfg(feature = "learning")]
+            TaskError::Learning(_) => true,
+            #[cfg(feature = "learning")]
+            TaskError::Study(e) => !matches!(e, benthic_rl::study::SweepError::Io(_)),
+            _ => true,
+        }
+    }
+}
+
+/// A [`TaskError::Input`] from a message.
+pub fn input(msg: impl Into<String>) -> TaskError {
+    TaskError::Input(msg.into())
+}
+
+/// Checks that `value` is finite and in `[lo, hi]`; the error names the setting and the range.
+pub fn check_range(name: &str, value: f64, lo: f64, hi: f64) -> Result<f64, TaskError> {
+    if value.is_finite() && value >= lo && value <= hi {
+        Ok(value)
+    } else {
+        Err(input(format!(
+            "invalid {name} = {}: expected a finite number in [{lo}, {hi}]",
+            crate::show(value)
+        )))
+    }
+}
+
+/// Checks that a count is in `[lo, hi]`.
+pub fn check_count(name: &str, value: usize, lo: usize, hi: usize) -> Result<usize, TaskError> {
+    if (lo..=hi).contains(&value) {
+        Ok(value)
+    } else {
+        Err(input(format!(
+            "invalid {name} = {value}: expected an integer in [{lo}, {hi}]"
+        )))
+    }
+}

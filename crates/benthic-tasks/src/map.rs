@@ -1,0 +1,59 @@
+//! The map options every map-based task shares (the step map of paper eq. 2 and its drag form).
+
+use crate::{check_range, Result};
+use benthic_model::map::{ImpactRule, StepMap};
+use benthic_model::stance::SweepModel;
+use serde::{Deserialize, Serialize};
+
+/// Placement angle, drag, swept-angle model and impact rule (docs/model.md sections 1 and 4).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct MapSettings {
+    /// Foot placement angle alpha0 (rad), in (0, pi).
+    pub alpha0: f64,
+    /// Nondimensional drag kappa = rho Cd A L / (2 m) (0: no drag).
+    pub kappa: f64,
+    /// Swept angle under drag: `consistent` (the integral of the speed) or `velocity-only`.
+    pub sweep: SweepModel,
+    /// Impact rule: `magnitude` (paper eq. 2, |cos d|) or `signed` (the planar engine's cos d).
+    pub impact: ImpactRule,
+}
+
+impl Default for MapSettings {
+    fn default() -> Self {
+        MapSettings {
+            alpha0: 2.25,
+            kappa: 0.0,
+            sweep: SweepModel::Consistent,
+            impact: ImpactRule::Magnitude,
+        }
+    }
+}
+
+/// The largest drag accepted: far past the critical kappa ~ 0.21 where bistability ends.
+pub const KAPPA_MAX: f64 = 100.0;
+/// The largest torque accepted: past gamma ~ 1.5 the walking orbits are chaotic, and at 100 a
+/// single stance sweeps about 16 turns.
+pub const GAMMA_MAX: f64 = 100.0;
+
+impl MapSettings {
+    /// Checks every field.
+    pub fn validate(&self) -> Result<()> {
+        check_range("alpha0", self.alpha0, 1e-9, std::f64::consts::PI - 1e-9)?;
+        check_range("kappa", self.kappa, 0.0, KAPPA_MAX)?;
+        Ok(())
+    }
+
+    /// The validated map at torque `gamma`.
+    pub fn map(&self, gamma: f64) -> Result<StepMap> {
+        self.validate()?;
+        check_range("gamma", gamma, 0.0, GAMMA_MAX)?;
+        Ok(StepMap::new(
+            self.alpha0,
+            gamma,
+            self.kappa,
+            self.sweep,
+            self.impact,
+        )?)
+    }
+}
