@@ -1,1 +1,288 @@
-//! (being migrated)
+//! Fig. 1C (the pelvis path with footfalls) and Fig. 1D (leg angles and speed) of one individual.
+
+use crate::style::{self as plot, perr, ACCENT, MUTED, STABLE, UNSTABLE};
+use crate::{Figure, Result};
+use benthic_kinematics::reduce::Analysis;
+use benthic_model::engine::Leg;
+use plotters::coord::Shift;
+use plotters::prelude::*;
+
+/// Fig. 1C: the smoothed pelvis path with the footfalls, nondimensional, travel to the right.
+pub struct PathFigure {
+    title: String,
+    path: Vec<(f64, f64)>,
+    left: Vec<(f64, f64)>,
+    right: Vec<(f64, f64)>,
+}
+
+impl PathFigure {
+    /// The figure of one individual's reduction.
+    pub fn new(name: &str, a: &Analysis) -> Self {
+        let s = &a.series;
+        let n = s.x.len();
+        let (x0, y0) = (s.x[0], s.y[0]);
+        let ang = (s.y[n - 1] - y0).atan2(s.x[n - 1] - x0);
+        let (sn, cs) = ang.sin_cos();
+        // Rotate so the net travel runs along +x.
+        let rot = |x: f64, y: f64| {
+            let (dx, dy) = (x - x0, y - y0);
+            (cs * dx + sn * dy, -sn * dx + cs * dy)
+        };
+        let path = (0..n).map(|k| rot(s.x[k], s.y[k])).collect();
+        let pick = |leg: Leg| {
+            a.steps
+                .iter()
+                .filter(|st| st.leg == leg)
+                .map(|st| rot(st.footfall[0], st.footfall[1]))
+                .collect()
+        };
+        PathFigure {
+            title: format!("Fig. 1C ({name}): pelvis path and footfalls"),
+            path,
+            left: pick(Leg::Left),
+            right: pick(Leg::Right),
+        }
+    }
+}
+
+impl Figure for PathFigure {
+    fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<()>
+    where
+        DB::ErrorType: 'static,
+    {
+        let all = self.path.iter().chain(&self.left).chain(&self.right);
+        let (mut x0, mut x1, mut y0, mut y1) = (
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+        );
+        for &(x, y) in all {
+            x0 = x0.min(x);
+            x1 = x1.max(x);
+            y0 = y0.min(y);
+            y1 = y1.max(y);
+        }
+        let xr = plot::padded(x0, x1, 0.03);
+        // Equal scales: the plotting area is about 900 x 250 px.
+        let half = 0.5 * (xr.end - xr.start) * 250.0 / 900.0;
+        let ym = 0.5 * (y0 + y1);
+        let yr = (ym - half.max(0.6 * (y1 - y0)))..(ym + half.max(0.6 * (y1 - y0)));
+        let mut chart = ChartBuilder::on(root)
+            .margin(20)
+            .caption(&self.title, plot::label_font(20))
+            .x_label_area_size(50)
+            .y_label_area_size(60)
+            .build_cartesian_2d(xr, yr)
+            .map_err(perr)?;
+        chart
+            .configure_mesh()
+            .disable_mesh()
+            .x_desc("distance along the path / L")
+            .y_desc("lateral / L")
+            .axis_desc_style(plot::label_font(18))
+            .label_style(plot::label_font(15))
+            .draw()
+            .map_err(perr)?;
+        chart
+            .draw_series(LineSeries::new(
+                self.path.iter().copied(),
+                plot::line(STABLE, 2),
+            ))
+            .map_err(perr)?
+            .label("pelvis")
+            .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], STABLE.stroke_width(2)));
+        chart
+            .draw_series(
+                self.left
+                    .iter()
+                    .map(|&p| Circle::new(p, 6, ACCENT.stroke_width(2))),
+            )
+            .map_err(perr)?
+            .label("left footfalls")
+            .legend(|(x, y)| Circle::new((x + 10, y), 6, ACCENT.stroke_width(2)));
+        chart
+            .draw_series(
+                self.right
+                    .iter()
+                    .map(|&p| Circle::new(p, 6, UNSTABLE.stroke_width(2))),
+            )
+            .map_err(perr)?
+            .label("right footfalls")
+            .legend(|(x, y)| Circle::new((x + 10, y), 6, UNSTABLE.stroke_width(2)));
+        plot::draw_legend(&mut chart, SeriesLabelPosition::UpperLeft, 14)?;
+        Ok(())
+    }
+}
+
+/// Fig. 1D: leg angles against nondimensional time with the mean placement angle, and an inset of
+/// the pelvis speed with the steady-speed line `v*`.
+pub struct AngleFigure {
+    title: String,
+    left: Vec<(f64, f64)>,
+    right: Vec<(f64, f64)>,
+    speed: Vec<(f64, f64)>,
+    alpha0: f64,
+    v_star: f64,
+    window: (f64, f64),
+}
+
+impl AngleFigure {
+    /// The figure of one individual's reduction.
+    pub fn new(name: &str, a: &Analysis) -> Self {
+        let s = &a.series;
+        let z = |v: &[f64]| {
+            s.time
+                .iter()
+                .copied()
+                .zip(v.iter().copied())
+                .collect::<Vec<_>>()
+        };
+        AngleFigure {
+            title: format!("Fig. 1D ({name}): leg angles"),
+            left: z(&s.alpha_left),
+            right: z(&s.alpha_right),
+            speed: z(&s.speed),
+            alpha0: a.table.alpha_p.mean,
+            v_star: a.v_star,
+            window: a.window,
+        }
+    }
+}
+
+fn range_of(v: &[(f64, f64)]) -> (f64, f64, f64, f64) {
+    v.iter().fold(
+        (
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+        ),
+        |(a, b, c, d), &(x, y)| (a.min(x), b.max(x), c.min(y), d.max(y)),
+    )
+}
+
+impl Figure for AngleFigure {
+    fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<()>
+    where
+        DB::ErrorType: 'static,
+    {
+        let (t0, t1, a0, a1) = {
+            let (t0, t1, a0, a1) = range_of(&self.left);
+            let (_, _, b0, b1) = range_of(&self.right);
+            (t0, t1, a0.min(b0), a1.max(b1))
+        };
+        // Head room above the curves for the inset.
+        let top = a1 + 0.9 * (a1 - a0);
+        let mut chart = ChartBuilder::on(root)
+            .margin(20)
+            .caption(&self.title, plot::label_font(20))
+            .x_label_area_size(50)
+            .y_label_area_size(65)
+            .build_cartesian_2d(t0..t1, (a0 - 0.05 * (a1 - a0))..top)
+            .map_err(perr)?;
+        chart
+            .configure_mesh()
+            .disable_mesh()
+            .x_desc("nondimensional time ω t")
+            .y_desc("leg angle α (rad)")
+            .axis_desc_style(plot::label_font(18))
+            .label_style(plot::label_font(15))
+            .draw()
+            .map_err(perr)?;
+        let (w0, w1) = self.window;
+        for wx in [w0, w1] {
+            chart
+                .draw_series(DashedLineSeries::new(
+                    vec![(wx, a0), (wx, a1)],
+                    4,
+                    4,
+                    MUTED.stroke_width(1),
+                ))
+                .map_err(perr)?;
+        }
+        chart
+            .draw_series(LineSeries::new(
+                self.left.iter().copied(),
+                plot::line(ACCENT, 2),
+            ))
+            .map_err(perr)?
+            .label("left")
+            .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], ACCENT.stroke_width(2)));
+        chart
+            .draw_series(LineSeries::new(
+                self.right.iter().copied(),
+                plot::line(UNSTABLE, 2),
+            ))
+            .map_err(perr)?
+            .label("right")
+            .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], UNSTABLE.stroke_width(2)));
+        chart
+            .draw_series(DashedLineSeries::new(
+                vec![(t0, self.alpha0), (t1, self.alpha0)],
+                8,
+                5,
+                STABLE.stroke_width(2),
+            ))
+            .map_err(perr)?
+            .label(format!("mean placement angle α0 = {:.2}", self.alpha0))
+            .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], STABLE.stroke_width(2)));
+        plot::draw_legend(&mut chart, SeriesLabelPosition::UpperLeft, 14)?;
+        // Inset: speed with v*.
+        let (w, h) = root.dim_in_pixel();
+        let inset = root.clone().shrink(
+            ((w as f64 * 0.48) as u32, (h as f64 * 0.09) as u32),
+            ((w as f64 * 0.48) as u32, (h as f64 * 0.36) as u32),
+        );
+        inset.fill(&WHITE).map_err(perr)?;
+        let (_, _, s0, s1) = range_of(&self.speed);
+        let mut ic = ChartBuilder::on(&inset)
+            .margin(6)
+            .x_label_area_size(32)
+            .y_label_area_size(45)
+            .build_cartesian_2d(t0..t1, (s0.min(self.v_star) * 0.95)..(s1 * 1.05))
+            .map_err(perr)?;
+        ic.configure_mesh()
+            .disable_mesh()
+            .x_desc("ω t")
+            .y_desc("v / (ω L)")
+            .axis_desc_style(plot::label_font(13))
+            .label_style(plot::label_font(12))
+            .draw()
+            .map_err(perr)?;
+        ic.draw_series(LineSeries::new(
+            self.speed.iter().copied(),
+            plot::line(STABLE, 1),
+        ))
+        .map_err(perr)?;
+        ic.draw_series(DashedLineSeries::new(
+            vec![(t0, self.v_star), (t1, self.v_star)],
+            6,
+            4,
+            ACCENT.stroke_width(2),
+        ))
+        .map_err(perr)?;
+        ic.draw_series(std::iter::once(
+            EmptyElement::at((t0 + 0.7 * (t1 - t0), self.v_star))
+                + Text::new(
+                    format!("v* = {:.2}", self.v_star),
+                    (0, 6),
+                    plot::label_font(13).color(&ACCENT),
+                ),
+        ))
+        .map_err(perr)?;
+        inset
+            .draw(&Rectangle::new(
+                [
+                    (0, 0),
+                    (
+                        inset.dim_in_pixel().0 as i32 - 1,
+                        inset.dim_in_pixel().1 as i32 - 1,
+                    ),
+                ],
+                BLACK.stroke_width(1),
+            ))
+            .map_err(perr)?;
+        Ok(())
+    }
+}

@@ -4,7 +4,7 @@
 
 use crate::style::{self as plot, leg_colour, perr, MUTED, STABLE};
 use crate::Result;
-use benthic_model::engine::Leg;
+use benthic_model::engine::{Leg, Walker};
 use benthic_model::vec2::Vec2;
 use benthic_tasks::simulate::Simulation;
 use plotters::coord::types::RangedCoordf64;
@@ -64,6 +64,46 @@ impl WalkerScene {
             stance: Some((s.stance_leg, (s.foot_x / l, s.foot_y / l))),
             swing: Some((swing, (body.0 + dir.x, body.1 + dir.y))),
             lateral_bound: None,
+        }
+    }
+
+    /// The scene of an engine walker now (the learning environment's episode, Python's
+    /// `Walker.render()`): the path sampled at 8 points a stance, every foot placed, the last
+    /// stance leg and the swing leg, in lengths of the walker's leg; `lateral_bound` (in L) draws
+    /// the environment's bounds.
+    pub fn of_walker(walker: &Walker, lateral_bound: Option<f64>) -> Self {
+        let l = walker.body.leg_length;
+        let samples = walker.sample(8);
+        let now = walker.state;
+        let body = (now.position.x / l, now.position.y / l);
+        let last = walker.stances.last();
+        let stance = last.map(|st| (st.command.leg, (st.foot.x / l, st.foot.y / l)));
+        let swing = match (last, samples.last()) {
+            (Some(st), Some(s)) => {
+                let leg = st.command.leg.other();
+                let alpha = if leg == Leg::Left {
+                    s.alpha_left
+                } else {
+                    s.alpha_right
+                };
+                let (sa, ca) = alpha.sin_cos();
+                let dir = Vec2::new(leg.sign() * sa, -ca).rotated(now.heading);
+                Some((leg, (body.0 + dir.x, body.1 + dir.y)))
+            }
+            _ => None,
+        };
+        WalkerScene {
+            trail: samples.iter().map(|q| (q.x / l, q.y / l)).collect(),
+            feet: walker
+                .stances
+                .iter()
+                .map(|st| (st.foot.x / l, st.foot.y / l, st.command.leg))
+                .collect(),
+            body,
+            heading: now.heading,
+            stance,
+            swing,
+            lateral_bound,
         }
     }
 
@@ -154,6 +194,30 @@ pub struct WalkerFrame {
     pub title: String,
     /// Size in pixels.
     pub size: (u32, u32),
+}
+
+impl WalkerFrame {
+    /// A frame of `size` pixels following the scene: 8 leg lengths across (more if the lateral
+    /// bounds need it), centred on `x = 0` when the scene has lateral bounds and on the body
+    /// otherwise, with the body a quarter of the way down so that more of the path shows behind
+    /// it than ahead.
+    pub fn following(scene: WalkerScene, title: String, size: (u32, u32)) -> Self {
+        let half = scene.lateral_bound.map_or(4.0, |b| (b + 1.0).max(4.0));
+        let cx = if scene.lateral_bound.is_some() {
+            0.0
+        } else {
+            scene.body.0
+        };
+        let height = 2.0 * half * f64::from(size.1.max(1)) / f64::from(size.0.max(1));
+        let y_range = (scene.body.1 - 0.75 * height, scene.body.1 + 0.25 * height);
+        WalkerFrame {
+            scene,
+            x_range: (cx - half, cx + half),
+            y_range,
+            title,
+            size,
+        }
+    }
 }
 
 impl crate::Figure for WalkerFrame {

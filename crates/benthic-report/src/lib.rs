@@ -35,6 +35,21 @@ pub enum ReportError {
     /// A figure could not be drawn.
     #[error(transparent)]
     Figure(#[from] benthic_figures::FigureError),
+    /// A file the report reads back (a committed dataset, a result) could not be read.
+    #[error("{0}")]
+    Read(String),
+}
+
+impl From<std::io::Error> for ReportError {
+    fn from(e: std::io::Error) -> Self {
+        ReportError::Read(e.to_string())
+    }
+}
+
+impl From<serde_json::Error> for ReportError {
+    fn from(e: serde_json::Error) -> Self {
+        ReportError::Read(e.to_string())
+    }
 }
 
 impl ReportError {
@@ -44,7 +59,7 @@ impl ReportError {
             ReportError::Task(e) => e.is_input(),
             // An output path the user chose cannot be written: their input too.
             ReportError::Io(_) => true,
-            ReportError::Figure(_) => false,
+            ReportError::Figure(_) | ReportError::Read(_) => false,
         }
     }
 }

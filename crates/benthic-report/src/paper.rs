@@ -107,3 +107,63 @@ pub const NUMBERS: &[PaperNumber] = &[
 pub fn number(id: &str) -> Option<f64> {
     NUMBERS.iter().find(|n| n.id == id).map(|n| n.value)
 }
+
+/// One entry of the index: a figure or table with the paper's caption.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Entry {
+    /// Heading.
+    pub title: String,
+    /// The paper's caption (or the claim being reproduced).
+    pub paper: String,
+    /// Images, relative to the output folder.
+    pub images: Vec<std::path::PathBuf>,
+    /// Markdown body: tables, numbers, notes.
+    pub body: String,
+    /// Data files, relative to the output folder.
+    pub data: Vec<std::path::PathBuf>,
+}
+
+/// The data files (CSV, JSON, TOML, Markdown) among `files`, relative to `out`.
+pub fn data_files(out: &std::path::Path, files: &crate::Written) -> Vec<std::path::PathBuf> {
+    files.with_extensions(out, &["csv", "json", "toml", "md"])
+}
+
+/// The PNG and GIF images among `files`, and the data files, relative to `out`.
+pub fn images_and_data(
+    out: &std::path::Path,
+    files: &crate::Written,
+) -> (Vec<std::path::PathBuf>, Vec<std::path::PathBuf>) {
+    (
+        files.with_extensions(out, &["png", "gif"]),
+        data_files(out, files),
+    )
+}
+
+/// The paper's Table 1: per skate, `(mean, sd)` of v_m, phi (deg), alpha_p (rad) and slip per step
+/// (in leg lengths), averaged over 10 steps excluding the initial acceleration.
+pub const TABLE1: [[(f64, f64); 4]; 3] = [
+    [(1.3, 0.2), (162.0, 34.0), (2.19, 0.7), (0.088, 0.1)],
+    [(1.38, 0.16), (170.0, 10.0), (2.21, 0.1), (0.12, 0.14)],
+    [(1.24, 0.3), (186.0, 10.0), (2.33, 0.02), (0.006, 0.06)],
+];
+
+/// The paper's Table 1 in its own layout (bold mean, sd in parentheses), as printed.
+pub fn table1_markdown() -> String {
+    let mut s =
+        String::from("| Skate | v_m | phi | alpha_p | slip/step |\n|---|---|---|---|---|\n");
+    for (k, [v, phi, a, slip]) in TABLE1.iter().enumerate() {
+        s += &format!(
+            "| {} | **{}** ({}) | **{}°** ({}°) | **{}** ({}) | **{}** ({}) |\n",
+            k + 1,
+            v.0,
+            v.1,
+            phi.0,
+            phi.1,
+            a.0,
+            a.1,
+            slip.0,
+            slip.1
+        );
+    }
+    s
+}

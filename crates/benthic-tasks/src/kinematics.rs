@@ -1,1 +1,228 @@
-//! (being migrated)
+//! The animal kinematics pipeline (paper Methods, Fig. 1C-D, Table 1): tracked pelvis, mouth and
+//! leg tips from Kinovea, DeepLabCut or a plain CSV, smoothed by MATLAB-rule LOESS, reduced to the
+//! per-individual means and standard deviations of Table 1.
+
+use crate::{input, Result};
+use benthic_kinematics::reduce::Analysis;
+use benthic_kinematics::track::{BodyParts, Format, PrepareOptions, ReadOptions, Track, View};
+use benthic_kinematics::{process_file, AnalysisOptions};
+use serde::{Deserialize, Serialize};
+use std::path::PathBuf;
+
+/// The direction of the file's y axis.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum YAxis {
+    /// y grows upward.
+    Up,
+    /// y grows downward (image rows).
+    Down,
+}
+
+/// The files and how to read and reduce them.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct KinematicsSettings {
+    /// Tracked files, one individual each.
+    pub files: Vec<PathBuf>,
+    /// File format (none: detect from the header).
+    pub format: Option<Format>,
+    /// Pixels per centimetre (files in pixels that do not carry it).
+    pub px_per_cm: Option<f64>,
+    /// Frames per second (files that number frames instead of giving times).
+    pub fps: Option<f64>,
+    /// Leg length L (cm) for nondimensional lengths (none: the file's, else 1.15).
+    pub leg_length_cm: Option<f64>,
+    /// Leg-switching frequency omega (Hz) for nondimensional time (none: the file's, else 1.1).
+    pub frequency_hz: Option<f64>,
+    /// Body-part names: pelvis, mouth, left leg tip, right leg tip.
+    pub parts: Vec<String>,
+    /// LOESS span for the pelvis: a fraction of the points (< 1) or a number of points.
+    pub span: f64,
+    /// Steady steps in the statistics.
+    pub steps: usize,
+    /// Longest run of missing frames that is interpolated.
+    pub max_gap: usize,
+    /// DeepLabCut likelihood below which a point is missing.
+    pub pcutoff: f64,
+    /// Direction of the y axis in the file (none: the format's convention).
+    pub y_axis: Option<YAxis>,
+    /// Camera view (a ventral view is mirrored).
+    pub view: View,
+    /// A leg tip is on the ground while its speed is below this fraction of the median pelvis speed.
+    pub stance_threshold: f64,
+    /// Per-step speeds within this fraction of the final speed count as steady.
+    pub steady_tolerance: f64,
+}
+
+impl Default for KinematicsSettings {
+    fn default() -> Self {
+        KinematicsSettings {
+            files: Vec::new(),
+            format: None,
+            px_per_cm: None,
+            fps: None,
+            leg_length_cm: None,
+            frequency_hz: None,
+            parts: ["pelvis", "mouth", "left_foot", "right_foot"]
+                .map(String::from)
+                .to_vec(),
+            span: 0.1,
+            steps: 10,
+            max_gap: 5,
+            pcutoff: 0.6,
+            y_axis: None,
+            view: View::Dorsal,
+            stance_threshold: 0.3,
+            steady_tolerance: 0.02,
+        }
+    }
+}
+
+/// The options of the kinematics crate that the settings stand for.
+pub struct PipelineOptions {
+    /// The forced format, if any.
+    pub format: Option<Format>,
+    /// Reading.
+    pub read: ReadOptions,
+    /// Preparing the track.
+    pub prepare: PrepareOptions,
+    /// The reduction.
+    pub analysis: AnalysisOptions,
+}
+
+impl KinematicsSettings {
+    /// The settings for these files, everything else at its default.
+    pub fn for_files(files: Vec<PathBuf>) -> Self {
+        KinematicsSettings {
+            files,
+            ..KinematicsSettings::default()
+        }
+    }
+
+    /// Checks every field and returns the pipeline's options.
+    pub fn validate(&self) -> Result<PipelineOptions> {
+        if self.parts.len() != 4 || self.parts.iter().any(|p| p.trim().is_empty()) {
+            return Err(input(format!(
+                "invalid parts = {:?}: expected four comma-separated names (pelvis, mouth, left leg tip, right leg tip)",
+                self.parts.join(",")
+            )));
+        }
+        for (name, v) in [("px-per-cm", self.px_per_cm), ("fps", self.fps)] {
+            if let Some(v) = v {
+                if !(v.is_finite() && v > 0.0) {
+                    return Err(input(format!(
+                        "invalid {name} = {}: expected a finite number > 0",
+                        crate::show(v)
+                    )));
+                }
+            }
+        }
+        if !(0.0..=1.0).contains(&self.pcutoff) {
+            return Err(input(format!(
+                "invalid pcutoff = {}: expected a likelihood in [0, 1]",
+                crate::show(self.pcutoff)
+            )));
+        }
+        let prepare = PrepareOptions {
+            parts: BodyParts {
+                pelvis: self.parts[0].trim().into(),
+                mouth: self.parts[1].trim().into(),
+                left_foot: self.parts[2].trim().into(),
+                right_foot: self.parts[3].trim().into(),
+            },
+            px_per_cm: self.px_per_cm,
+            fps: self.fps,
+            y_down: self.y_axis.map(|y| y == YAxis::Down),
+            view: self.view,
+            max_gap: self.max_gap,
+            ..PrepareOptions::default()
+        };
+        let analysis = AnalysisOptions {
+            leg_length_cm: self.leg_length_cm,
+            frequency_hz: self.frequency_hz,
+            span: self.span,
+            steps: self.steps,
+            stance_threshold: self.stance_threshold,
+            steady_tolerance: self.steady_tolerance,
+            ..AnalysisOptions::default()
+        };
+        analysis.validate()?;
+        Ok(PipelineOptions {
+            format: self.format,
+            read: ReadOptions {
+                pcutoff: self.pcutoff,
+            },
+            prepare,
+            analysis,
+        })
+    }
+}
+
+/// One individual's result.
+pub struct Individual {
+    /// Name (the file stem).
+    pub name: String,
+    /// The prepared track.
+    pub track: Track,
+    /// The reduction.
+    pub analysis: Analysis,
+}
+
+/// Every individual, and what the pipeline had to repair or could not find.
+pub struct KinematicsResult {
+    /// One per file, in order.
+    pub individuals: Vec<Individual>,
+    /// Notes on interpolated gaps, trimmed frames and short steady parts, one line each.
+    pub warnings: Vec<String>,
+}
+
+/// Reads and reduces every file.
+pub fn run(a: &KinematicsSettings) -> Result<KinematicsResult> {
+    let o = a.validate()?;
+    if a.files.is_empty() {
+        return Err(input(
+            "no input files: give one or more tracked CSV files (or --synth DIR)",
+        ));
+    }
+    let mut individuals = Vec::new();
+    let mut warnings = Vec::new();
+    let mut names = std::collections::HashSet::new();
+    for f in &a.files {
+        let (track, analysis) = process_file(f, o.format, &o.read, &o.prepare, &o.analysis)?;
+        let mut name = f
+            .file_stem()
+            .map(|s| s.to_string_lossy().to_string())
+            .unwrap_or_else(|| "track".into());
+        while !names.insert(name.clone()) {
+            name.push('_');
+        }
+        for g in &track.gaps {
+            warnings.push(format!(
+                "{}: interpolated {} missing frame(s) of {} between rows {} and {}",
+                track.file, g.frames, g.part, g.after_row, g.before_row
+            ));
+        }
+        if track.trimmed != (0, 0) {
+            warnings.push(format!(
+                "{}: trimmed {} frame(s) at the start and {} at the end (a point missing)",
+                track.file, track.trimmed.0, track.trimmed.1
+            ));
+        }
+        if analysis.used_steps < a.steps {
+            warnings.push(format!(
+                "{}: only {} steady step(s) found, statistics over those (asked for {})",
+                track.file, analysis.used_steps, a.steps
+            ));
+        }
+        individuals.push(Individual {
+            name,
+            track,
+            analysis,
+        });
+    }
+    Ok(KinematicsResult {
+        individuals,
+        warnings,
+    })
+}

@@ -19,6 +19,7 @@
 
 pub mod basins;
 pub mod bifurcation;
+pub mod capabilities;
 pub mod drag;
 mod error;
 pub mod fixed_points;

@@ -14,6 +14,8 @@ use indicatif::{ProgressBar, ProgressStyle};
 use serde_json::json;
 use std::path::{Path, PathBuf};
 
+pub use benthic_report::paper::Entry;
+
 /// Regenerates every figure and table of the paper that the project can make.
 #[derive(clap::Args, Debug)]
 #[command(
@@ -27,20 +29,6 @@ pub struct Args {
     /// Shorter runs where a job is long (learning, sweeps).
     #[arg(long)]
     pub quick: bool,
-}
-
-/// One entry of the index: a figure or table with the paper's caption.
-pub struct Entry {
-    /// Heading.
-    pub title: String,
-    /// The paper's caption (or the claim being reproduced).
-    pub paper: String,
-    /// Images, relative to the output folder.
-    pub images: Vec<PathBuf>,
-    /// Markdown body: tables, numbers, notes.
-    pub body: String,
-    /// Data files, relative to the output folder.
-    pub data: Vec<PathBuf>,
 }
 
 fn rel(out: &Path, files: &Written) -> (Vec<PathBuf>, Vec<PathBuf>) {
@@ -279,7 +267,7 @@ pub fn run(a: &Args) -> Result<()> {
         0,
         (
             "Fig. 1, Table 1: kinematics pipeline",
-            Box::new(move |o: &Path| super::kinematics::reproduce_entries(o, quick)),
+            Box::new(move |o: &Path| Ok(benthic_report::kinematics::entries(o, quick)?)),
         ),
     );
     jobs.push((
@@ -292,7 +280,7 @@ pub fn run(a: &Args) -> Result<()> {
     ));
     jobs.push((
         "Fig. 6: the robot rig",
-        Box::new(move |o: &Path| super::robot::reproduce_entries(o, quick)),
+        Box::new(move |o: &Path| Ok(benthic_report::robot::entries(o, quick)?)),
     ));
     jobs.push((
         "Fig. S2 and beyond: drag, two-parameter diagrams, basins, orbit diagram",
