@@ -12,7 +12,7 @@ use crate::fixed_points::{fixed_points, SearchOptions};
 use crate::orbit_diagram::period_of;
 use benthic_model::map::StepMap;
 use rayon::prelude::*;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 /// The three walking fixed points of a bistable torque.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
@@ -134,18 +134,20 @@ pub fn steps_to_converge(
     }
 }
 
-/// Where a start ends.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
-#[serde(rename_all = "snake_case")]
-pub enum Outcome {
-    /// The slow stable gait.
-    Slow,
-    /// The fast stable gait.
-    Fast,
-    /// A stable periodic gait of period > 1.
-    Periodic,
-    /// No periodic attractor recognised.
-    Aperiodic,
+benthic_model::named_enum! {
+    /// Where a start ends.
+    #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+    #[serde(rename_all = "snake_case")]
+    pub enum Outcome: "outcome" {
+        /// The slow stable gait.
+        Slow = "slow",
+        /// The fast stable gait.
+        Fast = "fast",
+        /// A stable periodic gait of period > 1.
+        Periodic = "periodic",
+        /// No periodic attractor recognised.
+        Aperiodic = "aperiodic",
+    }
 }
 
 /// One cell of a basin picture.

@@ -1,6 +1,10 @@
 //! Pseudo-arclength continuation of fixed points and period-`k` orbits (BifurcationKit's
 //! vocabulary: a [`Branch`] of points with stability, and [`SpecialPoint`]s refined by bisection).
 //!
+//! Everything here works on any one-parameter family of maps through [`ContinuableMap`]
+//! ([`CycleProblem`], [`fixed_point_branch`], [`follow_period_doublings`]); the step map of
+//! eq. (2) is the [`StepMapFamily`], wrapped by [`OrbitProblem`] and the functions taking it.
+//!
 //! The unknown is `z = (v_1, ..., v_k, p)`. From a point and its unit tangent the predictor steps
 //! `h` along the tangent and Newton corrects on the hyperplane normal to it, so the branch passes
 //! through turning points (folds) in `p`. Between consecutive points, sign changes of the test
@@ -15,11 +19,13 @@
 //! | period doubling | multiplier `= -1` |
 //! | kink | `cos d = 0` at a point of the orbit: the map is not smooth there |
 
-use crate::orbit::{cycle_multiplier, cycle_residual, minimal_period, Parameter};
+pub use crate::orbit::{ContinuableMap, StepMapFamily};
+
+use crate::orbit::{minimal_period, Parameter};
 use crate::Stability;
 use benthic_model::map::StepMap;
 use nalgebra::{DMatrix, DVector};
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 /// Settings of a continuation run.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
@@ -73,20 +79,22 @@ pub struct BranchPoint {
     pub stability: Stability,
 }
 
-/// The kinds of special point.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
-#[serde(rename_all = "snake_case")]
-pub enum SpecialKind {
-    /// Saddle-node: the branch turns back in the parameter, multiplier 1.
-    Fold,
-    /// The fold at `gamma = 0` where the zero-cost gait is born (a double root).
-    ZeroCostFold,
-    /// Multiplier 1 without a turn.
-    BranchPoint,
-    /// Multiplier -1: a period-`2k` branch emanates.
-    PeriodDoubling,
-    /// `cos d = 0` at a point of the orbit: the map is not differentiable there.
-    Kink,
+benthic_model::named_enum! {
+    /// The kinds of special point.
+    #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+    #[serde(rename_all = "snake_case")]
+    pub enum SpecialKind: "special point kind" {
+        /// Saddle-node: the branch turns back in the parameter, multiplier 1.
+        Fold = "fold",
+        /// The fold at `gamma = 0` where the zero-cost gait is born (a double root).
+        ZeroCostFold = "zero_cost_fold",
+        /// Multiplier 1 without a turn.
+        BranchPoint = "branch_point",
+        /// Multiplier -1: a period-`2k` branch emanates.
+        PeriodDoubling = "period_doubling",
+        /// `cos d = 0` at a point of the orbit: the map is not differentiable there.
+        Kink = "kink",
+    }
 }
 
 impl SpecialKind {
@@ -123,29 +131,34 @@ pub struct SpecialPoint {
     pub v_tolerance: f64,
 }
 
-/// How a branch ended.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
-#[serde(rename_all = "snake_case")]
-pub enum BranchEnd {
-    /// It left the parameter range.
-    ParameterBound,
-    /// It left the speed range.
-    SpeedBound,
-    /// It came back to its start.
-    Closed,
-    /// The orbit collapsed to a lower period (it ended on a period doubling of that orbit).
-    Collapsed,
-    /// The step length fell below `h_min`.
-    StepTooSmall,
-    /// `max_points` reached.
-    MaxPoints,
+benthic_model::named_enum! {
+    /// How a branch ended.
+    #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+    #[serde(rename_all = "snake_case")]
+    pub enum BranchEnd: "branch end" {
+        /// It left the parameter range.
+        ParameterBound = "parameter_bound",
+        /// It left the speed range.
+        SpeedBound = "speed_bound",
+        /// It came back to its start.
+        Closed = "closed",
+        /// The orbit collapsed to a lower period (it ended on a period doubling of that orbit).
+        Collapsed = "collapsed",
+        /// The step length fell below `h_min`.
+        StepTooSmall = "step_too_small",
+        /// `max_points` reached.
+        MaxPoints = "max_points",
+    }
 }
 
 /// A branch of fixed points or periodic orbits.
+///
+/// `P` labels the continuation parameter: a [`Parameter`] for the step map, `()` for the branches
+/// of any other [`ContinuableMap`] (see [`Branch::with_parameter`]).
 #[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct Branch {
+pub struct Branch<P = Parameter> {
     /// The continuation parameter.
-    pub parameter: Parameter,
+    pub parameter: P,
     /// Period `k` of the orbits.
     pub period: usize,
     /// Points in order along the branch.
@@ -156,34 +169,45 @@ pub struct Branch {
     pub ends: (BranchEnd, BranchEnd),
 }
 
-/// The system being continued: a period-`k` orbit of `map` in `parameter`.
+impl<P> Branch<P> {
+    /// The same branch with another parameter label.
+    pub fn with_parameter<Q>(self, parameter: Q) -> Branch<Q> {
+        Branch {
+            parameter,
+            period: self.period,
+            points: self.points,
+            special_points: self.special_points,
+            ends: self.ends,
+        }
+    }
+}
+
+/// The system being continued: a period-`k` orbit of any [`ContinuableMap`].
+///
+/// The unknown is `z = (x_1, ..., x_k, p)`; the residual is `f(x_j; p) - x_{j+1}` (indices mod `k`),
+/// eq. (4) for a fixed point of the step map.
 #[derive(Debug, Clone, Copy)]
-pub struct OrbitProblem {
-    /// The map (its value of `parameter` is overridden by `z`).
-    pub map: StepMap,
-    /// The continuation parameter.
-    pub parameter: Parameter,
+pub struct CycleProblem<M> {
+    /// The map.
+    pub map: M,
     /// The period.
     pub period: usize,
 }
 
-impl OrbitProblem {
-    fn map_at(&self, z: &[f64]) -> StepMap {
-        self.parameter.set(&self.map, z[self.period])
+impl<M: ContinuableMap> CycleProblem<M> {
+    /// Period-`period` orbits of `map`.
+    pub fn new(map: M, period: usize) -> Self {
+        CycleProblem { map, period }
     }
 
     /// Residual and Jacobian `[dG/dx dG/dp]` at `z`.
     fn residual_jacobian(&self, z: &[f64]) -> (DVector<f64>, DMatrix<f64>) {
         let k = self.period;
-        let map = self.map_at(z);
-        let x = &z[..k];
-        let g = DVector::from_vec(cycle_residual(&map, x));
+        let (x, p) = (&z[..k], z[k]);
+        let g = DVector::from_iterator(k, (0..k).map(|j| self.map.value(x[j], p) - x[(j + 1) % k]));
         let mut j = DMatrix::zeros(k, k + 1);
         for i in 0..k {
-            let (mu, dp) = (
-                map.multiplier(x[i]),
-                self.parameter.map_derivative(&map, x[i]),
-            );
+            let (mu, dp) = (self.map.d_state(x[i], p), self.map.d_param(x[i], p));
             j[(i, i)] += mu;
             j[(i, (i + 1) % k)] -= 1.0;
             j[(i, k)] = dp;
@@ -201,11 +225,10 @@ impl OrbitProblem {
         bordered_tangent(&self.residual_jacobian(z).1, previous)
     }
 
-    /// The branch point at `z`.
+    /// The branch point at `z`; its multiplier is the product of `df/dx` along the orbit.
     pub fn point(&self, z: &[f64]) -> BranchPoint {
         let k = self.period;
-        let map = self.map_at(z);
-        let multiplier = cycle_multiplier(&map, &z[..k]);
+        let multiplier = z[..k].iter().map(|&x| self.map.d_state(x, z[k])).product();
         BranchPoint {
             param: z[k],
             orbit: z[..k].to_vec(),
@@ -214,16 +237,169 @@ impl OrbitProblem {
         }
     }
 
-    /// `cos d` at each point of the orbit (kink test functions).
-    fn cos_deltas(&self, z: &[f64]) -> Vec<f64> {
-        let map = self.map_at(z);
-        z[..self.period]
+    /// Continues the orbit `z0 = (x_1..x_k, p)` in both directions from the tangent `t0`.
+    pub fn continue_both_ways(
+        &self,
+        z0: &[f64],
+        t0: &[f64],
+        settings: &ContinuationSettings,
+    ) -> Branch<()> {
+        let fwd = trace(self, z0, t0, settings, None);
+        let back_t: Vec<f64> = t0.iter().map(|x| -x).collect();
+        let bwd = if fwd.end == BranchEnd::Closed {
+            None
+        } else {
+            Some(trace(self, z0, &back_t, settings, None))
+        };
+        let mut zs: Vec<Vec<f64>> = Vec::new();
+        let mut ts: Vec<Vec<f64>> = Vec::new();
+        let start_end = match &bwd {
+            Some(b) => {
+                for (z, t) in b.z.iter().zip(&b.t).skip(1).rev() {
+                    zs.push(z.clone());
+                    ts.push(t.iter().map(|x| -x).collect());
+                }
+                b.end
+            }
+            None => BranchEnd::Closed,
+        };
+        zs.extend(fwd.z.iter().cloned());
+        ts.extend(fwd.t.iter().cloned());
+        assemble(self, zs, ts, (start_end, fwd.end))
+    }
+
+    /// Continues from `z0` in the direction `t0` only (used for branches born at a bifurcation).
+    pub fn continue_one_way(
+        &self,
+        z0: &[f64],
+        t0: &[f64],
+        settings: &ContinuationSettings,
+    ) -> Branch<()> {
+        let tr = trace(self, z0, t0, settings, Some(settings.h_init));
+        assemble(self, tr.z, tr.t, (BranchEnd::Collapsed, tr.end))
+    }
+
+    /// The period-`2k` branch born at a period doubling `pd` of this problem's period-`k` orbits.
+    ///
+    /// The start is the doubled orbit; the first step leaves it along the flip eigenvector
+    /// `(e, -e)` with `e_{j+1} = f'(x_j) e_j`, which is orthogonal to the doubled old branch, so
+    /// the corrector lands on the new one.
+    pub fn period_doubled_branch(
+        &self,
+        pd: &SpecialPoint,
+        settings: &ContinuationSettings,
+    ) -> Branch<()> {
+        let k = pd.period;
+        let mut e = vec![1.0; k];
+        for j in 1..k {
+            e[j] = e[j - 1] * self.map.d_state(pd.orbit[j - 1], pd.param);
+        }
+        let mut z0: Vec<f64> = pd.orbit.iter().chain(pd.orbit.iter()).copied().collect();
+        z0.push(pd.param);
+        let mut t0: Vec<f64> = e
             .iter()
-            .map(|&v| map.impact_angle(v).cos())
-            .collect()
+            .chain(e.iter().map(|x| -x).collect::<Vec<_>>().iter())
+            .copied()
+            .collect();
+        t0.push(0.0);
+        let n = t0.iter().map(|x| x * x).sum::<f64>().sqrt();
+        t0.iter_mut().for_each(|x| *x /= n);
+        let problem = CycleProblem::new(&self.map, 2 * k);
+        // Leave the doubled orbit with a step large enough to be clearly off it.
+        let h = settings.h_init.max(1e-3);
+        let pred = axpy(&z0, h, &t0);
+        let z1 = match problem.correct(&pred, &pred, &t0) {
+            Some(z) => z,
+            None => {
+                return Branch {
+                    parameter: (),
+                    period: 2 * k,
+                    points: vec![],
+                    special_points: vec![],
+                    ends: (BranchEnd::StepTooSmall, BranchEnd::StepTooSmall),
+                }
+            }
+        };
+        let t1 = problem.tangent(&z1, &t0).unwrap_or(t0.clone());
+        // Orient the branch away from the bifurcation.
+        let away: f64 = t1
+            .iter()
+            .zip(z1.iter().zip(&z0))
+            .map(|(t, (a, b))| t * (a - b))
+            .sum();
+        let t1: Vec<f64> = if away < 0.0 {
+            t1.iter().map(|x| -x).collect()
+        } else {
+            t1
+        };
+        let mut branch = problem.continue_one_way(&z1, &t1, settings);
+        // Prepend the bifurcation point itself so the branch starts where it is born.
+        branch.points.insert(0, problem.point(&z0));
+        branch
     }
 }
 
+/// The system being continued: a period-`k` orbit of the step map `map` in `parameter`
+/// (the [`CycleProblem`] of the [`StepMapFamily`]).
+#[derive(Debug, Clone, Copy)]
+pub struct OrbitProblem {
+    /// The map (its value of `parameter` is overridden by `z`).
+    pub map: StepMap,
+    /// The continuation parameter.
+    pub parameter: Parameter,
+    /// The period.
+    pub period: usize,
+}
+
+impl OrbitProblem {
+    /// The step map as a family in the continuation parameter.
+    pub fn family(&self) -> StepMapFamily {
+        StepMapFamily {
+            map: self.map,
+            parameter: self.parameter,
+        }
+    }
+
+    /// The generic problem this one is.
+    pub fn cycles(&self) -> CycleProblem<StepMapFamily> {
+        CycleProblem::new(self.family(), self.period)
+    }
+
+    /// Newton on `G(z) = 0`, `normal . (z - anchor) = 0`, from `guess`.
+    pub fn correct(&self, guess: &[f64], anchor: &[f64], normal: &[f64]) -> Option<Vec<f64>> {
+        self.cycles().correct(guess, anchor, normal)
+    }
+
+    /// Unit tangent at `z`, oriented along `previous`.
+    pub fn tangent(&self, z: &[f64], previous: &[f64]) -> Option<Vec<f64>> {
+        self.cycles().tangent(z, previous)
+    }
+
+    /// The branch point at `z`.
+    pub fn point(&self, z: &[f64]) -> BranchPoint {
+        self.cycles().point(z)
+    }
+
+    /// A generic branch labelled with this problem's parameter; a fold at `gamma = 0` is the
+    /// zero-cost fold (MODEL.md section 1), which only the step map has.
+    fn label(&self, branch: Branch<()>) -> Branch {
+        let mut branch = branch.with_parameter(self.parameter);
+        mark_zero_cost_folds(&mut branch);
+        branch
+    }
+}
+
+/// Relabels the folds of a `gamma` branch that lie at `gamma = 0` as [`SpecialKind::ZeroCostFold`].
+pub(crate) fn mark_zero_cost_folds(branch: &mut Branch) {
+    if branch.parameter != Parameter::Gamma {
+        return;
+    }
+    for sp in &mut branch.special_points {
+        if sp.kind == SpecialKind::Fold && sp.param.abs() < 1e-9 {
+            sp.kind = SpecialKind::ZeroCostFold;
+        }
+    }
+}
 /// The bordered matrix `[J; t^T]` of pseudo-arclength continuation (`J` is `n-1` by `n`).
 fn bordered(j: &DMatrix<f64>, t: &[f64]) -> DMatrix<f64> {
     let n = j.ncols();
@@ -301,8 +477,8 @@ struct Trace {
     end: BranchEnd,
 }
 
-fn trace(
-    problem: &OrbitProblem,
+fn trace<M: ContinuableMap>(
+    problem: &CycleProblem<M>,
     z0: &[f64],
     t0: &[f64],
     s: &ContinuationSettings,
@@ -408,28 +584,7 @@ pub fn continue_both_ways(
     t0: &[f64],
     settings: &ContinuationSettings,
 ) -> Branch {
-    let fwd = trace(problem, z0, t0, settings, None);
-    let back_t: Vec<f64> = t0.iter().map(|x| -x).collect();
-    let bwd = if fwd.end == BranchEnd::Closed {
-        None
-    } else {
-        Some(trace(problem, z0, &back_t, settings, None))
-    };
-    let mut zs: Vec<Vec<f64>> = Vec::new();
-    let mut ts: Vec<Vec<f64>> = Vec::new();
-    let start_end = match &bwd {
-        Some(b) => {
-            for (z, t) in b.z.iter().zip(&b.t).skip(1).rev() {
-                zs.push(z.clone());
-                ts.push(t.iter().map(|x| -x).collect());
-            }
-            b.end
-        }
-        None => BranchEnd::Closed,
-    };
-    zs.extend(fwd.z.iter().cloned());
-    ts.extend(fwd.t.iter().cloned());
-    assemble(problem, zs, ts, (start_end, fwd.end))
+    problem.label(problem.cycles().continue_both_ways(z0, t0, settings))
 }
 
 /// Continues from `z0` in the direction `t0` only (used for branches born at a bifurcation).
@@ -439,18 +594,21 @@ pub fn continue_one_way(
     t0: &[f64],
     settings: &ContinuationSettings,
 ) -> Branch {
-    let tr = trace(problem, z0, t0, settings, Some(settings.h_init));
-    assemble(problem, tr.z, tr.t, (BranchEnd::Collapsed, tr.end))
+    problem.label(problem.cycles().continue_one_way(z0, t0, settings))
 }
 
-fn assemble(
-    problem: &OrbitProblem,
+/// The points of a branch and, between consecutive points, the special points where a test
+/// function changes sign: `mu - 1` (fold or branch point), `mu + 1` (period doubling), and the
+/// map's kink test at each point of the orbit.
+fn assemble<M: ContinuableMap>(
+    problem: &CycleProblem<M>,
     zs: Vec<Vec<f64>>,
     ts: Vec<Vec<f64>>,
     ends: (BranchEnd, BranchEnd),
-) -> Branch {
+) -> Branch<()> {
     let k = problem.period;
     let points: Vec<BranchPoint> = zs.iter().map(|z| problem.point(z)).collect();
+    let kink = |z: &[f64], j: usize| problem.map.kink_test(z[j], z[k]);
     let mut special = Vec::new();
     for i in 1..zs.len() {
         let (a, b) = (&points[i - 1], &points[i]);
@@ -461,19 +619,14 @@ fn assemble(
         let refine =
             |kind, test: &dyn Fn(&[f64]) -> f64| refine_on_segment(problem, za, zb, kind, test);
         if (a.multiplier - 1.0).signum() != (b.multiplier - 1.0).signum() {
+            // A fold turns back in the parameter; a branch point crosses multiplier 1 without.
             let turned = ts[i - 1][k].signum() != ts[i][k].signum();
             let kind = if turned {
                 SpecialKind::Fold
             } else {
                 SpecialKind::BranchPoint
             };
-            if let Some(mut sp) = refine(kind, &|z| problem.point(z).multiplier - 1.0) {
-                if kind == SpecialKind::Fold
-                    && problem.parameter == Parameter::Gamma
-                    && sp.param.abs() < 1e-9
-                {
-                    sp.kind = SpecialKind::ZeroCostFold;
-                }
+            if let Some(sp) = refine(kind, &|z| problem.point(z).multiplier - 1.0) {
                 special.push(sp);
             }
         }
@@ -484,17 +637,19 @@ fn assemble(
                 special.push(sp);
             }
         }
-        let (ca, cb) = (problem.cos_deltas(za), problem.cos_deltas(zb));
         for j in 0..k {
-            if ca[j].signum() != cb[j].signum() {
-                if let Some(sp) = refine(SpecialKind::Kink, &|z| problem.cos_deltas(z)[j]) {
-                    special.push(sp);
+            if let (Some(ca), Some(cb)) = (kink(za, j), kink(zb, j)) {
+                if ca.signum() != cb.signum() {
+                    let test = |z: &[f64]| kink(z, j).unwrap_or(f64::NAN);
+                    if let Some(sp) = refine(SpecialKind::Kink, &test) {
+                        special.push(sp);
+                    }
                 }
             }
         }
     }
     Branch {
-        parameter: problem.parameter,
+        parameter: (),
         period: k,
         points,
         special_points: special,
@@ -503,8 +658,8 @@ fn assemble(
 }
 
 /// Bisection along the branch between `za` and `zb` on the sign of `test`.
-fn refine_on_segment(
-    problem: &OrbitProblem,
+fn refine_on_segment<M: ContinuableMap>(
+    problem: &CycleProblem<M>,
     za: &[f64],
     zb: &[f64],
     kind: SpecialKind,
@@ -554,8 +709,8 @@ fn refine_on_segment(
     ))
 }
 
-fn special_at(
-    problem: &OrbitProblem,
+fn special_at<M: ContinuableMap>(
+    problem: &CycleProblem<M>,
     z: &[f64],
     kind: SpecialKind,
     param_tolerance: f64,
@@ -576,11 +731,15 @@ fn special_at(
 
 /// The unit tangent of a fixed-point branch at `(v, p)`: the null vector of `[P_v - 1, P_p]`.
 pub fn fixed_point_tangent(problem: &OrbitProblem, v: f64, p: f64) -> Vec<f64> {
-    let map = problem.parameter.set(&problem.map, p);
-    let fv = map.multiplier(v) - 1.0;
-    let fp = problem.parameter.map_derivative(&map, v);
+    fixed_point_tangent_of(&problem.family(), v, p)
+}
+
+/// The unit tangent of the fixed-point branch of any [`ContinuableMap`] at `(x, p)`: the null
+/// vector of `[f_x - 1, f_p]`, in the direction of increasing parameter.
+pub fn fixed_point_tangent_of<M: ContinuableMap>(map: &M, x: f64, p: f64) -> Vec<f64> {
+    let fv = map.d_state(x, p) - 1.0;
+    let fp = map.d_param(x, p);
     let n = fv.hypot(fp);
-    // Prefer the direction of increasing parameter.
     let (tv, tp) = (fp / n, -fv / n);
     if tp < 0.0 || (tp == 0.0 && tv < 0.0) {
         vec![-tv, -tp]
@@ -589,70 +748,72 @@ pub fn fixed_point_tangent(problem: &OrbitProblem, v: f64, p: f64) -> Vec<f64> {
     }
 }
 
-/// The period-`2k` branch born at a period doubling of a period-`k` orbit.
-///
-/// The start is the doubled orbit; the first step leaves it along the flip eigenvector
-/// `(e, -e)` with `e_{j+1} = P'(v_j) e_j`, which is orthogonal to the doubled old branch, so the
-/// corrector lands on the new one.
+/// The fixed-point branch of `map` through the fixed point `x` at parameter `p`, continued both
+/// ways, with its folds, branch points, period doublings and kinks.
+pub fn fixed_point_branch<M: ContinuableMap>(
+    map: &M,
+    x: f64,
+    p: f64,
+    settings: &ContinuationSettings,
+) -> Branch<()> {
+    let t0 = fixed_point_tangent_of(map, x, p);
+    CycleProblem::new(map, 1).continue_both_ways(&[x, p], &t0, settings)
+}
+
+/// The period-`2k` branch born at a period doubling of a period-`k` orbit
+/// (see [`CycleProblem::period_doubled_branch`]).
 pub fn period_doubled_branch(
     base: &OrbitProblem,
     pd: &SpecialPoint,
     settings: &ContinuationSettings,
 ) -> Branch {
-    let k = pd.period;
-    let map = base.parameter.set(&base.map, pd.param);
-    let mut e = vec![1.0; k];
-    for j in 1..k {
-        e[j] = e[j - 1] * map.multiplier(pd.orbit[j - 1]);
-    }
-    let mut z0: Vec<f64> = pd.orbit.iter().chain(pd.orbit.iter()).copied().collect();
-    z0.push(pd.param);
-    let mut t0: Vec<f64> = e
-        .iter()
-        .chain(e.iter().map(|x| -x).collect::<Vec<_>>().iter())
-        .copied()
-        .collect();
-    t0.push(0.0);
-    let n = t0.iter().map(|x| x * x).sum::<f64>().sqrt();
-    t0.iter_mut().for_each(|x| *x /= n);
-    let problem = OrbitProblem {
-        period: 2 * k,
-        ..*base
-    };
-    // Leave the doubled orbit with a step large enough to be clearly off it.
-    let h = settings.h_init.max(1e-3);
-    let pred = axpy(&z0, h, &t0);
-    let z1 = match problem.correct(&pred, &pred, &t0) {
-        Some(z) => z,
-        None => {
-            return Branch {
-                parameter: base.parameter,
-                period: 2 * k,
-                points: vec![],
-                special_points: vec![],
-                ends: (BranchEnd::StepTooSmall, BranchEnd::StepTooSmall),
-            }
-        }
-    };
-    let t1 = problem.tangent(&z1, &t0).unwrap_or(t0.clone());
-    // Orient the branch away from the bifurcation.
-    let away: f64 = t1
-        .iter()
-        .zip(z1.iter().zip(&z0))
-        .map(|(t, (a, b))| t * (a - b))
-        .sum();
-    let t1: Vec<f64> = if away < 0.0 {
-        t1.iter().map(|x| -x).collect()
-    } else {
-        t1
-    };
-    let mut branch = continue_one_way(&problem, &z1, &t1, settings);
-    // Prepend the bifurcation point itself so the branch starts where it is born.
-    let p0 = problem.point(&z0);
-    branch.points.insert(0, p0);
-    branch
+    base.label(base.cycles().period_doubled_branch(pd, settings))
 }
 
+/// Follows the period-doubling cascade: the period-`2k` branches born at every period doubling
+/// of `branches`, then theirs, up to period `max_period`, appended to `branches` (labelled like
+/// the branch they are born on). A branch that joins two period doublings is traced once.
+pub fn follow_period_doublings<M: ContinuableMap, P: Clone>(
+    map: &M,
+    branches: &mut Vec<Branch<P>>,
+    max_period: usize,
+    settings: &ContinuationSettings,
+) {
+    let mut frontier: Vec<usize> = (0..branches.len()).collect();
+    while !frontier.is_empty() {
+        let mut next = Vec::new();
+        for &bi in &frontier {
+            let period = branches[bi].period;
+            if 2 * period > max_period {
+                continue;
+            }
+            let pds: Vec<SpecialPoint> = branches[bi]
+                .special_points
+                .iter()
+                .filter(|p| p.kind == SpecialKind::PeriodDoubling)
+                .cloned()
+                .collect();
+            for pd in pds {
+                let seen = branches.iter().any(|b| {
+                    b.period == 2 * period
+                        && b.points.last().is_some_and(|q| {
+                            (q.param - pd.param).abs() < 1e-6 && (q.orbit[0] - pd.v).abs() < 1e-3
+                        })
+                });
+                if seen {
+                    continue;
+                }
+                let b = CycleProblem::new(map, period).period_doubled_branch(&pd, settings);
+                if b.points.len() > 1 {
+                    next.push(branches.len());
+                    let label = branches[bi].parameter.clone();
+                    branches.push(b.with_parameter(label));
+                }
+            }
+        }
+        frontier = next;
+    }
+}
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -2,8 +2,8 @@
 //! the period-doubled branches born on them.
 
 use crate::continuation::{
-    continue_both_ways, fixed_point_tangent, period_doubled_branch, Branch, ContinuationSettings,
-    OrbitProblem, SpecialKind, SpecialPoint,
+    continue_both_ways, fixed_point_tangent, follow_period_doublings, mark_zero_cost_folds, Branch,
+    ContinuationSettings, OrbitProblem, SpecialKind, SpecialPoint,
 };
 use crate::fixed_points::{fixed_points, SearchOptions};
 use crate::orbit::Parameter;
@@ -216,40 +216,12 @@ pub fn bifurcation_diagram(
             }
         }
     }
-    // Period-doubled branches, period by period.
-    let mut frontier: Vec<usize> = (0..branches.len()).collect();
-    let mut period = 1;
-    while 2 * period <= settings.max_period {
-        let mut next = Vec::new();
-        for &bi in &frontier {
-            let pds: Vec<SpecialPoint> = branches[bi]
-                .special_points
-                .iter()
-                .filter(|p| p.kind == SpecialKind::PeriodDoubling)
-                .cloned()
-                .collect();
-            for pd in pds {
-                // A branch that joins two period doublings is traced once.
-                let seen = branches.iter().any(|b| {
-                    b.period == 2 * period
-                        && b.points.last().is_some_and(|q| {
-                            (q.param - pd.param).abs() < 1e-6 && (q.orbit[0] - pd.v).abs() < 1e-3
-                        })
-                });
-                if seen {
-                    continue;
-                }
-                let problem = OrbitProblem { period, ..base };
-                let b = period_doubled_branch(&problem, &pd, &c);
-                if b.points.len() > 1 {
-                    next.push(branches.len());
-                    branches.push(b);
-                }
-            }
-        }
-        frontier = next;
-        period *= 2;
-    }
+    // Period-doubled branches, period by period: the same cascade as for any continuable map.
+    let first_doubled = branches.len();
+    follow_period_doublings(&base.family(), &mut branches, settings.max_period, &c);
+    branches[first_doubled..]
+        .iter_mut()
+        .for_each(mark_zero_cost_folds);
     Ok(Diagram {
         map: *map,
         parameter: param,

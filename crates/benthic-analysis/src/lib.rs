@@ -4,6 +4,8 @@
 //!   (eq. 5), stability, family `n` and multiplicity; double roots included.
 //! * [`continuation`]: pseudo-arclength continuation of fixed points and period-`k` orbits in
 //!   `gamma` or `alpha0`, with folds, period doublings and kinks refined by bisection.
+//! * [`orbit`]: periodic orbits as zeros, the continuation parameters, and [`ContinuableMap`], the
+//!   trait through which continuation sees any one-parameter family of maps ([`examples`]).
 //! * [`diagram`]: the whole bifurcation diagram of Fig. 3 (all families, period-doubled branches).
 //! * [`grid`]: iteration of the map over grids of (`gamma`, initial speed), in parallel.
 //! * [`two_param`]: fold and period-doubling curves in a parameter plane, cusps on them.
@@ -18,6 +20,7 @@ pub mod basins;
 pub mod continuation;
 pub mod critical;
 pub mod diagram;
+pub mod examples;
 pub mod fixed_points;
 pub mod grid;
 pub mod orbit;
@@ -26,18 +29,22 @@ pub mod regime;
 pub mod roots;
 pub mod two_param;
 
+pub use orbit::ContinuableMap;
+
 use serde::{Deserialize, Serialize};
 
-/// Stability of a fixed point or periodic orbit from its multiplier `mu` (eq. 5).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "lowercase")]
-pub enum Stability {
-    /// `|mu| < 1`.
-    Stable,
-    /// `|mu| > 1`.
-    Unstable,
-    /// `|mu| = 1` to rounding: a bifurcation point.
-    Neutral,
+benthic_model::named_enum! {
+    /// Stability of a fixed point or periodic orbit from its multiplier `mu` (eq. 5).
+    #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+    #[serde(rename_all = "lowercase")]
+    pub enum Stability: "stability" {
+        /// `|mu| < 1`.
+        Stable = "stable",
+        /// `|mu| > 1`.
+        Unstable = "unstable",
+        /// `|mu| = 1` to rounding: a bifurcation point.
+        Neutral = "neutral",
+    }
 }
 
 impl Stability {
@@ -85,5 +92,36 @@ impl AnalysisError {
             value,
             allowed: allowed.to_string(),
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::basins::Outcome;
+    use crate::continuation::{BranchEnd, SpecialKind};
+    use crate::orbit::Parameter;
+    use crate::two_param::{CurveKind, EventKind};
+
+    #[test]
+    fn enum_names_round_trip() {
+        benthic_model::assert_names_round_trip!(Stability, "stability");
+        benthic_model::assert_names_round_trip!(Parameter, "parameter");
+        benthic_model::assert_names_round_trip!(SpecialKind, "special point kind");
+        benthic_model::assert_names_round_trip!(BranchEnd, "branch end");
+        benthic_model::assert_names_round_trip!(CurveKind, "curve kind");
+        benthic_model::assert_names_round_trip!(EventKind, "event kind");
+        benthic_model::assert_names_round_trip!(Outcome, "outcome");
+        assert_eq!(
+            Parameter::NAMES,
+            &["gamma", "alpha0", "kappa"],
+            "the CLI and Python spellings"
+        );
+        assert_eq!(
+            "beta".parse::<Parameter>().unwrap_err().to_string(),
+            r#"invalid parameter "beta": expected one of gamma, alpha0, kappa"#
+        );
+        // The special kinds keep their snake_case serde names (JSON outputs, Python dicts).
+        assert_eq!(SpecialKind::ZeroCostFold.to_string(), "zero_cost_fold");
     }
 }

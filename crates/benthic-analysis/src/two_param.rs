@@ -20,16 +20,18 @@ use benthic_model::map::{step_map_generic, StepMap};
 use benthic_model::Scalar;
 use nalgebra::{DMatrix, DVector};
 use num_dual::HyperDual64;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
-/// Which codimension-one condition a curve follows.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
-#[serde(rename_all = "snake_case")]
-pub enum CurveKind {
-    /// Multiplier `+1`: saddle-node of a period-`k` orbit.
-    Fold,
-    /// Multiplier `-1`: a period-`2k` orbit is born.
-    PeriodDoubling,
+benthic_model::named_enum! {
+    /// Which codimension-one condition a curve follows.
+    #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+    #[serde(rename_all = "snake_case")]
+    pub enum CurveKind: "curve kind" {
+        /// Multiplier `+1`: saddle-node of a period-`k` orbit.
+        Fold = "fold",
+        /// Multiplier `-1`: a period-`2k` orbit is born.
+        PeriodDoubling = "period_doubling",
+    }
 }
 
 impl CurveKind {
@@ -50,14 +52,16 @@ impl CurveKind {
     }
 }
 
-/// Codimension-two and non-smooth events found along a curve.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
-#[serde(rename_all = "snake_case")]
-pub enum EventKind {
-    /// `P_vv = 0` on a period-1 fold curve: two folds meet (cusp).
-    Cusp,
-    /// `cos d = 0` at a point of the orbit: the map has a kink there.
-    Kink,
+benthic_model::named_enum! {
+    /// Codimension-two and non-smooth events found along a curve.
+    #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+    #[serde(rename_all = "snake_case")]
+    pub enum EventKind: "event kind" {
+        /// `P_vv = 0` on a period-1 fold curve: two folds meet (cusp).
+        Cusp = "cusp",
+        /// `cos d = 0` at a point of the orbit: the map has a kink there.
+        Kink = "kink",
+    }
 }
 
 /// An event on a curve.

@@ -20,14 +20,16 @@ use crate::{require_at_least, require_finite, require_positive, ModelError};
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
 
-/// Which leg is on the ground.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
-#[serde(rename_all = "lowercase")]
-pub enum Leg {
-    /// The left leg, `l = -1`.
-    Left,
-    /// The right leg, `l = +1`.
-    Right,
+crate::named_enum! {
+    /// Which leg is on the ground.
+    #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+    #[serde(rename_all = "lowercase")]
+    pub enum Leg: "leg" {
+        /// The left leg, `l = -1`.
+        Left = "left",
+        /// The right leg, `l = +1`.
+        Right = "right",
+    }
 }
 
 impl Leg {
@@ -562,6 +564,12 @@ mod tests {
                 }
             }
         }
+    }
+
+    #[test]
+    fn leg_names() {
+        crate::assert_names_round_trip!(Leg, "leg");
+        assert_eq!(format!("{:>6}|", Leg::Left), "  left|");
     }
 
     #[test]

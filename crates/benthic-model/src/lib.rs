@@ -11,6 +11,7 @@
 //! * [`engine`]: the planar stance-and-impact engine (MODEL.md sections 2-3) that every simulator in
 //!   the workspace (learning environment, robot rig, synthetic kinematics) runs on.
 //! * [`metrics`]: gait metrics computed from sampled motion, shared with the kinematics pipeline.
+//! * [`names`]: one spelling per enum value for serde, `Display`, `FromStr` and the CLI.
 //!
 //! All closed forms are written once, generically over a [`Scalar`] (plain `f64` or a dual number of
 //! the `num-dual` crate), so exact derivatives for multipliers and continuation come from the same
@@ -31,11 +32,13 @@ pub mod engine;
 pub mod error;
 pub mod map;
 pub mod metrics;
+pub mod names;
 pub mod params;
 pub mod stance;
 pub mod vec2;
 
 pub use error::ModelError;
+pub use names::ParseNameError;
 
 /// A real number the closed forms can be evaluated on: `f64`, or a dual number for exact derivatives.
 pub trait Scalar: num_dual::DualNum<Primitive = f64> + Copy {}

@@ -11,17 +11,19 @@ use num_dual::Dual64;
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
 
-/// How the impact at touchdown acts on the speed.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
-#[serde(rename_all = "kebab-case")]
-pub enum ImpactRule {
-    /// The paper's eq. (1): the speed is a magnitude and the impact multiplies it by `|cos d|`.
-    #[default]
-    Magnitude,
-    /// The planar engine's rule: the post-impact velocity along the new leg's drive direction is
-    /// `cos d` times the old speed, negative when the impact throws the body backwards (`cos d < 0`).
-    /// Equal to [`ImpactRule::Magnitude`] wherever `cos d >= 0`.
-    Signed,
+crate::named_enum! {
+    /// How the impact at touchdown acts on the speed.
+    #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default, Serialize, Deserialize)]
+    #[serde(rename_all = "kebab-case")]
+    pub enum ImpactRule: "impact rule" {
+        /// The paper's eq. (1): the speed is a magnitude and the impact multiplies it by `|cos d|`.
+        #[default]
+        Magnitude = "magnitude",
+        /// The planar engine's rule: the post-impact velocity along the new leg's drive direction is
+        /// `cos d` times the old speed, negative when the impact throws the body backwards (`cos d < 0`).
+        /// Equal to [`ImpactRule::Magnitude`] wherever `cos d >= 0`.
+        Signed = "signed",
+    }
 }
 
 /// The step map `v_{i-1} -> v_i` for fixed controls.
@@ -393,6 +395,19 @@ mod tests {
                 assert!((mag.next(v) + signed.next(v)).abs() < 1e-15);
             }
         }
+    }
+
+    #[test]
+    fn impact_rule_names() {
+        crate::assert_names_round_trip!(ImpactRule, "impact rule");
+        assert_eq!(
+            ImpactRule::ALL,
+            &[ImpactRule::Magnitude, ImpactRule::Signed]
+        );
+        assert_eq!(
+            "foo".parse::<ImpactRule>().unwrap_err().to_string(),
+            r#"invalid impact rule "foo": expected one of magnitude, signed"#
+        );
     }
 
     #[test]

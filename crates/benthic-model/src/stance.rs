@@ -25,17 +25,19 @@
 use crate::Scalar;
 use serde::{Deserialize, Serialize};
 
-/// How the angle swept by the leg over a stance is computed when there is drag (MODEL.md section 4).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
-#[serde(rename_all = "kebab-case")]
-pub enum SweepModel {
-    /// The swept angle is the integral of the tangential speed over the stance (log-cosh form):
-    /// geometry and speed agree.
-    #[default]
-    Consistent,
-    /// The paper's variant: drag changes only the speed gain `Delta v`; the angle stays
-    /// `s = w0 + gamma/2` as without drag.
-    VelocityOnly,
+crate::named_enum! {
+    /// How the angle swept by the leg over a stance is computed when there is drag (MODEL.md section 4).
+    #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default, Serialize, Deserialize)]
+    #[serde(rename_all = "kebab-case")]
+    pub enum SweepModel: "sweep model" {
+        /// The swept angle is the integral of the tangential speed over the stance (log-cosh form):
+        /// geometry and speed agree.
+        #[default]
+        Consistent = "consistent",
+        /// The paper's variant: drag changes only the speed gain `Delta v`; the angle stays
+        /// `s = w0 + gamma/2` as without drag.
+        VelocityOnly = "velocity-only",
+    }
 }
 
 /// The state of the stance at a time `tau`.
@@ -294,6 +296,12 @@ mod tests {
         let above = motion(1.0f64, 0.5, 2.000_001e-3, 1.0);
         assert!((below.speed - above.speed).abs() < 1e-8);
         assert!((below.angle - above.angle).abs() < 1e-8);
+    }
+
+    #[test]
+    fn sweep_model_names() {
+        crate::assert_names_round_trip!(SweepModel, "sweep model");
+        assert_eq!(SweepModel::VelocityOnly.to_string(), "velocity-only");
     }
 
     #[test]
