@@ -1,8 +1,9 @@
 //! Animal kinematics: tracked pelvis, mouth and leg tips reduced to Fig. 1C-D and Table 1 of
 //! "Models of benthic bipedalism" (Methods, "Animal data"; MODEL.md section 7).
 //!
-//! * [`track`]: readers for Kinovea's CSV trajectory export, DeepLabCut's CSV and a plain CSV;
-//!   calibration (px per cm, fps), regular time, gap filling, clear errors naming file, row, column.
+//! * [`track`]: one reader per format ([`TrackReader`]: Kinovea's CSV trajectory export,
+//!   DeepLabCut's CSV, a plain CSV); calibration (px per cm, fps), regular time, gap filling,
+//!   clear errors naming file, row, column.
 //! * [`loess`]: MATLAB's `smooth(..., 'loess')` (local quadratic, tricube weights, span 10 %).
 //! * [`reduce`]: centreline, leg angles, velocity, nondimensionalisation (1.15 cm, 1.1 Hz),
 //!   stance/swing, footfalls, slip, steady part, and the Table 1 statistics through
@@ -33,7 +34,8 @@ pub mod track;
 pub use error::KinematicsError;
 pub use reduce::{analyze, Analysis, AnalysisOptions, Step, TableRow};
 pub use track::{
-    prepare, read_file, read_str, BodyParts, Format, PrepareOptions, ReadOptions, Track, View,
+    prepare, read_file, read_str, BodyParts, Format, PrepareOptions, ReadOptions, Track,
+    TrackReader, View,
 };
 
 /// Reads and reduces one file.

@@ -1,0 +1,163 @@
+//! **DeepLabCut** (`*_filtered.csv` or `*.csv` of `analyze_videos`): three header rows `scorer`,
+//! `bodyparts`, `coords` and then per body part `x, y, likelihood` in pixels of the image (y down),
+//! the first column being the frame index. Points with likelihood below the cut-off
+//! ([`ReadOptions::pcutoff`]) are missing. Multi-animal files (an `individuals` row) are refused.
+
+use super::fields::{number, split_rows};
+use super::{Format, Meta, RawPart, RawTrack, ReadOptions, TrackReader, Units};
+use crate::KinematicsError;
+
+/// Reader of DeepLabCut's CSV (one animal).
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct DlcReader;
+
+impl TrackReader for DlcReader {
+    fn read(
+        &self,
+        file: &str,
+        text: &str,
+        options: &ReadOptions,
+    ) -> Result<RawTrack, KinematicsError> {
+        read_dlc(file, text, options)
+    }
+
+    fn recognizes(&self, _line: &str, first_cell: &str) -> bool {
+        first_cell == "scorer"
+    }
+}
+
+fn read_dlc(file: &str, text: &str, opts: &ReadOptions) -> Result<RawTrack, KinematicsError> {
+    let (_, rows) = split_rows(text);
+    let rows: Vec<(usize, Vec<String>)> = rows
+        .into_iter()
+        .filter(|(_, c)| !c.first().is_some_and(|s| s.starts_with('#')))
+        .collect();
+    let find = |name: &str, idx: usize| -> Result<(usize, Vec<String>), KinematicsError> {
+        match rows.get(idx) {
+            Some((r, c)) if c.first().is_some_and(|s| s.eq_ignore_ascii_case(name)) => {
+                Ok((*r, c.clone()))
+            }
+            Some((r, c)) => Err(KinematicsError::MissingColumn {
+                file: file.into(),
+                row: *r,
+                column: format!("DeepLabCut header row {name:?}"),
+                found: c.first().cloned().unwrap_or_default(),
+            }),
+            None => Err(KinematicsError::format(
+                file,
+                format!("missing the DeepLabCut header row {name:?}"),
+            )),
+        }
+    };
+    find("scorer", 0)?;
+    if rows.get(1).is_some_and(|(_, c)| {
+        c.first()
+            .is_some_and(|s| s.eq_ignore_ascii_case("individuals"))
+    }) {
+        return Err(KinematicsError::format(
+            file,
+            "multi-animal DeepLabCut file (an 'individuals' row): export one individual per file",
+        ));
+    }
+    let (_, parts_row) = find("bodyparts", 1)?;
+    let (coords_line, coords) = find("coords", 2)?;
+    struct Col {
+        name: String,
+        x: usize,
+        y: usize,
+        p: Option<usize>,
+    }
+    let mut cols: Vec<Col> = Vec::new();
+    for (j, c) in coords.iter().enumerate().skip(1) {
+        let name = parts_row.get(j).cloned().unwrap_or_default();
+        let entry = match cols.iter().position(|k| k.name == name) {
+            Some(i) => i,
+            None => {
+                cols.push(Col {
+                    name: name.clone(),
+                    x: usize::MAX,
+                    y: usize::MAX,
+                    p: None,
+                });
+                cols.len() - 1
+            }
+        };
+        match c.to_ascii_lowercase().as_str() {
+            "x" => cols[entry].x = j,
+            "y" => cols[entry].y = j,
+            "likelihood" => cols[entry].p = Some(j),
+            other => {
+                return Err(KinematicsError::cell(
+                    file,
+                    coords_line,
+                    &format!("{name} {other}"),
+                    "expected x, y or likelihood",
+                ))
+            }
+        }
+    }
+    for c in &cols {
+        for (idx, axis) in [(c.x, "x"), (c.y, "y")] {
+            if idx == usize::MAX {
+                return Err(KinematicsError::MissingColumn {
+                    file: file.into(),
+                    row: coords_line,
+                    column: format!("{} {axis}", c.name),
+                    found: coords.join(", "),
+                });
+            }
+        }
+    }
+    let mut time = Vec::new();
+    let mut line_rows = Vec::new();
+    let mut points: Vec<Vec<Option<[f64; 2]>>> = vec![Vec::new(); cols.len()];
+    for (row, cells) in &rows[3..] {
+        let cell = |j: usize| cells.get(j).map(String::as_str).unwrap_or("");
+        let f = number(file, *row, "frame", cell(0), false)?
+            .ok_or_else(|| KinematicsError::cell(file, *row, "frame", "missing frame index"))?;
+        time.push(f);
+        line_rows.push(*row);
+        for (k, c) in cols.iter().enumerate() {
+            let x = number(file, *row, &format!("{} x", c.name), cell(c.x), false)?;
+            let y = number(file, *row, &format!("{} y", c.name), cell(c.y), false)?;
+            let p = match c.p {
+                Some(j) => number(
+                    file,
+                    *row,
+                    &format!("{} likelihood", c.name),
+                    cell(j),
+                    false,
+                )?,
+                None => Some(1.0),
+            };
+            points[k].push(match (x, y, p) {
+                (Some(x), Some(y), Some(p)) if p >= opts.pcutoff => Some([x, y]),
+                _ => None,
+            });
+        }
+    }
+    Ok(RawTrack {
+        file: file.into(),
+        format: Format::Dlc,
+        header_row: coords_line,
+        time_column: "frame".into(),
+        time,
+        time_is_frames: true,
+        rows: line_rows,
+        parts: cols
+            .into_iter()
+            .zip(points)
+            .map(|(c, pts)| RawPart {
+                x_column: format!("{} x", c.name),
+                y_column: format!("{} y", c.name),
+                name: c.name,
+                points: pts,
+            })
+            .collect(),
+        units: Units::Px,
+        meta: Meta {
+            y_down: Some(true),
+            ..Meta::default()
+        },
+    })
+}

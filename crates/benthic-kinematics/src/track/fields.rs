@@ -1,0 +1,143 @@
+//! Cells and lines shared by the readers: rows and separators, numbers, `# key = value` notes,
+//! length units.
+
+use super::{Meta, Units};
+use crate::KinematicsError;
+
+/// Splits text into `(line number, cells)` with the detected separator, skipping blank lines.
+pub(super) fn split_rows(text: &str) -> (char, Vec<(usize, Vec<String>)>) {
+    let data_lines: Vec<&str> = text
+        .lines()
+        .filter(|l| !l.trim().is_empty() && !l.trim_start().starts_with('#'))
+        .take(5)
+        .collect();
+    let count = |c: char| {
+        data_lines
+            .iter()
+            .map(|l| l.matches(c).count())
+            .sum::<usize>()
+    };
+    let sep = [';', '\t', ',']
+        .into_iter()
+        .max_by_key(|&c| count(c))
+        .unwrap_or(',');
+    let rows = text
+        .lines()
+        .enumerate()
+        .filter(|(_, l)| !l.trim().is_empty())
+        .map(|(i, l)| {
+            let cells = l
+                .trim_start_matches('\u{feff}')
+                .split(sep)
+                .map(|c| c.trim().trim_matches('"').trim().to_string())
+                .collect();
+            (i + 1, cells)
+        })
+        .collect();
+    (sep, rows)
+}
+
+/// A numeric cell: `Ok(None)` for missing, an error naming the row and column otherwise.
+pub(super) fn number(
+    file: &str,
+    row: usize,
+    column: &str,
+    cell: &str,
+    decimal_comma: bool,
+) -> Result<Option<f64>, KinematicsError> {
+    let c = cell.trim();
+    if c.is_empty() || c.eq_ignore_ascii_case("nan") || c == "-" || c.eq_ignore_ascii_case("na") {
+        return Ok(None);
+    }
+    let s = if decimal_comma {
+        c.replace(',', ".")
+    } else {
+        c.to_string()
+    };
+    match s.parse::<f64>() {
+        Ok(v) if v.is_finite() => Ok(Some(v)),
+        Ok(v) => Err(KinematicsError::cell(
+            file,
+            row,
+            column,
+            format!("{v} is not a finite number"),
+        )),
+        Err(_) => Err(KinematicsError::cell(
+            file,
+            row,
+            column,
+            format!("{c:?} is not a number"),
+        )),
+    }
+}
+
+/// The `# key = value` notes of a file: calibration and, if given, the coordinate units.
+pub(super) fn parse_meta(file: &str, text: &str) -> Result<(Meta, Option<Units>), KinematicsError> {
+    let mut meta = Meta::default();
+    let mut units = None;
+    for (i, line) in text.lines().enumerate() {
+        let l = line.trim();
+        let Some(rest) = l.strip_prefix('#') else {
+            continue;
+        };
+        let Some((k, v)) = rest.split_once('=') else {
+            continue;
+        };
+        let key = k.trim().to_ascii_lowercase();
+        let val = v.split_whitespace().next().unwrap_or("").to_string();
+        let num = |name: &str| -> Result<Option<f64>, KinematicsError> {
+            match val.parse::<f64>() {
+                Ok(x) if x.is_finite() && x > 0.0 => Ok(Some(x)),
+                _ => Err(KinematicsError::cell(
+                    file,
+                    i + 1,
+                    name,
+                    format!("{val:?} is not a positive number"),
+                )),
+            }
+        };
+        match key.as_str() {
+            "px_per_cm" => meta.px_per_cm = num("px_per_cm")?,
+            "fps" => meta.fps = num("fps")?,
+            "leg_length_cm" => meta.leg_length_cm = num("leg_length_cm")?,
+            "frequency_hz" => meta.frequency_hz = num("frequency_hz")?,
+            "y_axis" => {
+                meta.y_down = match val.as_str() {
+                    "up" => Some(false),
+                    "down" => Some(true),
+                    _ => {
+                        return Err(KinematicsError::cell(
+                            file,
+                            i + 1,
+                            "y_axis",
+                            format!("{val:?}: expected up or down"),
+                        ))
+                    }
+                }
+            }
+            "units" => {
+                units = Some(unit_of(&val).ok_or_else(|| {
+                    KinematicsError::cell(
+                        file,
+                        i + 1,
+                        "units",
+                        format!("{val:?}: expected px, mm, cm or m"),
+                    )
+                })?)
+            }
+            _ => {}
+        }
+    }
+    Ok((meta, units))
+}
+
+/// A length unit by name: `px`, `mm`, `cm` or `m`.
+pub(super) fn unit_of(s: &str) -> Option<Units> {
+    match s.trim().to_ascii_lowercase().as_str() {
+        "px" | "pixel" | "pixels" => Some(Units::Px),
+        "mm" => Some(Units::Length(0.1)),
+        "cm" => Some(Units::Length(1.0)),
+        "m" => Some(Units::Length(100.0)),
+        _ => None,
+    }
+}

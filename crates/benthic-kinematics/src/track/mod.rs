@@ -1,0 +1,577 @@
+//! Reading tracked points (paper, Methods, "Animal data"; MODEL.md section 7): one reader per
+//! file format behind [`TrackReader`], then calibration, a regular time base and gap filling
+//! ([`prepare`]) to the [`Track`] the reduction to Fig. 1C-D and Table 1 works on.
+//!
+//! # Formats
+//! * [`Format::Plain`] ([`plain`]): this crate's own CSV, written by the synthetic generator.
+//! * [`Format::Kinovea`] ([`kinovea`]): Kinovea's CSV trajectory export.
+//! * [`Format::Dlc`] ([`dlc`]): DeepLabCut's CSV of `analyze_videos`.
+//!
+//! [`read_str`] and [`read_file`] take a format or detect it from the first lines ([`detect`]).
+//! A new format is a file here with a unit struct implementing [`TrackReader`] (and, to be
+//! detected, [`TrackReader::recognizes`]) plus one line in the list of formats below
+//! (`formats!`), which gives [`Format`] its variant, name, [`Format::ALL`] entry and reader.
+//!
+//! # Missing data
+//! Frames where any body part is missing at the start or the end are trimmed. Inside, runs of at
+//! most `max_gap` missing frames (a missing cell, or frames absent from the time column) are
+//! filled by linear interpolation and reported; longer runs are an error naming the rows.
+
+use crate::KinematicsError;
+use serde::{Deserialize, Serialize};
+
+pub mod dlc;
+mod fields;
+pub mod kinovea;
+pub mod plain;
+mod table;
+
+pub use dlc::DlcReader;
+pub use kinovea::KinoveaReader;
+pub use plain::PlainReader;
+
+/// A reader of one file format.
+pub trait TrackReader: Sync {
+    /// Reads `text`; `file` names it in errors.
+    fn read(
+        &self,
+        file: &str,
+        text: &str,
+        options: &ReadOptions,
+    ) -> Result<RawTrack, KinematicsError>;
+
+    /// Whether a line at the top of a file shows this format ([`detect`]): `line` is trimmed
+    /// (without a byte-order mark), `first_cell` its first cell, lower case, without quotes.
+    /// Not detected by default.
+    fn recognizes(&self, line: &str, first_cell: &str) -> bool {
+        let _ = (line, first_cell);
+        false
+    }
+}
+
+/// Defines [`Format`] from one line per format: doc, variant, name, reader.
+macro_rules! formats {
+    ($($(#[doc = $doc:literal])* $variant:ident = $name:literal => $reader:path;)+) => {
+        /// A file format.
+        #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+        pub enum Format {
+            $($(#[doc = $doc])* #[serde(rename = $name)] $variant,)+
+        }
+
+        impl Format {
+            /// Every format, in the order [`detect`] asks them.
+            pub const ALL: [Format; [$($name),+].len()] = [$(Format::$variant),+];
+
+            /// The format's name as the CLI writes it.
+            pub fn name(self) -> &'static str {
+                match self {
+                    $(Format::$variant => $name,)+
+                }
+            }
+
+            /// Its reader.
+            pub fn reader(self) -> &'static dyn TrackReader {
+                match self {
+                    $(Format::$variant => &$reader,)+
+                }
+            }
+        }
+    };
+}
+
+formats! {
+    /// Kinovea's CSV trajectory export.
+    Kinovea = "kinovea" => KinoveaReader;
+    /// DeepLabCut's CSV.
+    Dlc = "dlc" => DlcReader;
+    /// The plain CSV of this crate.
+    Plain = "plain" => PlainReader;
+}
+
+impl std::fmt::Display for Format {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+/// A format name that is not one of [`Format::ALL`].
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct UnknownFormat(pub String);
+
+impl std::fmt::Display for UnknownFormat {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let names: Vec<&str> = Format::ALL.iter().map(|x| x.name()).collect();
+        write!(
+            f,
+            "unknown format {:?}: expected {}",
+            self.0,
+            names.join(", ")
+        )
+    }
+}
+
+impl std::error::Error for UnknownFormat {}
+
+impl std::str::FromStr for Format {
+    type Err = UnknownFormat;
+    /// Parses a name of [`Format::name`] (any case).
+    ///
+    /// ```
+    /// use benthic_kinematics::track::Format;
+    /// for f in Format::ALL {
+    ///     assert_eq!(f.to_string().parse::<Format>(), Ok(f));
+    /// }
+    /// assert_eq!("DLC".parse::<Format>(), Ok(Format::Dlc));
+    /// assert!("sleap".parse::<Format>().is_err());
+    /// ```
+    fn from_str(s: &str) -> Result<Self, UnknownFormat> {
+        Format::ALL
+            .into_iter()
+            .find(|f| f.name().eq_ignore_ascii_case(s.trim()))
+            .ok_or_else(|| UnknownFormat(s.to_string()))
+    }
+}
+
+/// Coordinate units of a file.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub enum Units {
+    /// Pixels (needs a calibration).
+    Px,
+    /// A length unit, given as centimetres per unit (cm: 1, mm: 0.1, m: 100).
+    Length(f64),
+}
+
+/// Calibration and run settings a file may carry (plain format) or the user gives.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
+pub struct Meta {
+    /// Pixels per centimetre.
+    pub px_per_cm: Option<f64>,
+    /// Frames per second.
+    pub fps: Option<f64>,
+    /// Leg length (cm).
+    pub leg_length_cm: Option<f64>,
+    /// Leg-switching frequency (Hz).
+    pub frequency_hz: Option<f64>,
+    /// Whether y grows downward (image rows).
+    pub y_down: Option<bool>,
+}
+
+/// One body part's column of points as read.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RawPart {
+    /// Body-part name.
+    pub name: String,
+    /// Header of its x column.
+    pub x_column: String,
+    /// Header of its y column.
+    pub y_column: String,
+    /// Points per frame (`None`: missing).
+    pub points: Vec<Option<[f64; 2]>>,
+}
+
+/// A file as read: times (or frame numbers), rows and every body part.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RawTrack {
+    /// The file (as given).
+    pub file: String,
+    /// Its format.
+    pub format: Format,
+    /// 1-based line of the (last) header row.
+    pub header_row: usize,
+    /// Header of the time column.
+    pub time_column: String,
+    /// Time in seconds, or frame numbers when `time_is_frames`.
+    pub time: Vec<f64>,
+    /// Whether `time` holds frame numbers.
+    pub time_is_frames: bool,
+    /// 1-based line of each frame.
+    pub rows: Vec<usize>,
+    /// Every body part of the file.
+    pub parts: Vec<RawPart>,
+    /// Coordinate units.
+    pub units: Units,
+    /// Calibration found in the file.
+    pub meta: Meta,
+}
+
+/// Reader settings.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ReadOptions {
+    /// DeepLabCut likelihood below which a point is missing.
+    pub pcutoff: f64,
+}
+
+impl Default for ReadOptions {
+    fn default() -> Self {
+        ReadOptions { pcutoff: 0.6 }
+    }
+}
+
+/// Reads a file of the given format (`None`: detect it).
+pub fn read_file(
+    path: &std::path::Path,
+    format: Option<Format>,
+    opts: &ReadOptions,
+) -> Result<RawTrack, KinematicsError> {
+    let file = path.display().to_string();
+    let text = std::fs::read_to_string(path)
+        .map_err(|e| KinematicsError::format(&file, format!("cannot read: {e}")))?;
+    read_str(&file, &text, format, opts)
+}
+
+/// Reads text of the given format (`None`: detect it); `file` names it in errors.
+pub fn read_str(
+    file: &str,
+    text: &str,
+    format: Option<Format>,
+    opts: &ReadOptions,
+) -> Result<RawTrack, KinematicsError> {
+    let format = match format {
+        Some(f) => f,
+        None => detect(file, text)?,
+    };
+    format.reader().read(file, text, opts)
+}
+
+/// Detects the format from the first lines: the first line some reader recognizes
+/// ([`TrackReader::recognizes`]) decides.
+pub fn detect(file: &str, text: &str) -> Result<Format, KinematicsError> {
+    for line in text.lines() {
+        let l = line.trim().trim_start_matches('\u{feff}');
+        if l.is_empty() {
+            continue;
+        }
+        let first = l
+            .split([',', ';', '\t'])
+            .next()
+            .unwrap_or("")
+            .trim()
+            .trim_matches('"')
+            .to_ascii_lowercase();
+        if let Some(f) = Format::ALL
+            .into_iter()
+            .find(|f| f.reader().recognizes(l, &first))
+        {
+            return Ok(f);
+        }
+    }
+    Err(KinematicsError::format(
+        file,
+        "cannot tell the format (expected a DeepLabCut 'scorer' row, a Kinovea 'Time' header or a plain 'frame'/'time_s' header); give --format",
+    ))
+}
+
+/// The four tracked points the reduction needs, by their names in the files.
+#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
+pub struct BodyParts {
+    /// Pelvic girdle (the centre of mass and hip of the model).
+    pub pelvis: String,
+    /// Mouth (the centreline runs pelvis -> mouth).
+    pub mouth: String,
+    /// Left leg tip.
+    pub left_foot: String,
+    /// Right leg tip.
+    pub right_foot: String,
+}
+
+impl Default for BodyParts {
+    fn default() -> Self {
+        BodyParts {
+            pelvis: "pelvis".into(),
+            mouth: "mouth".into(),
+            left_foot: "left_foot".into(),
+            right_foot: "right_foot".into(),
+        }
+    }
+}
+
+impl BodyParts {
+    /// The names in the order pelvis, mouth, left, right.
+    pub fn names(&self) -> [&str; 4] {
+        [&self.pelvis, &self.mouth, &self.left_foot, &self.right_foot]
+    }
+}
+
+/// How the camera saw the animal (a ventral view is a mirror image).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum View {
+    /// From above.
+    #[default]
+    Dorsal,
+    /// From below (mirrored: left and right swap).
+    Ventral,
+}
+
+/// Settings for turning a [`RawTrack`] into a [`Track`].
+#[derive(Debug, Clone, PartialEq)]
+pub struct PrepareOptions {
+    /// The body parts.
+    pub parts: BodyParts,
+    /// Pixels per centimetre (overrides the file).
+    pub px_per_cm: Option<f64>,
+    /// Frames per second (overrides the file).
+    pub fps: Option<f64>,
+    /// Whether y grows downward (overrides the file's convention).
+    pub y_down: Option<bool>,
+    /// Camera view.
+    pub view: View,
+    /// Longest run of missing frames that is interpolated.
+    pub max_gap: usize,
+    /// Fewest frames accepted.
+    pub min_frames: usize,
+}
+
+impl Default for PrepareOptions {
+    fn default() -> Self {
+        PrepareOptions {
+            parts: BodyParts::default(),
+            px_per_cm: None,
+            fps: None,
+            y_down: None,
+            view: View::Dorsal,
+            max_gap: 5,
+            min_frames: 20,
+        }
+    }
+}
+
+/// A run of missing frames that was filled by interpolation.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct GapReport {
+    /// Body part.
+    pub part: String,
+    /// Line of the last good frame before the gap.
+    pub after_row: usize,
+    /// Line of the first good frame after it.
+    pub before_row: usize,
+    /// Frames filled.
+    pub frames: usize,
+}
+
+/// A calibrated, regular, gap-free track of the four points (cm, seconds, y up, dorsal view).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Track {
+    /// The file.
+    pub file: String,
+    /// The format it was read as.
+    pub format: Format,
+    /// Time (s), uniformly spaced.
+    pub time: Vec<f64>,
+    /// Pelvis, mouth, left foot, right foot (cm) per frame.
+    pub points: [Vec<[f64; 2]>; 4],
+    /// Line in the file of each frame (0 for frames that were absent and interpolated).
+    pub rows: Vec<usize>,
+    /// Gaps filled.
+    pub gaps: Vec<GapReport>,
+    /// Frames trimmed at the start and the end (some point missing).
+    pub trimmed: (usize, usize),
+    /// Calibration used.
+    pub px_per_cm: Option<f64>,
+    /// Frame rate (1 / time step).
+    pub fps: f64,
+    /// Leg length and frequency the file gave, if any.
+    pub meta: Meta,
+}
+
+/// Calibrates, checks and gap-fills a [`RawTrack`].
+pub fn prepare(raw: &RawTrack, o: &PrepareOptions) -> Result<Track, KinematicsError> {
+    let file = raw.file.as_str();
+    let available = || {
+        raw.parts
+            .iter()
+            .map(|p| p.name.clone())
+            .collect::<Vec<_>>()
+            .join(", ")
+    };
+    let mut sel = Vec::with_capacity(4);
+    for name in o.parts.names() {
+        let p = raw.parts.iter().find(|p| p.name == name).ok_or_else(|| {
+            KinematicsError::UnknownPart {
+                file: file.into(),
+                row: raw.header_row,
+                part: name.into(),
+                available: available(),
+            }
+        })?;
+        sel.push(p);
+    }
+    let n = raw.time.len();
+    if n < o.min_frames {
+        return Err(KinematicsError::TooFew {
+            file: file.into(),
+            what: "frames".into(),
+            found: n,
+            needed: o.min_frames,
+        });
+    }
+    for k in 1..n {
+        if raw.time[k] <= raw.time[k - 1] {
+            return Err(KinematicsError::TimeBackwards {
+                file: file.into(),
+                row: raw.rows[k],
+                column: raw.time_column.clone(),
+                time: raw.time[k],
+                previous: raw.time[k - 1],
+            });
+        }
+    }
+    let fps_file = raw.meta.fps;
+    let time_s: Vec<f64> = if raw.time_is_frames {
+        let fps = o.fps.or(fps_file).ok_or_else(|| {
+            KinematicsError::format(
+                file,
+                "time is given as frame numbers: give --fps (frames per second)",
+            )
+        })?;
+        raw.time.iter().map(|f| f / fps).collect()
+    } else {
+        raw.time.clone()
+    };
+    // The regular grid: each interval must be a whole number of the median interval.
+    let mut diffs: Vec<f64> = time_s.windows(2).map(|w| w[1] - w[0]).collect();
+    diffs.sort_by(f64::total_cmp);
+    let dt = diffs[diffs.len() / 2];
+    let mut slots = Vec::with_capacity(n);
+    let mut slot = 0usize;
+    for k in 0..n {
+        if k > 0 {
+            let r = (time_s[k] - time_s[k - 1]) / dt;
+            let m = r.round();
+            if m < 1.0 || (r - m).abs() > 0.25 {
+                return Err(KinematicsError::cell(
+                    file,
+                    raw.rows[k],
+                    &raw.time_column,
+                    format!(
+                        "irregular frame interval {:.6} s (the usual one is {dt:.6} s)",
+                        time_s[k] - time_s[k - 1]
+                    ),
+                ));
+            }
+            slot += m as usize;
+        }
+        slots.push(slot);
+    }
+    let total = slot + 1;
+    // The mean interval over the whole record: exact even when times are rounded (Kinovea's ms).
+    let dt = (time_s[n - 1] - time_s[0]) / slot as f64;
+    let scale = match raw.units {
+        Units::Length(cm) => cm,
+        Units::Px => {
+            let ppc = o.px_per_cm.or(raw.meta.px_per_cm).ok_or_else(|| {
+                KinematicsError::format(
+                    file,
+                    "coordinates are in pixels: give --px-per-cm (pixels per centimetre)",
+                )
+            })?;
+            1.0 / ppc
+        }
+    };
+    let mut rows = vec![0usize; total];
+    for k in 0..n {
+        rows[slots[k]] = raw.rows[k];
+    }
+    let mut grid: Vec<Vec<Option<[f64; 2]>>> = vec![vec![None; total]; 4];
+    for (p, part) in sel.iter().enumerate() {
+        for k in 0..n {
+            grid[p][slots[k]] = part.points[k].map(|[x, y]| [x * scale, y * scale]);
+        }
+    }
+    // Trim frames at the ends where any point is missing.
+    let complete = |k: usize| grid.iter().all(|g| g[k].is_some());
+    let first = (0..total).find(|&k| complete(k));
+    let Some(first) = first else {
+        return Err(KinematicsError::TooFew {
+            file: file.into(),
+            what: "frames with all four points".into(),
+            found: 0,
+            needed: o.min_frames,
+        });
+    };
+    let last = (0..total).rev().find(|&k| complete(k)).unwrap_or(first);
+    let mut gaps = Vec::new();
+    for (p, part) in sel.iter().enumerate() {
+        let g = &mut grid[p];
+        let mut k = first;
+        while k <= last {
+            if g[k].is_some() {
+                k += 1;
+                continue;
+            }
+            let a = k - 1;
+            let mut b = k;
+            while g[b].is_none() {
+                b += 1;
+            }
+            let len = b - a - 1;
+            // Line numbers of the missing frames that exist in the file, else of the neighbours.
+            let present: Vec<usize> = (a + 1..b).map(|j| rows[j]).filter(|&r| r > 0).collect();
+            if len > o.max_gap {
+                return Err(KinematicsError::LongGap {
+                    file: file.into(),
+                    first_row: present.first().copied().unwrap_or(rows[a]),
+                    last_row: present.last().copied().unwrap_or(rows[b]),
+                    column: format!("{} / {}", part.x_column, part.y_column),
+                    frames: len,
+                    max: o.max_gap,
+                });
+            }
+            let (pa, pb) = (g[a].unwrap_or_default(), g[b].unwrap_or_default());
+            for (j, slot) in g.iter_mut().enumerate().take(b).skip(a + 1) {
+                let f = (j - a) as f64 / (b - a) as f64;
+                *slot = Some([pa[0] + f * (pb[0] - pa[0]), pa[1] + f * (pb[1] - pa[1])]);
+            }
+            gaps.push(GapReport {
+                part: part.name.clone(),
+                after_row: rows[a],
+                before_row: rows[b],
+                frames: len,
+            });
+            k = b;
+        }
+    }
+    let used = last + 1 - first;
+    if used < o.min_frames {
+        return Err(KinematicsError::TooFew {
+            file: file.into(),
+            what: "frames with all four points".into(),
+            found: used,
+            needed: o.min_frames,
+        });
+    }
+    // To a right-handed, dorsal frame: flip y for image rows, and again for a ventral view.
+    let y_down = o.y_down.or(raw.meta.y_down).unwrap_or(false);
+    let flip = y_down ^ (o.view == View::Ventral);
+    let t0 = time_s[0];
+    let points: Vec<Vec<[f64; 2]>> = grid
+        .iter()
+        .map(|g| {
+            g[first..=last]
+                .iter()
+                .map(|p| {
+                    let [x, y] = p.unwrap_or_default();
+                    [x, if flip { -y } else { y }]
+                })
+                .collect()
+        })
+        .collect();
+    let [a, b, c, d]: [Vec<[f64; 2]>; 4] = points
+        .try_into()
+        .map_err(|_| KinematicsError::format(file, "internal: four parts"))?;
+    Ok(Track {
+        file: file.into(),
+        format: raw.format,
+        time: (first..=last).map(|k| t0 + k as f64 * dt).collect(),
+        points: [a, b, c, d],
+        rows: rows[first..=last].to_vec(),
+        gaps,
+        trimmed: (first, total - 1 - last),
+        px_per_cm: match raw.units {
+            Units::Px => Some(1.0 / scale),
+            Units::Length(_) => None,
+        },
+        fps: 1.0 / dt,
+        meta: raw.meta,
+    })
+}

@@ -1,0 +1,166 @@
+//! The column table shared by the Kinovea and plain readers: notes and lines before one header
+//! row, a time (or frame) column, and an x and a y column per body part.
+
+use super::fields::{number, parse_meta, split_rows, unit_of};
+use super::{Format, RawPart, RawTrack, Units};
+use crate::KinematicsError;
+
+/// A body part's coordinate column from its header: `(part, 'x' or 'y', unit if given)`.
+pub(super) type Coordinate = Option<(String, char, Option<String>)>;
+
+/// What a table format decides; the rest of the reading is common.
+pub(super) struct Layout {
+    /// The format read.
+    pub format: Format,
+    /// Whether a first cell (lower case) starts the header row.
+    pub header_starts: fn(&str) -> bool,
+    /// The header wanted, for the error when there is none.
+    pub header_wanted: &'static str,
+    /// Whether a header (lower case) is the time column (else `frame`, else the first).
+    pub time_column: fn(&str) -> bool,
+    /// Seconds per unit of the time column, from its header (not asked of a frame counter); an
+    /// error message for an unknown unit.
+    pub seconds_per_unit: fn(&str) -> Result<f64, String>,
+    /// A body part's coordinate column from its header (`None`: another column).
+    pub coordinate: fn(&str) -> Coordinate,
+    /// Whether y grows downward when the file does not say.
+    pub y_down: Option<bool>,
+}
+
+/// Reads a column table in the layout `t` (Kinovea, plain).
+pub(super) fn read(file: &str, text: &str, t: &Layout) -> Result<RawTrack, KinematicsError> {
+    let format = t.format;
+    let (meta, units_meta) = parse_meta(file, text)?;
+    let (sep, rows) = split_rows(text);
+    let decimal_comma = sep != ',';
+    let rows: Vec<(usize, Vec<String>)> = rows
+        .into_iter()
+        .filter(|(_, c)| !c.first().is_some_and(|s| s.starts_with('#')))
+        .collect();
+    let is_time = |c: &str| (t.header_starts)(&c.to_ascii_lowercase());
+    let header_idx = rows
+        .iter()
+        .position(|(_, c)| c.first().is_some_and(|s| is_time(s)))
+        .ok_or_else(|| KinematicsError::MissingColumn {
+            file: file.into(),
+            row: rows.first().map(|r| r.0).unwrap_or(1),
+            column: t.header_wanted.into(),
+            found: rows.first().map(|r| r.1.join(", ")).unwrap_or_default(),
+        })?;
+    let (header_row, header) = rows[header_idx].clone();
+    // Time column: the layout's (time_s, Kinovea's Time) preferred over a frame counter.
+    let time_col = header
+        .iter()
+        .position(|h| (t.time_column)(&h.to_ascii_lowercase()))
+        .or_else(|| header.iter().position(|h| h.eq_ignore_ascii_case("frame")))
+        .unwrap_or(0);
+    let time_header = header[time_col].clone();
+    let time_is_frames = time_header.eq_ignore_ascii_case("frame");
+    let time_scale = if time_is_frames {
+        1.0
+    } else {
+        (t.seconds_per_unit)(&time_header)
+            .map_err(|m| KinematicsError::cell(file, header_row, &time_header, m))?
+    };
+    // Pair x and y columns by part name.
+    let mut parts: Vec<(String, usize, usize, Option<String>)> = Vec::new();
+    let mut xs: Vec<(String, usize, Option<String>)> = Vec::new();
+    for (j, h) in header.iter().enumerate() {
+        if j == time_col || h.eq_ignore_ascii_case("frame") || h.eq_ignore_ascii_case("time_s") {
+            continue;
+        }
+        let parsed = (t.coordinate)(h);
+        match parsed {
+            Some((name, 'x', unit)) => xs.push((name, j, unit)),
+            Some((name, _, _)) => {
+                if let Some(k) = xs.iter().position(|(n, _, _)| *n == name) {
+                    let (n, jx, unit) = xs.remove(k);
+                    parts.push((n, jx, j, unit));
+                } else {
+                    return Err(KinematicsError::MissingColumn {
+                        file: file.into(),
+                        row: header_row,
+                        column: format!("{name} x (before {h:?})"),
+                        found: header.join(", "),
+                    });
+                }
+            }
+            None => {}
+        }
+    }
+    if let Some((name, _, _)) = xs.first() {
+        return Err(KinematicsError::MissingColumn {
+            file: file.into(),
+            row: header_row,
+            column: format!("{name} y"),
+            found: header.join(", "),
+        });
+    }
+    if parts.is_empty() {
+        return Err(KinematicsError::MissingColumn {
+            file: file.into(),
+            row: header_row,
+            column: "x/y columns of at least one body part".into(),
+            found: header.join(", "),
+        });
+    }
+    let units = match units_meta {
+        Some(u) => u,
+        None => match parts[0].3.as_deref().map(unit_of) {
+            Some(Some(u)) => u,
+            Some(None) => {
+                return Err(KinematicsError::cell(
+                    file,
+                    header_row,
+                    &header[parts[0].1],
+                    "unknown unit: expected px, mm, cm or m",
+                ))
+            }
+            // Plain files without a units line are in pixels; Kinovea without a unit too.
+            None => Units::Px,
+        },
+    };
+    let mut time = Vec::new();
+    let mut line_rows = Vec::new();
+    let mut points: Vec<Vec<Option<[f64; 2]>>> = vec![Vec::new(); parts.len()];
+    for (row, cells) in &rows[header_idx + 1..] {
+        let cell = |j: usize| cells.get(j).map(String::as_str).unwrap_or("");
+        let t = number(file, *row, &time_header, cell(time_col), decimal_comma)?
+            .ok_or_else(|| KinematicsError::cell(file, *row, &time_header, "missing time"))?;
+        time.push(t * time_scale);
+        line_rows.push(*row);
+        for (p, (_, jx, jy, _)) in parts.iter().enumerate() {
+            let x = number(file, *row, &header[*jx], cell(*jx), decimal_comma)?;
+            let y = number(file, *row, &header[*jy], cell(*jy), decimal_comma)?;
+            points[p].push(match (x, y) {
+                (Some(x), Some(y)) => Some([x, y]),
+                _ => None,
+            });
+        }
+    }
+    let mut meta = meta;
+    if meta.y_down.is_none() {
+        meta.y_down = t.y_down;
+    }
+    Ok(RawTrack {
+        file: file.into(),
+        format,
+        header_row,
+        time_column: time_header,
+        time,
+        time_is_frames,
+        rows: line_rows,
+        parts: parts
+            .into_iter()
+            .zip(points)
+            .map(|((name, jx, jy, _), pts)| RawPart {
+                name,
+                x_column: header[jx].clone(),
+                y_column: header[jy].clone(),
+                points: pts,
+            })
+            .collect(),
+        units,
+        meta,
+    })
+}
