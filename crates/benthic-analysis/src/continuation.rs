@@ -225,7 +225,8 @@ impl<M: ContinuableMap> CycleProblem<M> {
         bordered_tangent(&self.residual_jacobian(z).1, previous)
     }
 
-    /// The branch point at `z`; its multiplier is the product of `df/dx` along the orbit.
+    /// The branch point at `z`; its multiplier is the product of `df/dx` along the orbit (eq. 5
+    /// for the `k`-th iterate of the step map).
     pub fn point(&self, z: &[f64]) -> BranchPoint {
         let k = self.period;
         let multiplier = z[..k].iter().map(|&x| self.map.d_state(x, z[k])).product();

@@ -3,7 +3,8 @@
 //! * [`fixed_points`]: every fixed point of the map in a speed range (eq. 4), with its multiplier
 //!   (eq. 5), stability, family `n` and multiplicity; double roots included.
 //! * [`continuation`]: pseudo-arclength continuation of fixed points and period-`k` orbits in
-//!   `gamma` or `alpha0`, with folds, period doublings and kinks refined by bisection.
+//!   `gamma`, `alpha0` or `kappa` (or the parameter of any [`ContinuableMap`]), with folds, period
+//!   doublings and kinks refined by bisection, and the branches born at period doublings.
 //! * [`orbit`]: periodic orbits as zeros, the continuation parameters, and [`ContinuableMap`], the
 //!   trait through which continuation sees any one-parameter family of maps ([`examples`]).
 //! * [`diagram`]: the whole bifurcation diagram of Fig. 3 (all families, period-doubled branches).
