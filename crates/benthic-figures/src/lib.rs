@@ -73,6 +73,8 @@ pub trait Figure {
 
 /// The figure as an SVG document.
 pub fn to_svg<F: Figure>(fig: &F) -> Result<String> {
+    // Text is laid out with the embedded font's metrics in SVG too.
+    style::register_fonts();
     let mut svg = String::new();
     {
         let root = SVGBackend::with_string(&mut svg, fig.size()).into_drawing_area();
