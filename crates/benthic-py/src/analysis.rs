@@ -266,27 +266,6 @@ impl PyStepMap {
     }
 }
 
-/// Every fixed point of the map at `(alpha0, gamma)` in `[v_min, v_max]`, sorted by speed, as
-/// dicts with `v`, `multiplier`, `stability` (`"stable"`, `"unstable"`, `"neutral"`), `family`
-/// (`n = 1` walking, others pirouettes), `multiplicity` (2: double root, a fold), `delta`,
-/// `cost_of_transport`, `residual` (the same fields as `benthic fixed-points --json`).
-#[pyfunction]
-#[pyo3(signature = (alpha0, gamma, *, kappa = 0.0, sweep = "consistent", impact = "magnitude", v_min = 0.0, v_max = 10.0, samples = 4000))]
-#[allow(clippy::too_many_arguments)]
-pub fn fixed_points<'py>(
-    py: Python<'py>,
-    alpha0: f64,
-    gamma: f64,
-    kappa: f64,
-    sweep: &str,
-    impact: &str,
-    v_min: f64,
-    v_max: f64,
-    samples: usize,
-) -> PyResult<Bound<'py, PyList>> {
-    PyStepMap::new(alpha0, gamma, kappa, sweep, impact)?.fixed_points(py, v_min, v_max, samples)
-}
-
 /// The zero-cost gaits at `gamma = 0`, `v = 2 alpha0 - n pi` in `(0, v_max]`, as `(n, v)` pairs.
 #[pyfunction]
 #[pyo3(signature = (alpha0, v_max = 10.0))]
@@ -307,7 +286,7 @@ fn parse_parameter(s: &str) -> PyResult<Parameter> {
     }
 }
 
-fn special_dict<'py>(
+pub fn special_dict<'py>(
     py: Python<'py>,
     branch: usize,
     p: &SpecialPoint,
@@ -335,7 +314,7 @@ fn serde_name<T: serde::Serialize + std::fmt::Debug>(x: &T) -> String {
     }
 }
 
-fn branch_dict<'py>(py: Python<'py>, index: usize, b: &Branch) -> PyResult<Bound<'py, PyDict>> {
+pub fn branch_dict<'py>(py: Python<'py>, index: usize, b: &Branch) -> PyResult<Bound<'py, PyDict>> {
     let d = PyDict::new(py);
     let n = b.points.len();
     d.set_item("period", b.period)?;

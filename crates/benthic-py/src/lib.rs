@@ -11,7 +11,10 @@ mod analysis;
 mod convert;
 mod drag;
 mod env;
-mod render;
+mod figure;
+mod result;
+mod settings;
+mod tasks;
 mod walker;
 
 use pyo3::prelude::*;
@@ -21,7 +24,7 @@ use pyo3::prelude::*;
 fn _benthic(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     m.add_class::<analysis::PyStepMap>()?;
-    m.add_function(wrap_pyfunction!(analysis::fixed_points, m)?)?;
+    m.add_function(wrap_pyfunction!(tasks::fixed_points, m)?)?;
     m.add_function(wrap_pyfunction!(analysis::bifurcation_diagram, m)?)?;
     m.add_function(wrap_pyfunction!(analysis::zero_cost_gaits, m)?)?;
     m.add_class::<walker::PyWalker>()?;
@@ -32,5 +35,17 @@ fn _benthic(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<env::PyEnv>()?;
     m.add_class::<env::PyVecEnv>()?;
     m.add("ENV_SETTINGS", env::SETTINGS.to_vec())?;
+    m.add_class::<result::PyTaskResult>()?;
+    m.add_class::<figure::PyFigure>()?;
+    m.add_function(wrap_pyfunction!(tasks::iterate, m)?)?;
+    m.add_function(wrap_pyfunction!(tasks::bifurcation, m)?)?;
+    m.add_function(wrap_pyfunction!(tasks::simulate, m)?)?;
+    m.add_function(wrap_pyfunction!(tasks::drag, m)?)?;
+    m.add_function(wrap_pyfunction!(tasks::two_param, m)?)?;
+    m.add_function(wrap_pyfunction!(tasks::basins, m)?)?;
+    m.add_function(wrap_pyfunction!(tasks::orbit_diagram, m)?)?;
+    m.add_function(wrap_pyfunction!(tasks::walk_gif, m)?)?;
+    m.add_function(wrap_pyfunction!(tasks::defaults, m)?)?;
+    m.add_function(wrap_pyfunction!(tasks::_capabilities, m)?)?;
     Ok(())
 }

@@ -4,7 +4,7 @@
 use crate::convert::{
     as_f64_array, extract_leg, finite, leg_of_number, parse_sweep, sweep_name, value_err,
 };
-use crate::render;
+use benthic_figures::walker::{WalkerFrame, WalkerScene};
 use benthic_model::engine::{
     alternating_commands, state_entering_gait, Body, BodyState, Leg, MotionSample, Stance,
     StepCommand, Walker,
@@ -144,7 +144,8 @@ pub fn check_size(width: u32, height: u32) -> PyResult<()> {
     Ok(())
 }
 
-/// An RGB frame as an `(height, width, 3)` uint8 array.
+/// An RGB frame as an `(height, width, 3)` uint8 array: the walker scene of `benthic-figures`
+/// (the one renderer of the figures, `walk.gif` and `render()`), following the body.
 pub fn frame<'py>(
     py: Python<'py>,
     walker: &Walker,
@@ -153,7 +154,12 @@ pub fn frame<'py>(
     height: u32,
 ) -> PyResult<Bound<'py, PyArray3<u8>>> {
     check_size(width, height)?;
-    let rgb = render::draw(walker, lateral_bound, width, height);
+    let scene = WalkerScene::of_walker(walker, lateral_bound);
+    let title = format!("stance {}", walker.stances.len());
+    let fig = WalkerFrame::following(scene, title, (width, height));
+    let (rgb, _) = py
+        .detach(|| benthic_figures::to_rgb(&fig))
+        .map_err(value_err)?;
     let a = numpy::ndarray::Array3::from_shape_vec((height as usize, width as usize, 3), rgb)
         .map_err(value_err)?;
     Ok(a.into_pyarray(py))

@@ -198,8 +198,10 @@ def test_render_rgb_array():
     def count(rgb, tol=10):
         return int(np.sum(np.all(np.abs(px - np.array(rgb)) <= tol, axis=1)))
 
-    assert count((31, 119, 180)) > 20 and count((230, 120, 20)) > 20  # left, right feet and legs
-    assert count((110, 96, 84)) > 200  # the body
+    # The walker scene of benthic-figures: left leg blue, right leg red (style::leg_colour), the
+    # body a black disc.
+    assert count((30, 90, 200)) > 20 and count((200, 40, 40)) > 20  # left, right feet and legs
+    assert count((0, 0, 0)) > 200  # the body
     assert SkateWalkEnv().render() is None
     venv = SkateWalkVectorEnv(num_envs=2, render_mode="rgb_array", render_size=(64, 48))
     venv.reset()

@@ -1,34 +1,50 @@
 """Models of benthic bipedalism (Giardina and Mahadevan) in Python.
 
-Everything is computed by the benthic Rust crates (``benthic-model``, ``benthic-analysis``,
-``benthic-rl``) through the compiled module :mod:`benthic._benthic`; this package adds no physics
-of its own. Units are nondimensional unless a docstring says otherwise: speeds in ``omega L``,
-torques ``gamma = T / (m omega^2 L^2)``, time in stances.
+Everything is computed by the benthic Rust crates through the compiled module
+:mod:`benthic._benthic`; this package adds no physics, no validation and no drawing of its own.
+Every subcommand of the ``benthic`` CLI has a function here named after it, over the same library
+task (``benthic_tasks``): its keywords are the task's settings (the serde form, which is also the
+subcommand's TOML / JSON form), bad values raise ``ValueError`` with the library's one-line
+message, and it returns a :class:`Result` (NumPy arrays of the main series, ``summary`` /
+``to_dict()`` with the content of the CLI's ``--json``, ``save(folder)`` writing the CLI's files,
+``figure()`` drawing the CLI's figures; see :mod:`benthic.figures`).
 
-* :class:`StepMap`: the step map (paper eq. 2), its multiplier (eq. 5), ``iterate`` and ``run``
-  (energy bookkeeping), with optional fluid drag ``kappa``.
-* :func:`fixed_points` (eq. 4), :func:`bifurcation_diagram` (Fig. 3: branches and special points),
-  :func:`zero_cost_gaits`.
-* :class:`Walker`: the planar stance-and-impact engine and its sampled trajectories.
+* :func:`fixed_points` (``fixed-points``), :func:`iterate`, :func:`bifurcation` (Fig. 3),
+  :func:`drag` (Fig. S2, ``critical=True``), :func:`two_param`, :func:`basins`,
+  :func:`orbit_diagram`, :func:`simulate`; :func:`capabilities` lists them all.
+* :class:`StepMap`: the step map (paper eq. 2), its multiplier (eq. 5), ``iterate`` and ``run``;
+  :func:`bifurcation_diagram` (any parameter, continuation settings), :func:`zero_cost_gaits`.
+* :class:`Walker`: the planar stance-and-impact engine, its trajectories and ``render()``.
 * :class:`DragBody`, :func:`stance_motion`, :func:`terminal_speed`, :func:`critical_drag`: drag.
 * :class:`Env`, :class:`VecEnv`: the learning environment of the paper's Methods;
   :mod:`benthic.envs` wraps them as the Gymnasium environment ``benthic/SkateWalk-v0``
   (requires ``gymnasium``).
 """
 
+from benthic import _benthic
 from benthic._benthic import (
     ENV_SETTINGS,
     DragBody,
     Env,
+    Figure,
+    Result,
     StepMap,
     VecEnv,
     Walker,
     __version__,
+    basins,
+    bifurcation,
     bifurcation_diagram,
     critical_drag,
+    defaults,
+    drag,
     fixed_points,
+    iterate,
+    orbit_diagram,
+    simulate,
     stance_motion,
     terminal_speed,
+    two_param,
     zero_cost_gaits,
 )
 
@@ -36,23 +52,45 @@ __all__ = [
     "ENV_SETTINGS",
     "DragBody",
     "Env",
+    "Figure",
+    "Result",
     "StepMap",
     "VecEnv",
     "Walker",
     "__version__",
+    "basins",
+    "bifurcation",
     "bifurcation_diagram",
+    "capabilities",
     "critical_drag",
+    "defaults",
+    "drag",
     "fixed_points",
+    "iterate",
+    "orbit_diagram",
+    "simulate",
     "stance_motion",
     "terminal_speed",
+    "two_param",
     "zero_cost_gaits",
 ]
 
 
+def _capabilities():
+    """The table ``benthic_tasks::capabilities::CAPABILITIES``: one dict per CLI subcommand with
+    ``cli`` (the subcommand), ``python`` (the function of this package) and ``what``."""
+    return _benthic._capabilities()
+
+
+def capabilities():
+    """Every CLI subcommand and its function here, as ``(cli, python, what)`` tuples."""
+    return [(c["cli"], c["python"], c["what"]) for c in _benthic._capabilities()]
+
+
 def __getattr__(name: str):
     # `benthic.envs` needs gymnasium, which `import benthic` does not: import it on first use.
-    if name == "envs":
+    if name in ("envs", "figures"):
         import importlib
 
-        return importlib.import_module("benthic.envs")
+        return importlib.import_module(f"benthic.{name}")
     raise AttributeError(f"module 'benthic' has no attribute {name!r}")

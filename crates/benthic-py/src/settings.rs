@@ -1,0 +1,272 @@
+//! Settings from Python keywords and results back to Python values.
+//!
+//! The keywords of `benthic.bifurcation(alpha0=2.15, gamma_max=1.0)` are the serde form of the
+//! task's settings type (`benthic_tasks::bifurcation::BifurcationSettings`), which is also its
+//! TOML and JSON form. They are converted to a plain value tree ([`Val`]: what JSON can hold, plus
+//! non-finite floats, so that `alpha0=float("nan")` reaches the settings' `validate()` and gets
+//! its message rather than a JSON syntax error) and deserialized by serde: unknown keys, wrong
+//! types and bad values raise `ValueError` with serde's or `validate()`'s one-line message.
+
+use crate::convert::{repr, value_err};
+use pyo3::prelude::*;
+use pyo3::types::{PyBool, PyDict, PyFloat, PyInt, PyList, PyString, PyTuple};
+use serde::de::value::{Error as DeError, MapDeserializer, SeqDeserializer};
+use serde::de::{self, DeserializeOwned, IntoDeserializer, Visitor};
+
+/// A Python value as serde sees it: JSON's types, with any float (NaN included).
+#[derive(Debug, Clone, PartialEq)]
+pub enum Val {
+    /// `None`.
+    None,
+    /// `True` / `False`.
+    Bool(bool),
+    /// An integer that fits `i64`.
+    Int(i64),
+    /// A larger non-negative integer.
+    UInt(u64),
+    /// A float (any, NaN and infinities included).
+    Float(f64),
+    /// A string.
+    Str(String),
+    /// A list, tuple or array.
+    Seq(Vec<Val>),
+    /// A dict with string keys.
+    Map(Vec<(String, Val)>),
+}
+
+/// Converts a Python value (`key` names it in errors).
+pub fn to_val(key: &str, v: &Bound<'_, PyAny>) -> PyResult<Val> {
+    if v.is_none() {
+        return Ok(Val::None);
+    }
+    if v.is_instance_of::<PyBool>() {
+        return Ok(Val::Bool(v.extract()?));
+    }
+    if v.is_instance_of::<PyInt>() {
+        if let Ok(i) = v.extract::<i64>() {
+            return Ok(Val::Int(i));
+        }
+        if let Ok(u) = v.extract::<u64>() {
+            return Ok(Val::UInt(u));
+        }
+        return Err(value_err(format!(
+            "invalid {key} = {}: expected an integer that fits 64 bits",
+            repr(v)
+        )));
+    }
+    if v.is_instance_of::<PyFloat>() {
+        return Ok(Val::Float(v.extract()?));
+    }
+    if v.is_instance_of::<PyString>() {
+        return Ok(Val::Str(v.extract()?));
+    }
+    if let Ok(d) = v.cast::<PyDict>() {
+        let mut m = Vec::with_capacity(d.len());
+        for (k, x) in d.iter() {
+            let k: String = k.extract().map_err(|_| {
+                value_err(format!("invalid {key} key {}: expected a string", repr(&k)))
+            })?;
+            let name = format!("{key}.{k}");
+            m.push((k, to_val(&name, &x)?));
+        }
+        return Ok(Val::Map(m));
+    }
+    if v.is_instance_of::<PyList>() || v.is_instance_of::<PyTuple>() {
+        let items = v
+            .try_iter()?
+            .enumerate()
+            .map(|(i, x)| to_val(&format!("{key}[{i}]"), &x?))
+            .collect::<PyResult<Vec<_>>>()?;
+        return Ok(Val::Seq(items));
+    }
+    // NumPy arrays and scalars (np.int64, np.float32, ...), pathlib paths.
+    if v.hasattr("tolist")? {
+        let plain = v.call_method0("tolist")?;
+        if !plain.is(v) {
+            return to_val(key, &plain);
+        }
+    }
+    if v.hasattr("__fspath__")? {
+        return to_val(key, &v.call_method0("__fspath__")?);
+    }
+    Err(value_err(format!(
+        "invalid {key} = {}: expected a number, a string, a bool, None, a list or a dict",
+        repr(v)
+    )))
+}
+
+/// The keywords as a map value.
+pub fn kwargs_val(kwargs: Option<&Bound<'_, PyDict>>) -> PyResult<Val> {
+    match kwargs {
+        None => Ok(Val::Map(Vec::new())),
+        Some(d) => {
+            let mut m = Vec::with_capacity(d.len());
+            for (k, x) in d.iter() {
+                let k: String = k.extract()?;
+                let v = to_val(&k, &x)?;
+                m.push((k, v));
+            }
+            Ok(Val::Map(m))
+        }
+    }
+}
+
+/// Deserializes a value into `T`; `what` names the settings in the message.
+pub fn from_val<T: DeserializeOwned>(what: &str, v: Val) -> PyResult<T> {
+    T::deserialize(v).map_err(|e| value_err(format!("{what}: {e}")))
+}
+
+/// The settings `T` from Python keywords (see the module documentation).
+pub fn settings<T: DeserializeOwned>(
+    what: &str,
+    kwargs: Option<&Bound<'_, PyDict>>,
+) -> PyResult<T> {
+    from_val(what, kwargs_val(kwargs)?)
+}
+
+impl<'de> de::Deserializer<'de> for Val {
+    type Error = DeError;
+
+    fn deserialize_any<V: Visitor<'de>>(self, v: V) -> Result<V::Value, DeError> {
+        match self {
+            Val::None => v.visit_unit(),
+            Val::Bool(b) => v.visit_bool(b),
+            Val::Int(i) => v.visit_i64(i),
+            Val::UInt(u) => v.visit_u64(u),
+            Val::Float(f) => v.visit_f64(f),
+            Val::Str(s) => v.visit_string(s),
+            Val::Seq(s) => v.visit_seq(SeqDeserializer::new(s.into_iter())),
+            Val::Map(m) => v.visit_map(MapDeserializer::new(m.into_iter())),
+        }
+    }
+
+    fn deserialize_option<V: Visitor<'de>>(self, v: V) -> Result<V::Value, DeError> {
+        match self {
+            Val::None => v.visit_none(),
+            x => v.visit_some(x),
+        }
+    }
+
+    fn deserialize_enum<V: Visitor<'de>>(
+        self,
+        _name: &'static str,
+        _variants: &'static [&'static str],
+        v: V,
+    ) -> Result<V::Value, DeError> {
+        match self {
+            Val::Str(s) => v.visit_enum(IntoDeserializer::<DeError>::into_deserializer(s)),
+            Val::Map(m) if m.len() == 1 => v.visit_enum(de::value::MapAccessDeserializer::new(
+                MapDeserializer::new(m.into_iter()),
+            )),
+            other => other.deserialize_any(v),
+        }
+    }
+
+    fn deserialize_newtype_struct<V: Visitor<'de>>(
+        self,
+        _name: &'static str,
+        v: V,
+    ) -> Result<V::Value, DeError> {
+        v.visit_newtype_struct(self)
+    }
+
+    serde::forward_to_deserialize_any! {
+        bool i8 i16 i32 i64 i128 u8 u16 u32 u64 u128 f32 f64 char str string bytes byte_buf unit
+        unit_struct seq tuple tuple_struct map struct identifier ignored_any
+    }
+}
+
+impl<'de> IntoDeserializer<'de, DeError> for Val {
+    type Deserializer = Val;
+    fn into_deserializer(self) -> Val {
+        self
+    }
+}
+
+/// A JSON value as a Python value (objects -> dicts, arrays -> lists, null -> None).
+pub fn json_to_py<'py>(py: Python<'py>, v: &serde_json::Value) -> PyResult<Bound<'py, PyAny>> {
+    use serde_json::Value as J;
+    Ok(match v {
+        J::Null => py.None().into_bound(py),
+        J::Bool(b) => PyBool::new(py, *b).to_owned().into_any(),
+        J::Number(n) => {
+            if let Some(i) = n.as_i64() {
+                i.into_pyobject(py)?.into_any()
+            } else if let Some(u) = n.as_u64() {
+                u.into_pyobject(py)?.into_any()
+            } else {
+                n.as_f64().unwrap_or(f64::NAN).into_pyobject(py)?.into_any()
+            }
+        }
+        J::String(s) => PyString::new(py, s).into_any(),
+        J::Array(a) => {
+            let items = a
+                .iter()
+                .map(|x| json_to_py(py, x))
+                .collect::<PyResult<Vec<_>>>()?;
+            PyList::new(py, items)?.into_any()
+        }
+        J::Object(m) => {
+            let d = PyDict::new(py);
+            for (k, x) in m {
+                d.set_item(k, json_to_py(py, x)?)?;
+            }
+            d.into_any()
+        }
+    })
+}
+
+/// A serializable value as a Python value, through its JSON form.
+pub fn to_py<'py, T: serde::Serialize + ?Sized>(
+    py: Python<'py>,
+    v: &T,
+) -> PyResult<Bound<'py, PyAny>> {
+    let j = serde_json::to_value(v).map_err(value_err)?;
+    json_to_py(py, &j)
+}
+
+/// The settings as a Python dict (their serde form, accepted back as keywords).
+pub fn settings_dict<'py, T: serde::Serialize>(
+    py: Python<'py>,
+    s: &T,
+) -> PyResult<Bound<'py, PyAny>> {
+    to_py(py, s)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use benthic_tasks::bifurcation::BifurcationSettings;
+    use serde::Deserialize;
+
+    fn map(items: Vec<(&str, Val)>) -> Val {
+        Val::Map(items.into_iter().map(|(k, v)| (k.to_string(), v)).collect())
+    }
+
+    #[test]
+    fn flattened_settings_from_keywords() {
+        let s: BifurcationSettings = BifurcationSettings::deserialize(map(vec![
+            ("alpha0", Val::Float(2.15)),
+            ("gamma_max", Val::Int(1)),
+            ("impact", Val::Str("signed".into())),
+        ]))
+        .unwrap();
+        assert_eq!(s.map.alpha0, 2.15);
+        assert_eq!(s.gamma_max, 1.0);
+        assert_eq!(s.v_max, BifurcationSettings::default().v_max);
+        let e = BifurcationSettings::deserialize(map(vec![("gama", Val::Float(1.0))]))
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("gama"), "{e}");
+        let s =
+            BifurcationSettings::deserialize(map(vec![("alpha0", Val::Float(f64::NAN))])).unwrap();
+        let e = s.validate().unwrap_err().to_string();
+        assert!(e.contains("alpha0 = NaN"), "{e}");
+        let s = BifurcationSettings::deserialize(map(vec![(
+            "range",
+            Val::Seq(vec![Val::Float(1.7), Val::Int(3)]),
+        )]))
+        .unwrap();
+        assert_eq!(s.range, Some([1.7, 3.0]));
+    }
+}
