@@ -31,7 +31,8 @@ enum Command {
     Robot(cmd::robot::Args),
     Train(cmd::train::Args),
     Rollout(cmd::rollout::Args),
-    Sweep(cmd::sweep::Args),
+    #[command(visible_alias = "sweep")]
+    Study(cmd::study::Args),
 }
 
 fn main() -> ExitCode {
@@ -50,7 +51,7 @@ fn main() -> ExitCode {
         Command::Robot(a) => cmd::robot::run(&a),
         Command::Train(a) => cmd::train::run(&a),
         Command::Rollout(a) => cmd::rollout::run(&a),
-        Command::Sweep(a) => cmd::sweep::run(&a),
+        Command::Study(a) => cmd::study::run(&a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -1,1 +1,281 @@
-//! (being migrated)
+//! Learning-study figures: small multiples of the learning curves, and the table of the 27
+//! hyperparameter runs.
+
+use crate::style::{self as plot, perr, MUTED, PALETTE, STABLE};
+use crate::{Figure, Result};
+use benthic_rl::gait::GaitKind;
+use benthic_rl::study::{Group, RunResult, Study, DISCOUNT, LEARNING_RATE, NOISE};
+use plotters::coord::Shift;
+use plotters::prelude::*;
+
+/// Colour of a converged run's curve.
+const CONVERGED: RGBColor = PALETTE[3];
+
+fn gait_short(k: GaitKind) -> &'static str {
+    match k {
+        GaitKind::NoLocomotion => "none",
+        GaitKind::OneLegged => "one leg",
+        GaitKind::TwoLeggedIrregular => "irregular",
+        GaitKind::AlternatingPeriodic => "alternating",
+    }
+}
+
+/// One panel: label, (episode, running average) points, converged, greedy gait.
+type CurvePanel = (String, Vec<(f64, f64)>, bool, GaitKind);
+
+/// Small multiples of the learning curves (running average), one panel per run.
+pub struct CurvesFigure {
+    title: String,
+    panels: Vec<CurvePanel>,
+    cols: usize,
+    episodes: usize,
+    y: (f64, f64),
+}
+
+impl CurvesFigure {
+    /// One panel per run of `study`, `cols` a row.
+    pub fn new(study: Study, runs: &[&RunResult], cols: usize, episodes: usize) -> Self {
+        let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
+        let panels = runs
+            .iter()
+            .map(|r| {
+                let n = r.averages.len();
+                let stride = n.div_ceil(400).max(1);
+                let pts: Vec<(f64, f64)> = r
+                    .averages
+                    .iter()
+                    .enumerate()
+                    .filter(|(i, a)| (i % stride == 0 || *i + 1 == n) && a.is_finite())
+                    .map(|(i, &a)| ((i + 1) as f64, a))
+                    .collect();
+                for p in &pts {
+                    lo = lo.min(p.1);
+                    hi = hi.max(p.1);
+                }
+                (r.spec.label.clone(), pts, r.converged, r.greedy.gait)
+            })
+            .collect::<Vec<_>>();
+        let conv = runs.iter().filter(|r| r.converged).count();
+        if !lo.is_finite() {
+            (lo, hi) = (-1.0, 1.0);
+        }
+        CurvesFigure {
+            title: format!(
+                "{}: running average of the episode reward, {} runs, {conv} converged (green; grey: not converged; greedy gait in brackets)",
+                study.name(),
+                runs.len()
+            ),
+            panels,
+            cols: cols.max(1),
+            episodes,
+            y: (lo, hi),
+        }
+    }
+    fn rows(&self) -> usize {
+        self.panels.len().div_ceil(self.cols)
+    }
+    /// Its size in pixels.
+    pub fn pixels(&self) -> (u32, u32) {
+        (
+            (self.cols as u32 * 210).max(900),
+            self.rows() as u32 * 170 + 40,
+        )
+    }
+}
+
+impl Figure for CurvesFigure {
+    fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<()>
+    where
+        DB::ErrorType: 'static,
+    {
+        let (top, rest) = root.split_vertically(40);
+        top.draw(&Text::new(
+            self.title.clone(),
+            (15, 12),
+            plot::label_font(16),
+        ))
+        .map_err(perr)?;
+        let areas = rest.split_evenly((self.rows(), self.cols));
+        let yr = plot::padded(self.y.0, self.y.1, 0.05);
+        for (area, (label, pts, conv, gait)) in areas.iter().zip(&self.panels) {
+            let colour = if *conv { CONVERGED } else { MUTED };
+            let mut chart = ChartBuilder::on(area)
+                .margin(6)
+                .caption(
+                    format!("{label} ({})", gait_short(*gait)),
+                    plot::label_font(12).color(if *conv { &CONVERGED } else { &STABLE }),
+                )
+                .x_label_area_size(22)
+                .y_label_area_size(38)
+                .build_cartesian_2d(0.0..self.episodes.max(2) as f64, yr.clone())
+                .map_err(perr)?;
+            chart
+                .configure_mesh()
+                .disable_mesh()
+                .x_labels(3)
+                .y_labels(4)
+                .x_label_formatter(&|x| format!("{x:.0}"))
+                .y_label_formatter(&|y| format!("{y:.0}"))
+                .label_style(plot::label_font(10))
+                .draw()
+                .map_err(perr)?;
+            chart
+                .draw_series(LineSeries::new(
+                    pts.iter().copied(),
+                    plot::line(colour, if *conv { 2 } else { 1 }),
+                ))
+                .map_err(perr)?;
+        }
+        Ok(())
+    }
+}
+
+/// The hyperparameter grid as a table: one 3 x 3 block (noise x discount) per learning rate,
+/// each cell the run's greedy gait and final running average.
+pub struct TableFigure<'a> {
+    pub runs: Vec<&'a RunResult>,
+    pub by_lr: Vec<Group>,
+    pub episodes: usize,
+}
+
+fn gait_colour(converged: bool, gait: GaitKind) -> RGBColor {
+    if converged {
+        return RGBColor(150, 215, 165);
+    }
+    match gait {
+        GaitKind::AlternatingPeriodic => RGBColor(215, 240, 200),
+        GaitKind::TwoLeggedIrregular => RGBColor(200, 215, 240),
+        GaitKind::OneLegged => RGBColor(245, 220, 180),
+        GaitKind::NoLocomotion => RGBColor(225, 225, 225),
+    }
+}
+
+fn cell_colour(r: Option<&RunResult>) -> RGBColor {
+    r.map_or(WHITE, |r| gait_colour(r.converged, r.greedy.gait))
+}
+
+impl Figure for TableFigure<'_> {
+    fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<()>
+    where
+        DB::ErrorType: 'static,
+    {
+        let (w, h) = root.dim_in_pixel();
+        let (w, h) = (w as i32, h as i32);
+        let font = |s| plot::label_font(s);
+        root.draw(&Text::new(
+            format!(
+                "Hyperparameter study, {} episodes per run: greedy gait and final running average of each run",
+                self.episodes
+            ),
+            (20, 12),
+            font(17),
+        ))
+        .map_err(perr)?;
+        let block_w = (w - 60) / 3;
+        let (cell_w, cell_h) = ((block_w - 90) / 3, 105);
+        let y0 = 100;
+        for (b, &lr) in LEARNING_RATE.iter().enumerate() {
+            let x0 = 30 + b as i32 * block_w + 80;
+            let g = self.by_lr.get(b);
+            let paper = if b == 0 { " (paper: 0 of 9)" } else { "" };
+            root.draw(&Text::new(
+                format!(
+                    "learning rate {lr:e}: {} of {} converged{paper}",
+                    g.map_or(0, |g| g.converged),
+                    g.map_or(0, |g| g.runs)
+                ),
+                (x0 - 40, y0 - 50),
+                font(15),
+            ))
+            .map_err(perr)?;
+            for (j, d) in DISCOUNT.iter().enumerate() {
+                root.draw(&Text::new(
+                    format!("γ = {d}"),
+                    (x0 + j as i32 * cell_w + cell_w / 2 - 25, y0 - 22),
+                    font(13),
+                ))
+                .map_err(perr)?;
+            }
+            for (i, n) in NOISE.iter().enumerate() {
+                let yc = y0 + i as i32 * cell_h;
+                root.draw(&Text::new(
+                    format!("σ = {n}"),
+                    (x0 - 70, yc + cell_h / 2 - 7),
+                    font(13),
+                ))
+                .map_err(perr)?;
+                for (j, d) in DISCOUNT.iter().enumerate() {
+                    let run = self.runs.iter().copied().find(|r| {
+                        let s = &r.spec.settings;
+                        s.noise_sigma == *n && s.discount == *d && s.actor_lr == lr
+                    });
+                    let xc = x0 + j as i32 * cell_w;
+                    let rect = [(xc, yc), (xc + cell_w, yc + cell_h)];
+                    root.draw(&Rectangle::new(rect, cell_colour(run).filled()))
+                        .map_err(perr)?;
+                    root.draw(&Rectangle::new(rect, STABLE.stroke_width(1)))
+                        .map_err(perr)?;
+                    let lines = match run {
+                        Some(r) => vec![
+                            gait_short(r.greedy.gait).to_string(),
+                            format!("avg {}", num(r.final_average)),
+                            if r.converged {
+                                "converged".into()
+                            } else {
+                                String::new()
+                            },
+                        ],
+                        None => vec!["not run".into()],
+                    };
+                    for (k, l) in lines.iter().enumerate() {
+                        root.draw(&Text::new(
+                            l.clone(),
+                            (xc + 8, yc + 14 + 26 * k as i32),
+                            font(13),
+                        ))
+                        .map_err(perr)?;
+                    }
+                }
+            }
+        }
+        let legend = [
+            ("converged", Some(true), GaitKind::AlternatingPeriodic),
+            (
+                "alternating, not settled",
+                Some(false),
+                GaitKind::AlternatingPeriodic,
+            ),
+            (
+                "two-legged irregular",
+                Some(false),
+                GaitKind::TwoLeggedIrregular,
+            ),
+            ("one-legged", Some(false), GaitKind::OneLegged),
+            ("no locomotion", Some(false), GaitKind::NoLocomotion),
+        ];
+        let ly = h - 45;
+        for (k, &(name, conv, gait)) in legend.iter().enumerate() {
+            let c = gait_colour(conv == Some(true), gait);
+            let lx = 30 + k as i32 * 250;
+            root.draw(&Rectangle::new([(lx, ly), (lx + 22, ly + 18)], c.filled()))
+                .map_err(perr)?;
+            root.draw(&Rectangle::new(
+                [(lx, ly), (lx + 22, ly + 18)],
+                STABLE.stroke_width(1),
+            ))
+            .map_err(perr)?;
+            root.draw(&Text::new(name.to_string(), (lx + 30, ly + 2), font(13)))
+                .map_err(perr)?;
+        }
+        Ok(())
+    }
+}
+
+/// Two decimals, or "-" when not finite.
+fn num(x: f64) -> String {
+    if x.is_finite() {
+        format!("{x:.2}")
+    } else {
+        "-".into()
+    }
+}

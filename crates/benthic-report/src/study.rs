@@ -1,1 +1,340 @@
-//! (being migrated)
+//! The files of a learning study: `runs.csv` (one row per run, columns in `CsvRow`),
+//! `report.json`, `report.md` (the counts beside the paper's) and the study figures.
+
+use crate::paper::{data_files, Entry};
+use crate::{save_figure, Result, Written};
+use benthic_figures::study::{CurvesFigure, TableFigure};
+use benthic_io::{write_csv, write_json, write_text};
+use benthic_rl::gait::GaitKind;
+use benthic_rl::study::{Group, Report, RunResult, Shard, Study};
+use benthic_tasks::study::{StudyResult, StudySettings, StudyStart};
+use serde::Serialize;
+use std::path::Path;
+
+/// A row of `runs.csv`.
+#[derive(Serialize)]
+struct CsvRow<'a> {
+    id: &'a str,
+    study: &'static str,
+    index: usize,
+    study_index: usize,
+    label: &'a str,
+    seed: u64,
+    noise_sigma: f64,
+    discount: f64,
+    actor_lr: f64,
+    critic_lr: f64,
+    speed_weight: f64,
+    progress_weight: f64,
+    repeat: usize,
+    episodes: usize,
+    env_steps: u64,
+    final_reward: f64,
+    final_average: f64,
+    best_average: f64,
+    best_average_episode: usize,
+    best_reward: f64,
+    greedy_reward: f64,
+    greedy_gait: &'static str,
+    greedy_steps: usize,
+    greedy_leg_switches: usize,
+    greedy_distance: f64,
+    greedy_final_x: f64,
+    first_no_locomotion: Option<usize>,
+    first_one_legged: Option<usize>,
+    first_two_legged_irregular: Option<usize>,
+    first_alternating_periodic: Option<usize>,
+    first_greedy_alternating_periodic: Option<usize>,
+    converged: bool,
+    seconds: f64,
+}
+
+fn csv_row(r: &RunResult) -> CsvRow<'_> {
+    let s = &r.spec.settings;
+    let f = |k| r.first_seen.get(&k).copied();
+    CsvRow {
+        id: &r.spec.id,
+        study: r.spec.study.name(),
+        index: r.spec.index,
+        study_index: r.spec.study_index,
+        label: &r.spec.label,
+        seed: r.spec.seed,
+        noise_sigma: s.noise_sigma,
+        discount: s.discount,
+        actor_lr: s.actor_lr,
+        critic_lr: s.critic_lr,
+        speed_weight: s.speed_weight,
+        progress_weight: s.progress_weight,
+        repeat: s.repeat,
+        episodes: r.episodes,
+        env_steps: r.env_steps,
+        final_reward: r.final_reward,
+        final_average: r.final_average,
+        best_average: r.best_average,
+        best_average_episode: r.best_average_episode,
+        best_reward: r.best_reward,
+        greedy_reward: r.greedy.reward,
+        greedy_gait: r.greedy.gait.name(),
+        greedy_steps: r.greedy.steps,
+        greedy_leg_switches: r.greedy.leg_switches,
+        greedy_distance: r.greedy.distance,
+        greedy_final_x: r.greedy.final_x,
+        first_no_locomotion: f(GaitKind::NoLocomotion),
+        first_one_legged: f(GaitKind::OneLegged),
+        first_two_legged_irregular: f(GaitKind::TwoLeggedIrregular),
+        first_alternating_periodic: f(GaitKind::AlternatingPeriodic),
+        first_greedy_alternating_periodic: r
+            .first_seen_greedy
+            .get(&GaitKind::AlternatingPeriodic)
+            .copied(),
+        converged: r.converged,
+        seconds: r.seconds,
+    }
+}
+
+/// Writes `runs.csv`, `report.json`, `report.md` and the figures of the results present.
+pub fn write_outputs(r: &StudyResult) -> Result<Written> {
+    let (sweep, results, report) = (&r.sweep, &r.results, &r.report);
+    let dir = &sweep.dir;
+    let mut w = Written::default();
+    let csv = dir.join("runs.csv");
+    write_csv(&csv, results.iter().map(csv_row))?;
+    w.push(csv);
+    let rj = dir.join("report.json");
+    write_json(&rj, report)?;
+    w.push(rj);
+    let md = dir.join("report.md");
+    write_text(&md, &markdown(report))?;
+    w.push(md);
+    for (study, cols, name) in [
+        (Study::Hyperparameters, 9, "curves_hyperparameters"),
+        (
+            Study::RewardWeights,
+            sweep.plan.runs_per_weighting.min(10),
+            "curves_reward_weights",
+        ),
+    ] {
+        let runs: Vec<&RunResult> = results.iter().filter(|r| r.spec.study == study).collect();
+        if runs.is_empty() {
+            continue;
+        }
+        let fig = CurvesFigure::new(study, &runs, cols, sweep.plan.episodes);
+        let size = fig.pixels();
+        save_figure(&mut w, &fig, &dir.join(name), size)?;
+    }
+    if let Some(hp) = &report.hyperparameters {
+        let fig = TableFigure {
+            runs: results
+                .iter()
+                .filter(|r| r.spec.study == Study::Hyperparameters)
+                .collect(),
+            by_lr: hp
+                .by_value
+                .iter()
+                .filter(|g| g.parameter == "learning_rate")
+                .cloned()
+                .collect(),
+            episodes: sweep.plan.episodes,
+        };
+        save_figure(
+            &mut w,
+            &fig,
+            &dir.join("table_hyperparameters"),
+            (1350, 500),
+        )?;
+    }
+    Ok(w)
+}
+
+pub fn frac(n: usize, of: usize) -> String {
+    if of == 0 {
+        "-".into()
+    } else {
+        format!("{n} of {of} ({:.0} %)", 100.0 * n as f64 / of as f64)
+    }
+}
+
+fn num(x: f64) -> String {
+    if x.is_finite() {
+        format!("{x:.2}")
+    } else {
+        "-".into()
+    }
+}
+
+fn first(g: &Group, k: GaitKind) -> String {
+    first_in(&g.median_first_seen, k)
+}
+
+fn first_in(m: &std::collections::BTreeMap<GaitKind, (f64, usize)>, k: GaitKind) -> String {
+    m.get(&k)
+        .map_or("never".into(), |(m, n)| format!("{m:.0} ({n} runs)"))
+}
+
+fn group_row(g: &Group) -> String {
+    let c = |k| g.gaits.get(&k).copied().unwrap_or(0);
+    format!(
+        "| {} | {} | {}/{} | {} | {} | {} | {} | {} | {} | {} |",
+        g.parameter,
+        g.value,
+        g.runs,
+        g.planned,
+        g.converged,
+        g.alternating,
+        c(GaitKind::TwoLeggedIrregular),
+        c(GaitKind::OneLegged),
+        c(GaitKind::NoLocomotion),
+        num(g.mean_final_average),
+        g.best_greedy
+            .as_ref()
+            .map_or("-".into(), |(r, id)| format!("{r:.2} ({id})")),
+    )
+}
+
+const GROUP_HEAD: &str = "| parameter | value | runs | converged | alternating | two-legged irregular | one-legged | no locomotion | mean final running average | best greedy reward (run) |\n|---|---|---|---|---|---|---|---|---|---|\n";
+
+/// The report as Markdown.
+pub fn markdown(r: &Report) -> String {
+    let mut s = format!(
+        "# Learning study `{}`: {} episodes per run\n\n{} of {} runs finished{}.\n\n**Converged** = {}.\n\n",
+        r.study.name(),
+        r.episodes,
+        r.finished,
+        r.planned,
+        if r.complete { "" } else { " (incomplete: merge or resume the rest)" },
+        r.convergence_rule
+    );
+    s += "## Beside the paper\n\n| quantity | here | paper |\n|---|---|---|\n";
+    if let Some(hp) = &r.hyperparameters {
+        s += &format!(
+            "| hyperparameter runs converged | {} | 17 of 27 (63 %) |\n| converged at learning rate 5e-2 | {} | 0 of 9 |\n",
+            frac(hp.total.converged, hp.total.runs),
+            frac(hp.at_lr_5e_2.converged, hp.at_lr_5e_2.runs)
+        );
+    }
+    if let Some(rw) = &r.reward_weights {
+        if let Some(b) = &rw.best_weighting {
+            s += &format!(
+                "| runs converged, best weighting ({}) | {} | 16 of 20 (80 %) |\n",
+                b.value,
+                frac(b.converged, b.runs)
+            );
+        }
+        s += &format!(
+            "| runs converged, all weightings | {} | 16 of 20 if the 20 are the whole reward study |\n",
+            frac(rw.total.converged, rw.total.runs)
+        );
+    }
+    s += &format!(
+        "| greedy policy alternating, all runs | {} | 70 % of ~50 |\n| runs converged, all | {} | - |\n",
+        frac(r.overall.alternating, r.overall.runs),
+        frac(r.overall.converged, r.overall.runs)
+    );
+    s += &format!(
+        "| median first episode: one-legged / two-legged irregular / alternating periodic | {} / {} / {} | ~4 / ~200 / ~600 (typical run) |\n\n",
+        first(&r.overall, GaitKind::OneLegged),
+        first(&r.overall, GaitKind::TwoLeggedIrregular),
+        first(&r.overall, GaitKind::AlternatingPeriodic)
+    );
+    s.truncate(s.len() - 1);
+    s += &format!(
+        "| median first greedy evaluation: one-legged / two-legged irregular / alternating periodic | {} / {} / {} | ~4 / ~200 / ~600 (typical run) |\n\n",
+        first_in(&r.overall.median_first_seen_greedy, GaitKind::OneLegged),
+        first_in(&r.overall.median_first_seen_greedy, GaitKind::TwoLeggedIrregular),
+        first_in(&r.overall.median_first_seen_greedy, GaitKind::AlternatingPeriodic)
+    );
+    s += "Counts by the greedy (noise-free) policy's gait at the end of each run; \"alternating\" is the gait alone, \"converged\" adds the curve condition.\n\n";
+    if let Some(hp) = &r.hyperparameters {
+        s += "## By hyperparameter value\n\n";
+        s += GROUP_HEAD;
+        s += &(group_row(&hp.total) + "\n");
+        for g in &hp.by_value {
+            s += &(group_row(g) + "\n");
+        }
+        s += "\n";
+    }
+    if let Some(rw) = &r.reward_weights {
+        s += "## By reward weighting (speed : progress)\n\n";
+        s += GROUP_HEAD;
+        s += &(group_row(&rw.total) + "\n");
+        for g in &rw.by_weighting {
+            s += &(group_row(g) + "\n");
+        }
+        s += "\n";
+    }
+    s += "## Runs\n\n| id | settings | seed | greedy gait | greedy reward | final running average | best running average | first one-legged | first two-legged irregular | first alternating periodic | converged |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
+    for x in &r.runs {
+        let f = |k| {
+            x.first_seen
+                .get(&k)
+                .map_or("-".to_string(), |e| e.to_string())
+        };
+        s += &format!(
+            "| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n",
+            x.id,
+            x.label,
+            x.seed,
+            x.greedy_gait.name(),
+            num(x.greedy_reward),
+            num(x.final_average),
+            num(x.best_average),
+            f(GaitKind::OneLegged),
+            f(GaitKind::TwoLeggedIrregular),
+            f(GaitKind::AlternatingPeriodic),
+            if x.converged { "yes" } else { "no" }
+        );
+    }
+    s
+}
+
+/// `benthic reproduce`: the hyperparameter study at reduced scale (500 episodes per run; with
+/// `quick`, 20 episodes, which only checks the machinery: no run can converge that early).
+pub fn entries(out: &Path, quick: bool) -> Result<Vec<Entry>> {
+    // Separate folders: a sweep directory holds one plan.
+    let dir = out.join(if quick { "sweep-quick" } else { "sweep" });
+    let episodes = if quick { 20 } else { 500 };
+    let settings = StudySettings {
+        study: Study::Hyperparameters,
+        episodes: Some(episodes),
+        ..StudySettings::default()
+    };
+    let sweep = benthic_tasks::study::open(&dir, StudyStart::New(settings))?;
+    let threads = std::thread::available_parallelism().map_or(1, |n| n.get());
+    let r = benthic_tasks::study::run(sweep, Shard::ALL, threads, &|_| {})?;
+    let w = write_outputs(&r)?;
+    let report = &r.report;
+    let rel = |p: &Path| p.strip_prefix(out).unwrap_or(p).to_path_buf();
+    let data = data_files(out, &w);
+    let md = markdown(report);
+    // The index shows the comparison and the by-value table; the per-run table is in report.md.
+    let body = md
+        .split("## Runs")
+        .next()
+        .unwrap_or("")
+        .replace("# Learning study", "### Learning study")
+        .replace("\n## ", "\n#### ");
+    Ok(vec![Entry {
+        title: "Methods: the hyperparameter study (noise x discount x learning rate)".into(),
+        paper: "To test the effects of learning parameters on the converged solution we ran combinations of values for noise variance {0.1,0.2,0.3}, discount factor {0.8,0.9,0.99} and learning rates {5e-2,5e-3,5e-4}. We ran the RL routine for 5000 episodes ... and found convergence to the optimal bipedal gait in 17 of 27 cases ... (all routines with learning rates of 5e-2 did not converge).".into(),
+        images: vec![
+            rel(&dir.join("table_hyperparameters.png")),
+            rel(&dir.join("curves_hyperparameters.png")),
+        ],
+        body: format!(
+            "Reduced scale: {episodes} episodes per run (paper: 5000); the full study is `benthic sweep --study hyperparameters`.\n\n{body}"
+        ),
+        data,
+    }])
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn fractions_and_numbers() {
+        assert_eq!(frac(17, 27), "17 of 27 (63 %)");
+        assert_eq!(frac(0, 0), "-");
+        assert_eq!(num(f64::NAN), "-");
+    }
+}

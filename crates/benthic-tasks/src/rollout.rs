@@ -1,1 +1,147 @@
-//! (being migrated)
+//! Replaying a trained policy (greedy, no noise) or a list of physical actions in the learning
+//! environment (docs/model.md section 5), so that runs of other implementations can be compared
+//! step by step.
+
+use crate::train::{step_rows, StepRow};
+use crate::{input, Result};
+use benthic_model::engine::{Leg, StepCommand};
+use benthic_rl::env::{EnvConfig, StepResult};
+use benthic_rl::gait::{classify, GaitKind, GaitRules, StepSummary};
+use benthic_rl::train::{replay, Policy};
+use serde::{Deserialize, Serialize};
+
+/// What to replay.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum RolloutSettings {
+    /// A policy written by `benthic train` (its own environment is used).
+    Policy(Policy),
+    /// Physical actions in an environment.
+    Actions {
+        /// The environment.
+        env: EnvConfig,
+        /// One command per step.
+        commands: Vec<StepCommand>,
+    },
+}
+
+/// A replayed episode.
+pub struct RolloutResult {
+    /// The environment it ran in.
+    pub env: EnvConfig,
+    /// Every step.
+    pub steps: Vec<StepResult>,
+    /// Every step as a table row.
+    pub rows: Vec<StepRow>,
+    /// The sum of the rewards.
+    pub total_reward: f64,
+    /// The episode's gait.
+    pub gait: GaitKind,
+    /// Whether it ended by leaving the lateral bound.
+    pub terminated: bool,
+    /// Whether it ended at `max_steps`.
+    pub truncated: bool,
+}
+
+/// A policy from the text of a `policy.json`, checked against its environment.
+pub fn parse_policy(name: &str, text: &str) -> Result<Policy> {
+    let policy: Policy =
+        serde_json::from_str(text).map_err(|e| input(format!("invalid policy {name}: {e}")))?;
+    policy
+        .env
+        .validate()
+        .map_err(|e| input(format!("invalid policy {name}: {e}")))?;
+    Ok(policy)
+}
+
+#[derive(Deserialize)]
+struct ActionRow {
+    torque: f64,
+    omega: f64,
+    alpha0: f64,
+    leg: f64,
+}
+
+/// Actions from CSV text with the columns torque, omega, alpha0, leg (physical units: T in
+/// m L^2/time^2, omega in 1/time, alpha0 in rad, leg -1 left / +1 right).
+pub fn parse_actions(name: &str, text: &str) -> Result<Vec<StepCommand>> {
+    let mut r = csv::ReaderBuilder::new()
+        .trim(csv::Trim::All)
+        .from_reader(text.as_bytes());
+    let mut out = Vec::new();
+    for (i, row) in r.deserialize::<ActionRow>().enumerate() {
+        let row = row.map_err(|e| {
+            input(format!(
+                "invalid actions {name} row {}: {e} (expected columns torque, omega, alpha0, leg)",
+                i + 1
+            ))
+        })?;
+        for (field, v) in [
+            ("torque", row.torque),
+            ("omega", row.omega),
+            ("alpha0", row.alpha0),
+            ("leg", row.leg),
+        ] {
+            if !v.is_finite() {
+                return Err(input(format!(
+                    "invalid {field} = {v} in {name} row {}: expected a finite number",
+                    i + 1
+                )));
+            }
+        }
+        if row.leg != -1.0 && row.leg != 1.0 {
+            return Err(input(format!(
+                "invalid leg = {} in {name} row {}: expected -1 (left) or 1 (right)",
+                row.leg,
+                i + 1
+            )));
+        }
+        out.push(StepCommand {
+            torque: row.torque,
+            frequency: row.omega,
+            alpha0: row.alpha0,
+            leg: Leg::from_signum(row.leg),
+        });
+    }
+    if out.is_empty() {
+        return Err(input(format!("invalid actions {name}: no rows")));
+    }
+    Ok(out)
+}
+
+/// Replays the episode.
+pub fn run(s: &RolloutSettings) -> Result<RolloutResult> {
+    let (env, steps) = match s {
+        RolloutSettings::Policy(p) => {
+            p.env.validate().map_err(|e| input(e.to_string()))?;
+            (
+                p.env.clone(),
+                p.rollout().map_err(|e| input(e.to_string()))?,
+            )
+        }
+        RolloutSettings::Actions { env, commands } => {
+            env.validate().map_err(|e| input(e.to_string()))?;
+            (
+                env.clone(),
+                replay(env, commands).map_err(|e| input(e.to_string()))?,
+            )
+        }
+    };
+    let rows = step_rows(&steps);
+    let total_reward = rows.iter().map(|r| r.reward).sum();
+    let summaries: Vec<StepSummary> = steps.iter().map(|s| StepSummary::of(&s.stance)).collect();
+    let gait = classify(&summaries, &GaitRules::default());
+    let last = steps
+        .last()
+        .ok_or_else(|| input("the episode has no step"))?;
+    let (terminated, truncated) = (last.terminated, last.truncated);
+    Ok(RolloutResult {
+        env,
+        steps,
+        rows,
+        total_reward,
+        gait,
+        terminated,
+        truncated,
+    })
+}

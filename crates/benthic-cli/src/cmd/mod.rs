@@ -12,7 +12,7 @@ pub mod reproduce_dynamics;
 pub mod robot;
 pub mod rollout;
 pub mod simulate;
-pub mod sweep;
+pub mod study;
 pub mod train;
 pub mod two_param;
 
@@ -45,6 +45,8 @@ pub fn is_input_error(e: &anyhow::Error) -> bool {
             || c.downcast_ref::<benthic_report::ReportError>()
                 .is_some_and(|t| t.is_input())
             || c.is::<benthic_io::IoError>()
+            || c.downcast_ref::<benthic_rl::study::SweepError>()
+                .is_some_and(|e| !matches!(e, benthic_rl::study::SweepError::Io(_)))
             || c.is::<InputError>()
             || c.is::<benthic_model::ModelError>()
             || c.is::<benthic_analysis::AnalysisError>()

@@ -272,11 +272,11 @@ pub fn run(a: &Args) -> Result<()> {
     );
     jobs.push((
         "Fig. 5, S3, S4: learning the gait",
-        Box::new(move |o: &Path| super::train::reproduce_entries(o, quick)),
+        Box::new(move |o: &Path| Ok(benthic_report::learning::entries(o, quick)?)),
     ));
     jobs.push((
         "Methods: the learning study",
-        Box::new(move |o: &Path| super::sweep::reproduce_entries(o, quick)),
+        Box::new(move |o: &Path| Ok(benthic_report::study::entries(o, quick)?)),
     ));
     jobs.push((
         "Fig. 6: the robot rig",

@@ -2,16 +2,12 @@
 //! environment, so runs of other implementations can be compared step by step.
 
 use super::input_error;
-use super::train::step_rows;
-use crate::files::print_json;
+use crate::output::print_json;
 use anyhow::Result;
-use benthic_model::engine::{Leg, StepCommand};
-use benthic_rl::env::{EnvConfig, StepResult};
-use benthic_rl::gait::{classify, GaitRules, StepSummary};
-use benthic_rl::train::{replay, Policy};
-use serde::Deserialize;
+use benthic_rl::env::EnvConfig;
+use benthic_tasks::rollout::{self as task, parse_actions, parse_policy, RolloutSettings};
 use serde_json::json;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 /// Replays a policy (greedy, no noise) or a CSV of actions; prints every step.
 #[derive(clap::Args, Debug)]
@@ -34,81 +30,25 @@ pub struct Args {
     pub json: bool,
 }
 
-#[derive(Deserialize)]
-struct ActionRow {
-    torque: f64,
-    omega: f64,
-    alpha0: f64,
-    leg: f64,
+fn read(what: &str, p: &Path) -> Result<String> {
+    std::fs::read_to_string(p)
+        .map_err(|e| input_error(format!("cannot read {what} {}: {e}", p.display())))
 }
 
-fn read_actions(path: &PathBuf) -> Result<Vec<StepCommand>> {
-    let mut r = csv::ReaderBuilder::new()
-        .trim(csv::Trim::All)
-        .from_path(path)
-        .map_err(|e| input_error(format!("cannot read actions {}: {e}", path.display())))?;
-    let mut out = Vec::new();
-    for (i, row) in r.deserialize::<ActionRow>().enumerate() {
-        let row = row.map_err(|e| {
-            input_error(format!(
-                "invalid actions {} row {}: {e} (expected columns torque, omega, alpha0, leg)",
-                path.display(),
-                i + 1
-            ))
-        })?;
-        for (name, v) in [
-            ("torque", row.torque),
-            ("omega", row.omega),
-            ("alpha0", row.alpha0),
-            ("leg", row.leg),
-        ] {
-            if !v.is_finite() {
-                return Err(input_error(format!(
-                    "invalid {name} = {v} in {} row {}: expected a finite number",
-                    path.display(),
-                    i + 1
-                )));
-            }
+impl TryFrom<&Args> for RolloutSettings {
+    type Error = anyhow::Error;
+    fn try_from(a: &Args) -> Result<Self> {
+        if let Some(p) = &a.policy {
+            let name = p.display().to_string();
+            return Ok(RolloutSettings::Policy(parse_policy(
+                &name,
+                &read("policy", p)?,
+            )?));
         }
-        if row.leg != -1.0 && row.leg != 1.0 {
-            return Err(input_error(format!(
-                "invalid leg = {} in {} row {}: expected -1 (left) or 1 (right)",
-                row.leg,
-                path.display(),
-                i + 1
-            )));
-        }
-        out.push(StepCommand {
-            torque: row.torque,
-            frequency: row.omega,
-            alpha0: row.alpha0,
-            leg: Leg::from_signum(row.leg),
-        });
-    }
-    if out.is_empty() {
-        return Err(input_error(format!(
-            "invalid actions {}: no rows",
-            path.display()
-        )));
-    }
-    Ok(out)
-}
-
-/// `benthic rollout`.
-pub fn run(a: &Args) -> Result<()> {
-    let (env, steps): (EnvConfig, Vec<StepResult>) = if let Some(p) = &a.policy {
-        let text = std::fs::read_to_string(p)
-            .map_err(|e| input_error(format!("cannot read policy {}: {e}", p.display())))?;
-        let policy: Policy = serde_json::from_str(&text)
-            .map_err(|e| input_error(format!("invalid policy {}: {e}", p.display())))?;
-        policy
-            .env
-            .validate()
-            .map_err(|e| input_error(e.to_string()))?;
-        let steps = policy.rollout().map_err(|e| input_error(e.to_string()))?;
-        (policy.env, steps)
-    } else {
-        let path = a.actions.as_ref().expect("clap requires one");
+        let path = a
+            .actions
+            .as_ref()
+            .ok_or_else(|| input_error("give --policy or --actions"))?;
         let env = match &a.config {
             Some(c) => {
                 super::train::config(&super::train::Args {
@@ -122,7 +62,7 @@ pub fn run(a: &Args) -> Result<()> {
             }
             None => EnvConfig::default(),
         };
-        let commands = read_actions(path)?;
+        let commands = parse_actions(&path.display().to_string(), &read("actions", path)?)?;
         if commands.len() > env.max_steps {
             eprintln!(
                 "note: {} actions, the episode ends after max_steps = {}",
@@ -130,44 +70,44 @@ pub fn run(a: &Args) -> Result<()> {
                 env.max_steps
             );
         }
-        let steps = replay(&env, &commands).map_err(|e| input_error(e.to_string()))?;
-        (env, steps)
-    };
-    let rows = step_rows(&steps);
-    let total: f64 = rows.iter().map(|r| r.reward).sum();
-    let summaries: Vec<StepSummary> = steps.iter().map(|s| StepSummary::of(&s.stance)).collect();
-    let gait = classify(&summaries, &GaitRules::default());
-    let last = steps.last().expect("at least one step");
+        Ok(RolloutSettings::Actions { env, commands })
+    }
+}
+
+/// `benthic rollout`.
+pub fn run(a: &Args) -> Result<()> {
+    let r = task::run(&RolloutSettings::try_from(a)?)?;
+    let rows = &r.rows;
     if a.json {
-        print_json(&json!({
+        return print_json(&json!({
             "steps": rows,
-            "total_reward": total,
-            "terminated": last.terminated,
-            "truncated": last.truncated,
-            "gait": gait.name(),
-            "target_speed": env.target_speed,
-        }))?;
-    } else {
+            "total_reward": r.total_reward,
+            "terminated": r.terminated,
+            "truncated": r.truncated,
+            "gait": r.gait.name(),
+            "target_speed": r.env.target_speed,
+        }));
+    }
+    println!(
+        "{:>4} {:>3} {:>8} {:>9} {:>7} {:>9} {:>8} {:>9} {:>9} {:>9} {:>9} {:>9}",
+        "step", "leg", "T", "omega", "alpha0", "gamma", "v", "x", "y", "vx", "vy", "reward"
+    );
+    for r in rows {
         println!(
-            "{:>4} {:>3} {:>8} {:>9} {:>7} {:>9} {:>8} {:>9} {:>9} {:>9} {:>9} {:>9}",
-            "step", "leg", "T", "omega", "alpha0", "gamma", "v", "x", "y", "vx", "vy", "reward"
-        );
-        for r in &rows {
-            println!(
-                "{:>4} {:>3} {:>8.4} {:>9.3} {:>7.4} {:>9.5} {:>8.4} {:>9.4} {:>9.4} {:>9.4} {:>9.4} {:>9.4}",
-                r.step, r.leg, r.torque, r.omega, r.alpha0, r.gamma, r.v, r.x, r.y, r.vx, r.vy, r.reward
-            );
-        }
-        println!(
-            "total reward {total:.4}, {} steps, {}, gait {}",
-            rows.len(),
-            if last.terminated {
-                "left the lateral bound"
-            } else {
-                "reached max_steps"
-            },
-            gait.name()
+            "{:>4} {:>3} {:>8.4} {:>9.3} {:>7.4} {:>9.5} {:>8.4} {:>9.4} {:>9.4} {:>9.4} {:>9.4} {:>9.4}",
+            r.step, r.leg, r.torque, r.omega, r.alpha0, r.gamma, r.v, r.x, r.y, r.vx, r.vy, r.reward
         );
     }
+    println!(
+        "total reward {:.4}, {} steps, {}, gait {}",
+        r.total_reward,
+        rows.len(),
+        if r.terminated {
+            "left the lateral bound"
+        } else {
+            "reached max_steps"
+        },
+        r.gait.name()
+    );
     Ok(())
 }
