@@ -1,9 +1,7 @@
 //! The `benthic` command: thin glue between the command line, files, figures and the library crates.
 
 mod cmd;
-mod files;
 mod output;
-mod plot;
 
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;

@@ -126,3 +126,8 @@ pub fn summary_json(d: &Diagram, written: &Written) -> Value {
         "files": written,
     })
 }
+
+/// Writes the files of a diagram with the Fig. 3 figure drawn up to speed `v_max`.
+pub fn write(d: &Diagram, out: &Path, v_max: f64) -> Result<Written> {
+    write_outputs(d, out, &DiagramFigure::new(d, v_max))
+}

@@ -11,10 +11,12 @@
 pub mod basins;
 pub mod bifurcation;
 pub mod drag;
+pub mod dynamics;
 pub mod kinematics;
 pub mod learning;
 pub mod orbit_diagram;
 pub mod paper;
+pub mod reproduce;
 pub mod robot;
 pub mod simulate;
 pub mod study;

@@ -167,3 +167,94 @@ pub fn table1_markdown() -> String {
     }
     s
 }
+
+/// How an item is made: into the output folder, quick or at full scale.
+pub type Make = fn(&std::path::Path, bool) -> crate::Result<Vec<Entry>>;
+
+/// One item of the paper that `benthic reproduce` makes.
+pub struct PaperItem {
+    /// Stable id (`reproduce --only fig3,table1`).
+    pub id: &'static str,
+    /// What it is.
+    pub title: &'static str,
+    /// The ids of the paper's numbers it is compared with ([`NUMBERS`]).
+    pub numbers: &'static [&'static str],
+    /// How to make it.
+    pub make: Make,
+}
+
+/// Every paper item, in the order of the index.
+pub const ITEMS: &[PaperItem] = &[
+    PaperItem {
+        id: "table1",
+        title: "Fig. 1C-D, Table 1: kinematics pipeline",
+        numbers: &["skate_speed_low", "skate_speed_high"],
+        make: crate::kinematics::entries,
+    },
+    PaperItem {
+        id: "fig2",
+        title: "Fig. 1C-D (model), Fig. 2B: the walker in motion, and the two coexisting gaits",
+        numbers: &[],
+        make: crate::reproduce::simulation_entries,
+    },
+    PaperItem {
+        id: "fig3",
+        title: "Fig. 3: bifurcation diagrams, the zero-cost gaits, the robot's alpha0",
+        numbers: &["fold_gamma", "period_doubling_gamma", "robot_fold_gamma"],
+        make: crate::reproduce::fig3_entries,
+    },
+    PaperItem {
+        id: "fig5",
+        title: "Fig. 5, S3, S4 and the Fig. 3 circles: learning the gait",
+        numbers: &[
+            "episode_one_legged",
+            "episode_two_legged",
+            "episode_alternating",
+        ],
+        make: crate::learning::entries,
+    },
+    PaperItem {
+        id: "study",
+        title: "Methods: the hyperparameter study",
+        numbers: &[
+            "hyperparameter_converged",
+            "hyperparameter_runs",
+            "alternating_fraction",
+        ],
+        make: crate::study::entries,
+    },
+    PaperItem {
+        id: "fig6",
+        title: "Fig. 6B, 6C: the robot rig",
+        numbers: &[
+            "robot_fold_gamma",
+            "robot_flying_start_mean",
+            "robot_flying_start_sd",
+        ],
+        make: crate::robot::entries,
+    },
+    PaperItem {
+        id: "figS2",
+        title: "Fig. S2: drag, and the critical drag",
+        numbers: &["critical_cd"],
+        make: crate::dynamics::drag,
+    },
+    PaperItem {
+        id: "two-param",
+        title: "Beyond the paper: two-parameter diagrams",
+        numbers: &[],
+        make: crate::dynamics::two_param,
+    },
+    PaperItem {
+        id: "basins",
+        title: "Beyond the paper: basins of the two gaits",
+        numbers: &[],
+        make: crate::dynamics::basins,
+    },
+    PaperItem {
+        id: "orbit-diagram",
+        title: "Beyond the paper: the orbit diagram",
+        numbers: &[],
+        make: crate::dynamics::orbit_diagram,
+    },
+];

@@ -74,8 +74,7 @@ impl TryFrom<&Args> for BifurcationSettings {
 /// Runs the subcommand.
 pub fn run(a: &Args) -> Result<()> {
     let d = task::run(&BifurcationSettings::try_from(a)?)?;
-    let fig = benthic_figures::bifurcation::DiagramFigure::new(&d, a.v_max);
-    let written = benthic_report::bifurcation::write_outputs(&d, &a.out, &fig)?;
+    let written = benthic_report::bifurcation::write(&d, &a.out, a.v_max)?;
     if a.json {
         return print_json(&benthic_report::bifurcation::summary_json(&d, &written));
     }

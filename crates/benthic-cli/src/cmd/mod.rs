@@ -8,7 +8,6 @@ pub mod iterate;
 pub mod kinematics;
 pub mod orbit_diagram;
 pub mod reproduce;
-pub mod reproduce_dynamics;
 pub mod robot;
 pub mod rollout;
 pub mod simulate;
@@ -52,20 +51,7 @@ pub fn is_input_error(e: &anyhow::Error) -> bool {
             || c.is::<benthic_analysis::AnalysisError>()
             || c.is::<benthic_kinematics::KinematicsError>()
             || c.is::<benthic_robot::RobotError>()
-            || c.is::<toml::de::Error>()
-            || c.is::<csv::Error>()
     })
-}
-
-/// Checks that a number is finite and within `[lo, hi]`.
-pub fn check_range(name: &str, value: f64, lo: f64, hi: f64) -> anyhow::Result<f64> {
-    if value.is_finite() && value >= lo && value <= hi {
-        Ok(value)
-    } else {
-        Err(input_error(format!(
-            "invalid {name} = {value}: expected a finite number in [{lo}, {hi}]"
-        )))
-    }
 }
 
 /// Model options shared by the map-based subcommands.

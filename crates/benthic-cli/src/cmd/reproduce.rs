@@ -1,404 +1,82 @@
-//! `benthic reproduce`: every figure and table the project can make, into one folder with an index.
+//! `benthic reproduce`: every figure and table of the paper registry, into one folder with an
+//! index.
 
-use crate::files::{write_csv, write_json, write_text, Written};
+use crate::output::{print_json, Bar};
 use anyhow::Result;
-use benthic_analysis::continuation::SpecialKind;
-use benthic_analysis::diagram::Diagram;
-use benthic_analysis::fixed_points::{fixed_points, SearchOptions};
-use benthic_figures::bifurcation::DiagramFigure;
-use benthic_model::map::{zero_cost_gaits, StepMap};
-use benthic_report::bifurcation::special_points_json;
-use benthic_tasks::bifurcation::BifurcationSettings;
-use benthic_tasks::simulate::SimulateSettings;
-use indicatif::{ProgressBar, ProgressStyle};
+use benthic_report::paper::{number, NUMBERS};
+use benthic_report::reproduce::{self as task, ReproduceSettings};
 use serde_json::json;
-use std::path::{Path, PathBuf};
-
-pub use benthic_report::paper::Entry;
+use std::path::PathBuf;
 
 /// Regenerates every figure and table of the paper that the project can make.
 #[derive(clap::Args, Debug)]
 #[command(
     allow_negative_numbers = true,
-    after_help = "Example:\n  benthic reproduce --out out\n  (then open out/index.md or out/index.html)"
+    after_help = "Examples:\n  benthic reproduce --out out   (then open out/index.md or out/index.html)\n  benthic reproduce --list\n  benthic reproduce --only fig3,table1 --out out"
 )]
 pub struct Args {
     /// Output folder.
     #[arg(long, default_value = "out")]
     pub out: PathBuf,
-    /// Shorter runs where a job is long (learning, sweeps).
+    /// Shorter runs where a job is long (learning, studies).
     #[arg(long)]
     pub quick: bool,
+    /// Only these items (comma-separated ids; see --list).
+    #[arg(long, value_delimiter = ',')]
+    pub only: Option<Vec<String>>,
+    /// List the items (id, what, the paper's numbers) and exit.
+    #[arg(long)]
+    pub list: bool,
+    /// With --list: print JSON.
+    #[arg(long)]
+    pub json: bool,
 }
 
-fn rel(out: &Path, files: &Written) -> (Vec<PathBuf>, Vec<PathBuf>) {
-    let images = files
-        .0
-        .iter()
-        .filter(|f| matches!(f.extension().and_then(|e| e.to_str()), Some("png" | "gif")))
-        .map(|f| f.strip_prefix(out).unwrap_or(f).to_path_buf())
-        .collect();
-    (images, data_files(out, files))
-}
-
-/// The data files (CSV, JSON, TOML, Markdown) among `files`, relative to `out`, for an entry's
-/// "Data:" line.
-pub fn data_files(out: &Path, files: &Written) -> Vec<PathBuf> {
-    files
-        .0
-        .iter()
-        .filter(|f| {
-            matches!(
-                f.extension().and_then(|e| e.to_str()),
-                Some("csv" | "json" | "toml" | "md")
-            )
-        })
-        .map(|f| f.strip_prefix(out).unwrap_or(f).to_path_buf())
-        .collect()
-}
-
-fn special(d: &Diagram, kind: SpecialKind, period: usize) -> Vec<(f64, f64)> {
-    d.special_of(kind)
-        .iter()
-        .filter(|s| s.point.period == period)
-        .map(|s| (s.point.param, s.point.v))
-        .collect()
-}
-
-fn fig3(out: &Path, alpha0: f64, gamma_max: f64, folder: &str) -> Result<(Diagram, Written)> {
-    let d = benthic_tasks::bifurcation::run(&BifurcationSettings::fig3(alpha0, gamma_max))?;
-    let fig = DiagramFigure::new(&d, 3.0);
-    let w = benthic_report::bifurcation::write_outputs(&d, &out.join(folder), &fig)?;
-    Ok((d, w))
-}
-
-/// The table of the paper's numbers beside ours (Fig. 3 and the robot's diagram).
-fn numbers_table(d225: &Diagram, d215: &Diagram) -> String {
-    let fold = |d: &Diagram| special(d, SpecialKind::Fold, 1);
-    let pd = |d: &Diagram| special(d, SpecialKind::PeriodDoubling, 1);
-    let zc = |d: &Diagram| special(d, SpecialKind::ZeroCostFold, 1);
-    let pd2 = |d: &Diagram| special(d, SpecialKind::PeriodDoubling, 2);
-    let first = |v: Vec<(f64, f64)>| v.first().copied().unwrap_or((f64::NAN, f64::NAN));
-    let mut t = String::from("| quantity | paper | benthic |\n|---|---|---|\n");
-    let (g, v) = first(fold(d225));
-    t += &format!("| lower fold (end of bistability), alpha0 = 2.25 | gamma ~ 0.2 | gamma = {g:.12}, v* = {v:.10} |\n");
-    let (g, v) = first(pd(d225));
-    t += &format!(
-        "| period doubling, alpha0 = 2.25 | gamma ~ 0.75 | gamma = {g:.12}, v* = {v:.10} |\n"
-    );
-    let (g, v) = first(zc(d225));
-    t += &format!(
-        "| zero-cost gait (upper fold), alpha0 = 2.25 | gamma = 0, v* = 2 alpha0 - pi | gamma = {g:.1e}, v* = {v:.10} (exact {:.10}) |\n",
-        2.0 * 2.25 - std::f64::consts::PI
-    );
-    let (g, v) = first(pd2(d225));
-    t += &format!("| second period doubling (period 2 -> 4), alpha0 = 2.25 | not reported | gamma = {g:.12}, v = {v:.10} |\n");
-    let (g, v) = first(fold(d215));
-    t += &format!(
-        "| lower fold, robot alpha0 = 2.15 | just below 0.13 | gamma = {g:.12}, v* = {v:.10} |\n"
-    );
-    let (g, v) = first(pd(d215));
-    t += &format!(
-        "| period doubling, robot alpha0 = 2.15 | not reported | gamma = {g:.12}, v* = {v:.10} |\n"
-    );
-    t
-}
-
-fn zero_cost_table() -> Result<String> {
-    let mut t = String::from("| n | v* = 2 alpha0 - n pi | found by the fixed-point search | multiplier |\n|---|---|---|---|\n");
-    let map = StepMap::ideal(2.25, 0.0)?;
-    let fps = fixed_points(
-        &map,
-        SearchOptions {
-            v_max: 12.0,
-            ..Default::default()
-        },
-    );
-    for (n, v) in zero_cost_gaits(2.25, 12.0) {
-        let found = fps
-            .iter()
-            .find(|f| f.multiplicity == 2 && (f.v - v).abs() < 1e-6);
-        match found {
-            Some(f) => {
-                t += &format!(
-                    "| {n} | {v:.12} | {:.12} (double root) | {:.9} |\n",
-                    f.v, f.multiplier
-                )
-            }
-            None => t += &format!("| {n} | {v:.12} | not found | |\n"),
+impl From<&Args> for ReproduceSettings {
+    fn from(a: &Args) -> Self {
+        ReproduceSettings {
+            out: a.out.clone(),
+            quick: a.quick,
+            only: a.only.clone(),
         }
     }
-    Ok(t)
 }
-
-/// Writes `index.md` and `index.html`.
-pub fn write_index(out: &Path, entries: &[Entry]) -> Result<Vec<PathBuf>> {
-    let mut md = String::from("# benthic: reproduced figures and tables\n\nEach entry shows what `benthic reproduce` made, beside the paper's caption or claim.\n\n");
-    let mut html = String::from("<!doctype html><html><head><meta charset=\"utf-8\"><title>benthic reproduce</title><style>body{font-family:sans-serif;max-width:1000px;margin:auto}img{max-width:100%;border:1px solid #ccc}blockquote{color:#444;border-left:3px solid #aaa;padding-left:1em}table{border-collapse:collapse}td,th{border:1px solid #bbb;padding:3px 8px}</style></head><body><h1>benthic: reproduced figures and tables</h1>\n");
-    for e in entries {
-        md += &format!("## {}\n\n> {}\n\n", e.title, e.paper);
-        html += &format!("<h2>{}</h2><blockquote>{}</blockquote>\n", e.title, e.paper);
-        for i in &e.images {
-            md += &format!("![{}]({})\n\n", e.title, i.display());
-            html += &format!("<p><img src=\"{}\" alt=\"{}\"></p>\n", i.display(), e.title);
-        }
-        if !e.body.is_empty() {
-            md += &format!("{}\n\n", e.body);
-            html += &format!("{}\n", markdown_table_to_html(&e.body));
-        }
-        if !e.data.is_empty() {
-            let list: Vec<String> = e
-                .data
-                .iter()
-                .map(|d| format!("[`{0}`]({0})", d.display()))
-                .collect();
-            md += &format!("Data: {}\n\n", list.join(", "));
-            let list: Vec<String> = e
-                .data
-                .iter()
-                .map(|d| format!("<a href=\"{0}\"><code>{0}</code></a>", d.display()))
-                .collect();
-            html += &format!("<p>Data: {}</p>\n", list.join(", "));
-        }
-    }
-    html += "</body></html>\n";
-    let (a, b) = (out.join("index.md"), out.join("index.html"));
-    write_text(&a, &md)?;
-    write_text(&b, &html)?;
-    Ok(vec![a, b])
-}
-
-/// Renders Markdown tables as HTML tables and other lines as paragraphs.
-fn markdown_table_to_html(md: &str) -> String {
-    let mut out = String::new();
-    let mut in_table = false;
-    for line in md.lines() {
-        let l = line.trim();
-        if l.starts_with('|') {
-            if l.contains("---") {
-                continue;
-            }
-            if !in_table {
-                out += "<table>";
-                in_table = true;
-            }
-            let cells: Vec<&str> = l.trim_matches('|').split('|').map(str::trim).collect();
-            out += "<tr>";
-            for c in cells {
-                out += &format!("<td>{c}</td>");
-            }
-            out += "</tr>";
-        } else {
-            if in_table {
-                out += "</table>\n";
-                in_table = false;
-            }
-            if !l.is_empty() {
-                out += &format!("<p>{l}</p>\n");
-            }
-        }
-    }
-    if in_table {
-        out += "</table>\n";
-    }
-    out
-}
-
-/// A job of the main run.
-type Job<'a> = (&'a str, Box<dyn FnOnce(&Path) -> Result<Vec<Entry>> + 'a>);
 
 /// Runs the subcommand.
 pub fn run(a: &Args) -> Result<()> {
-    let out = a.out.clone();
-    std::fs::create_dir_all(&out)?;
-    let quick = a.quick;
-    let mut jobs: Vec<Job> = vec![
-        (
-            "Fig. 1C, 2B: the walker in motion",
-            Box::new(simulation_entries),
-        ),
-        (
-            "Fig. 3: bifurcation diagrams",
-            Box::new(|out: &Path| {
-                let (d225, w225) = fig3(out, 2.25, 1.2, "fig3")?;
-                let (d215, w215) = fig3(out, 2.15, 1.2, "fig3-robot-alpha0-2.15")?;
-                let table = numbers_table(&d225, &d215);
-                write_text(&out.join("fig3/numbers.md"), &table)?;
-                write_json(
-                    &out.join("fig3/special_points.json"),
-                    &json!({"alpha0_2.25": special_points_json(&d225), "alpha0_2.15": special_points_json(&d215)}),
-                )?;
-                let zc = zero_cost_table()?;
-                let rows: Vec<(i64, f64)> = zero_cost_gaits(2.25, 12.0);
-                write_csv(
-                    &out.join("fig3/zero_cost_gaits.csv"),
-                    rows.iter().map(|&(n, v)| ZeroCost { n, v }),
-                )?;
-                let (i1, d1) = rel(out, &w225);
-                let (i2, d2) = rel(out, &w215);
-                Ok(vec![
-                Entry {
-                    title: "Fig. 3: bifurcation diagram, alpha0 = 2.25".into(),
-                    paper: "Bifurcation diagram with nondimensional torque gamma = T/omega^2 L^2 m for a fixed foot placement angle alpha0 = 2.25. Black lines are stable fixed-point velocities v*/omega L and blue lines unstable ones. The bifurcation around gamma ~ 0.75 is a period-doubling bifurcation and the solution jumps between the lower and upper black branch.".into(),
-                    images: i1,
-                    body: table,
-                    data: [d1, vec!["fig3/numbers.md".into(), "fig3/special_points.json".into()]].concat(),
-                },
-                Entry {
-                    title: "Zero-cost gaits at gamma = 0 (alpha0 = 2.25)".into(),
-                    paper: "For the second solution, recall that delta = 2 alpha0 - v* - gamma/2 - pi which implies v* = 2 alpha0 - n pi, n in Z. For n = 1 the solution corresponds to the energy-optimal gait... there are an infinite number of energy-optimal gaits.".into(),
-                    images: vec![],
-                    body: zc,
-                    data: vec!["fig3/zero_cost_gaits.csv".into()],
-                },
-                Entry {
-                    title: "Bifurcation diagram at the robot's alpha0 = 2.15".into(),
-                    paper: "The coexistence of fixed points at gamma < 0.13 was tested by initializing the robot from rest and with a flying start (Fig. 6C uses the model's diagram for alpha0 = 2.15).".into(),
-                    images: i2,
-                    body: String::new(),
-                    data: d2,
-                },
-            ])
-            }),
-        ),
-    ];
-    // One line per job so that each can be left out where its module is absent; paper order.
-    jobs.insert(
-        0,
-        (
-            "Fig. 1, Table 1: kinematics pipeline",
-            Box::new(move |o: &Path| Ok(benthic_report::kinematics::entries(o, quick)?)),
-        ),
-    );
-    jobs.push((
-        "Fig. 5, S3, S4: learning the gait",
-        Box::new(move |o: &Path| Ok(benthic_report::learning::entries(o, quick)?)),
-    ));
-    jobs.push((
-        "Methods: the learning study",
-        Box::new(move |o: &Path| Ok(benthic_report::study::entries(o, quick)?)),
-    ));
-    jobs.push((
-        "Fig. 6: the robot rig",
-        Box::new(move |o: &Path| Ok(benthic_report::robot::entries(o, quick)?)),
-    ));
-    jobs.push((
-        "Fig. S2 and beyond: drag, two-parameter diagrams, basins, orbit diagram",
-        Box::new(move |o: &Path| super::reproduce_dynamics::reproduce_entries(o, quick)),
-    ));
-    let pb = ProgressBar::new(jobs.len() as u64);
-    pb.set_style(
-        ProgressStyle::with_template("{spinner} [{elapsed_precise}] {bar:30} {pos}/{len} {msg}")
-            .unwrap_or_else(|_| ProgressStyle::default_bar()),
-    );
-    let mut entries = Vec::new();
-    for (name, job) in jobs {
-        pb.set_message(name.to_string());
-        entries.extend(job(&out)?);
-        pb.inc(1);
+    let s = ReproduceSettings::from(a);
+    let items = s.items()?;
+    if a.list {
+        let described = |ids: &[&str]| -> Vec<serde_json::Value> {
+            ids.iter()
+                .filter_map(|id| NUMBERS.iter().find(|n| n.id == *id))
+                .map(|n| json!({"id": n.id, "value": n.value, "what": n.what}))
+                .collect()
+        };
+        if a.json {
+            return print_json(
+                &items
+                    .iter()
+                    .map(|i| json!({"id": i.id, "title": i.title, "paper_numbers": described(i.numbers)}))
+                    .collect::<Vec<_>>(),
+            );
+        }
+        for i in items {
+            let nums: Vec<String> = i
+                .numbers
+                .iter()
+                .filter_map(|id| number(id).map(|v| format!("{id} = {v}")))
+                .collect();
+            println!("{:<14} {}", i.id, i.title);
+            if !nums.is_empty() {
+                println!("{:<14} paper: {}", "", nums.join(", "));
+            }
+        }
+        return Ok(());
     }
-    pb.finish_with_message("done");
-    let idx = write_index(&out, &entries)?;
-    for i in idx {
+    let r = task::run(&s, &Bar::new("reproduce"))?;
+    for i in &r.index {
         eprintln!("wrote {}", i.display());
     }
     Ok(())
-}
-
-fn sim_settings(gamma: f64, v0: f64, steps: usize) -> SimulateSettings {
-    SimulateSettings {
-        alpha0: 2.25,
-        gamma,
-        v0,
-        steps,
-        ..SimulateSettings::default()
-    }
-}
-
-/// The simulator's entries: the fast gait (path, leg angles, energy, animation), Fig. 2B
-/// snapshots, and the two coexisting gaits at one bistable torque.
-fn simulation_entries(out: &Path) -> Result<Vec<Entry>> {
-    use benthic_figures::simulate::{SnapshotFigure, TrajectoryFigure};
-    use benthic_report::simulate::write_outputs;
-    use benthic_tasks::simulate::run as simulate;
-    let gamma = 0.1;
-    let v_fast = 1.648269625020;
-    let dir = out.join("simulate-fast-gait");
-    let fast = simulate(&sim_settings(gamma, v_fast, 20))?;
-    let w = write_outputs(&fast, &dir, true)?;
-    let (images, data) = rel(out, &w);
-    let m = &fast.metrics;
-    let body = format!(
-        "| metric (nondimensional) | value |\n|---|---|\n| mean speed v_m | {:.4} |\n| phase difference phi | {:.1} deg |\n| peak leg angle alpha_p | {:.4} rad |\n| step length | {:.4} L |\n| lateral undulation | {:.4} L |\n| cost of transport | {:.4} |\n",
-        m.mean_speed.mean, m.phase_deg.mean, m.peak_angle.mean, m.step_length.mean, m.lateral_amplitude, m.cost_of_transport.unwrap_or(f64::NAN)
-    );
-    let snap = SnapshotFigure {
-        sim: &fast,
-        frames: vec![200, 220, 240],
-        title: "fast gait".into(),
-    };
-    let snaps = crate::plot::save(&snap, &out.join("fig2b/snapshots"), (1200, 560))?;
-    // Two coexisting gaits at gamma = 0.1: from rest, and from a flying start.
-    let rest = simulate(&sim_settings(gamma, 0.0, 30))?;
-    let flying = simulate(&sim_settings(gamma, 2.4, 30))?;
-    let mut fig = TrajectoryFigure::of(&rest, "γ = 0.1, α0 = 2.25: two coexisting gaits");
-    let f2 = TrajectoryFigure::of(&flying, "");
-    let shift = 4.0;
-    fig.paths[0].0 = format!(
-        "from rest: v -> {:.4}",
-        rest.walker.stances.last().map_or(0.0, |s| s.w_start)
-    );
-    fig.paths.push((
-        format!(
-            "flying start v0 = 2.4 (shifted {shift} L right): v -> {:.4}",
-            flying.walker.stances.last().map_or(0.0, |s| s.w_start)
-        ),
-        f2.paths[0].1.iter().map(|&(x, y)| (x + shift, y)).collect(),
-    ));
-    fig.feet.push(
-        f2.feet[0]
-            .iter()
-            .map(|&(x, y, l)| (x + shift, y, l))
-            .collect(),
-    );
-    let bist = crate::plot::save(
-        &fig,
-        &out.join("fig-bistable/coexisting_gaits"),
-        crate::plot::SIZE,
-    )?;
-    let rel1 = |v: Vec<PathBuf>| -> Vec<PathBuf> {
-        v.into_iter()
-            .filter(|p| p.extension().is_some_and(|e| e == "png"))
-            .map(|p| p.strip_prefix(out).unwrap_or(&p).to_path_buf())
-            .collect()
-    };
-    Ok(vec![
-        Entry {
-            title: "Fig. 1C / 1D (model): the fast gait at gamma = 0.1, alpha0 = 2.25".into(),
-            paper: "The model predicts undulatory behavior of the system body with a regular foot placement pattern which is also observed in the animal. (Fig. 1C: trajectory with footsteps; Fig. 1D: left and right leg angles against dimensionless time with the mean placement angle alpha0, and the speed.) The GIF is Fig. 2B in motion.".into(),
-            images,
-            body,
-            data,
-        },
-        Entry {
-            title: "Fig. 2B: the model at three subsequent times".into(),
-            paper: "Model sketch at three subsequent dimensionless times. Point mass m with moment of inertia I is constrained in its motion by a connected massless leg with length L to rotate around current active contact point c.".into(),
-            images: rel1(snaps),
-            body: "Stance leg solid (left blue, right red), swing leg dashed, contact point filled, earlier footfalls as open circles, grey: path so far.".into(),
-            data: vec![],
-        },
-        Entry {
-            title: "Bistability: two coexisting gaits at gamma = 0.1".into(),
-            paper: "For gamma <= 0.2 we found two solution branches that coexist... the upper branch for gamma < 0.2 is not reachable from rest with the bipedal control strategy, and the system will always converge to the lower, slower and less efficient branch. To switch to the upper branch, one has to literally leap onto it.".into(),
-            images: rel1(bist),
-            body: String::new(),
-            data: vec![],
-        },
-    ])
-}
-
-#[derive(serde::Serialize)]
-struct ZeroCost {
-    n: i64,
-    v: f64,
 }

@@ -1,11 +1,11 @@
 //! The `benthic reproduce` entries of Fig. S2 and beyond: drag and the critical drag, the
 //! two-parameter diagrams, the basins and the orbit diagram.
 
-use super::reproduce::Entry;
-use anyhow::Result;
+use crate::drag::case_row;
+use crate::paper::Entry;
+use crate::Result;
 use benthic_io::{write_text, Written};
 use benthic_model::stance::SweepModel;
-use benthic_report::drag::case_row;
 use benthic_tasks::basins::BasinsSettings;
 use benthic_tasks::drag::{self as task_drag, DragSettings};
 use benthic_tasks::orbit_diagram::OrbitDiagramSettings;
@@ -27,9 +27,8 @@ fn rel(out: &Path, files: &Written) -> (Vec<PathBuf>, Vec<PathBuf>) {
     (images, data)
 }
 
-/// The `benthic reproduce` entries of issue 4: Fig. S2 and the critical drag, the two-parameter
-/// diagrams, the basins and the orbit diagram, written under `out/`.
-pub fn reproduce_entries(out: &Path, quick: bool) -> Result<Vec<Entry>> {
+/// Fig. S2 and the critical drag of both swept-angle models.
+pub fn drag(out: &Path, _quick: bool) -> Result<Vec<Entry>> {
     let mut entries = Vec::new();
     // Fig. S2 and the critical drag.
     let a = DragSettings::default();
@@ -56,7 +55,7 @@ pub fn reproduce_entries(out: &Path, quick: bool) -> Result<Vec<Entry>> {
         // drag.json keeps the critical drag of the default (consistent) sweep first.
         r.critical = crit.clone();
         let cases = &r.cases;
-        w.extend(benthic_report::drag::write_outputs(&r, &out.join(folder))?.0);
+        w.extend(crate::drag::write_outputs(&r, &out.join(folder))?.0);
         table += &format!("\n{} sweep, diagrams per Cd (default body, kappa = {:.6} Cd):\n\n| Cd | kappa | upper fold gamma | lower fold gamma | PD gamma |\n|---|---|---|---|---|\n", sweep, body.kappa_per_cd());
         let f = |x: Option<f64>| x.map_or("-".to_string(), |v| format!("{v:.6}"));
         for c in cases {
@@ -82,6 +81,12 @@ pub fn reproduce_entries(out: &Path, quick: bool) -> Result<Vec<Entry>> {
         body: format!("{table}\nDefault body (our estimate; the paper does not state it): seawater rho = 1025 kg/m^3, juvenile little skate with L = 1.15 cm, frontal area A = 4 cm^2, mass m = 12 g, so kappa = {:.4} Cd. The critical kappa is the model-level result; Cd_c scales with m / (A L).", body.kappa_per_cd()),
         data,
     });
+    Ok(entries)
+}
+
+/// The two-parameter diagrams in (gamma, alpha0) and (gamma, kappa).
+pub fn two_param(out: &Path, quick: bool) -> Result<Vec<Entry>> {
+    let mut entries = Vec::new();
     // Two-parameter diagrams.
     let grid = if quick { [200, 150] } else { [600, 450] };
     for (plane, folder, range) in [
@@ -95,7 +100,7 @@ pub fn reproduce_entries(out: &Path, quick: bool) -> Result<Vec<Entry>> {
             ..TwoParamSettings::default()
         };
         let t = benthic_tasks::two_param::run(&ta)?;
-        let w = benthic_report::two_param::write_outputs(&t, &out.join(folder))?;
+        let w = crate::two_param::write_outputs(&t, &out.join(folder))?;
         let (images, data) = rel(out, &w);
         let mut body = String::from("| curve | period | events (cusp / kink) |\n|---|---|---|\n");
         for c in &t.curves {
@@ -131,13 +136,19 @@ pub fn reproduce_entries(out: &Path, quick: bool) -> Result<Vec<Entry>> {
             data,
         });
     }
+    Ok(entries)
+}
+
+/// The basins of the two gaits at alpha0 = 2.25.
+pub fn basins(out: &Path, quick: bool) -> Result<Vec<Entry>> {
+    let mut entries = Vec::new();
     // Basins.
     let ba = BasinsSettings {
         grid: if quick { [200, 200] } else { [600, 600] },
         ..BasinsSettings::default()
     };
     let r = benthic_tasks::basins::run(&ba)?;
-    let w = benthic_report::basins::write_outputs(&r, &out.join("basins"))?;
+    let w = crate::basins::write_outputs(&r, &out.join("basins"))?;
     let (images, data) = rel(out, &w);
     let mut body = String::new();
     if let Some(t) = &r.threshold {
@@ -156,13 +167,19 @@ pub fn reproduce_entries(out: &Path, quick: bool) -> Result<Vec<Entry>> {
         body,
         data,
     });
+    Ok(entries)
+}
+
+/// The orbit diagram past the period doubling.
+pub fn orbit_diagram(out: &Path, quick: bool) -> Result<Vec<Entry>> {
+    let mut entries = Vec::new();
     // Orbit diagram.
     let oa = OrbitDiagramSettings {
         columns: if quick { 800 } else { 1600 },
         ..OrbitDiagramSettings::default()
     };
     let r = benthic_tasks::orbit_diagram::run(&oa)?;
-    let w = benthic_report::orbit_diagram::write_outputs(&r, &out.join("orbit-diagram"))?;
+    let w = crate::orbit_diagram::write_outputs(&r, &out.join("orbit-diagram"))?;
     let (images, data) = rel(out, &w);
     let summary: Value = serde_json::from_str(&std::fs::read_to_string(
         out.join("orbit-diagram/orbit_diagram.json"),

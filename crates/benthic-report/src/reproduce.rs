@@ -1,0 +1,388 @@
+//! `benthic reproduce`: every paper item of the registry ([`crate::paper::ITEMS`]) made into one
+//! folder, with `index.md` and `index.html` showing each beside the paper's caption.
+
+use crate::bifurcation::special_points_json;
+use crate::paper::{data_files, Entry};
+use crate::{Result, Written};
+use benthic_analysis::continuation::SpecialKind;
+use benthic_analysis::diagram::Diagram;
+use benthic_analysis::fixed_points::{fixed_points, SearchOptions};
+use benthic_figures::bifurcation::DiagramFigure;
+use benthic_io::{write_csv, write_json, write_text};
+use benthic_model::map::{zero_cost_gaits, StepMap};
+use benthic_tasks::bifurcation::BifurcationSettings;
+use benthic_tasks::simulate::SimulateSettings;
+use serde_json::json;
+use std::path::{Path, PathBuf};
+
+fn rel(out: &Path, files: &Written) -> (Vec<PathBuf>, Vec<PathBuf>) {
+    let images = files
+        .0
+        .iter()
+        .filter(|f| matches!(f.extension().and_then(|e| e.to_str()), Some("png" | "gif")))
+        .map(|f| f.strip_prefix(out).unwrap_or(f).to_path_buf())
+        .collect();
+    (images, data_files(out, files))
+}
+
+fn special(d: &Diagram, kind: SpecialKind, period: usize) -> Vec<(f64, f64)> {
+    d.special_of(kind)
+        .iter()
+        .filter(|s| s.point.period == period)
+        .map(|s| (s.point.param, s.point.v))
+        .collect()
+}
+
+fn fig3(out: &Path, alpha0: f64, gamma_max: f64, folder: &str) -> Result<(Diagram, Written)> {
+    let d = benthic_tasks::bifurcation::run(&BifurcationSettings::fig3(alpha0, gamma_max))?;
+    let fig = DiagramFigure::new(&d, 3.0);
+    let w = crate::bifurcation::write_outputs(&d, &out.join(folder), &fig)?;
+    Ok((d, w))
+}
+
+/// The table of the paper's numbers beside ours (Fig. 3 and the robot's diagram).
+fn numbers_table(d225: &Diagram, d215: &Diagram) -> String {
+    let fold = |d: &Diagram| special(d, SpecialKind::Fold, 1);
+    let pd = |d: &Diagram| special(d, SpecialKind::PeriodDoubling, 1);
+    let zc = |d: &Diagram| special(d, SpecialKind::ZeroCostFold, 1);
+    let pd2 = |d: &Diagram| special(d, SpecialKind::PeriodDoubling, 2);
+    let first = |v: Vec<(f64, f64)>| v.first().copied().unwrap_or((f64::NAN, f64::NAN));
+    let mut t = String::from("| quantity | paper | benthic |\n|---|---|---|\n");
+    let (g, v) = first(fold(d225));
+    t += &format!("| lower fold (end of bistability), alpha0 = 2.25 | gamma ~ 0.2 | gamma = {g:.12}, v* = {v:.10} |\n");
+    let (g, v) = first(pd(d225));
+    t += &format!(
+        "| period doubling, alpha0 = 2.25 | gamma ~ 0.75 | gamma = {g:.12}, v* = {v:.10} |\n"
+    );
+    let (g, v) = first(zc(d225));
+    t += &format!(
+        "| zero-cost gait (upper fold), alpha0 = 2.25 | gamma = 0, v* = 2 alpha0 - pi | gamma = {g:.1e}, v* = {v:.10} (exact {:.10}) |\n",
+        2.0 * 2.25 - std::f64::consts::PI
+    );
+    let (g, v) = first(pd2(d225));
+    t += &format!("| second period doubling (period 2 -> 4), alpha0 = 2.25 | not reported | gamma = {g:.12}, v = {v:.10} |\n");
+    let (g, v) = first(fold(d215));
+    t += &format!(
+        "| lower fold, robot alpha0 = 2.15 | just below 0.13 | gamma = {g:.12}, v* = {v:.10} |\n"
+    );
+    let (g, v) = first(pd(d215));
+    t += &format!(
+        "| period doubling, robot alpha0 = 2.15 | not reported | gamma = {g:.12}, v* = {v:.10} |\n"
+    );
+    t
+}
+
+fn zero_cost_table() -> Result<String> {
+    let mut t = String::from("| n | v* = 2 alpha0 - n pi | found by the fixed-point search | multiplier |\n|---|---|---|---|\n");
+    let map = StepMap::ideal(2.25, 0.0)?;
+    let fps = fixed_points(
+        &map,
+        SearchOptions {
+            v_max: 12.0,
+            ..Default::default()
+        },
+    );
+    for (n, v) in zero_cost_gaits(2.25, 12.0) {
+        let found = fps
+            .iter()
+            .find(|f| f.multiplicity == 2 && (f.v - v).abs() < 1e-6);
+        match found {
+            Some(f) => {
+                t += &format!(
+                    "| {n} | {v:.12} | {:.12} (double root) | {:.9} |\n",
+                    f.v, f.multiplier
+                )
+            }
+            None => t += &format!("| {n} | {v:.12} | not found | |\n"),
+        }
+    }
+    Ok(t)
+}
+
+/// Writes `index.md` and `index.html`.
+pub fn write_index(out: &Path, entries: &[Entry]) -> Result<Vec<PathBuf>> {
+    let mut md = String::from("# benthic: reproduced figures and tables\n\nEach entry shows what `benthic reproduce` made, beside the paper's caption or claim.\n\n");
+    let mut html = String::from("<!doctype html><html><head><meta charset=\"utf-8\"><title>benthic reproduce</title><style>body{font-family:sans-serif;max-width:1000px;margin:auto}img{max-width:100%;border:1px solid #ccc}blockquote{color:#444;border-left:3px solid #aaa;padding-left:1em}table{border-collapse:collapse}td,th{border:1px solid #bbb;padding:3px 8px}</style></head><body><h1>benthic: reproduced figures and tables</h1>\n");
+    for e in entries {
+        md += &format!("## {}\n\n> {}\n\n", e.title, e.paper);
+        html += &format!("<h2>{}</h2><blockquote>{}</blockquote>\n", e.title, e.paper);
+        for i in &e.images {
+            md += &format!("![{}]({})\n\n", e.title, i.display());
+            html += &format!("<p><img src=\"{}\" alt=\"{}\"></p>\n", i.display(), e.title);
+        }
+        if !e.body.is_empty() {
+            md += &format!("{}\n\n", e.body);
+            html += &format!("{}\n", markdown_table_to_html(&e.body));
+        }
+        if !e.data.is_empty() {
+            let list: Vec<String> = e
+                .data
+                .iter()
+                .map(|d| format!("[`{0}`]({0})", d.display()))
+                .collect();
+            md += &format!("Data: {}\n\n", list.join(", "));
+            let list: Vec<String> = e
+                .data
+                .iter()
+                .map(|d| format!("<a href=\"{0}\"><code>{0}</code></a>", d.display()))
+                .collect();
+            html += &format!("<p>Data: {}</p>\n", list.join(", "));
+        }
+    }
+    html += "</body></html>\n";
+    let (a, b) = (out.join("index.md"), out.join("index.html"));
+    write_text(&a, &md)?;
+    write_text(&b, &html)?;
+    Ok(vec![a, b])
+}
+
+/// Renders Markdown tables as HTML tables and other lines as paragraphs.
+fn markdown_table_to_html(md: &str) -> String {
+    let mut out = String::new();
+    let mut in_table = false;
+    for line in md.lines() {
+        let l = line.trim();
+        if l.starts_with('|') {
+            if l.contains("---") {
+                continue;
+            }
+            if !in_table {
+                out += "<table>";
+                in_table = true;
+            }
+            let cells: Vec<&str> = l.trim_matches('|').split('|').map(str::trim).collect();
+            out += "<tr>";
+            for c in cells {
+                out += &format!("<td>{c}</td>");
+            }
+            out += "</tr>";
+        } else {
+            if in_table {
+                out += "</table>\n";
+                in_table = false;
+            }
+            if !l.is_empty() {
+                out += &format!("<p>{l}</p>\n");
+            }
+        }
+    }
+    if in_table {
+        out += "</table>\n";
+    }
+    out
+}
+
+fn sim_settings(gamma: f64, v0: f64, steps: usize) -> SimulateSettings {
+    SimulateSettings {
+        alpha0: 2.25,
+        gamma,
+        v0,
+        steps,
+        ..SimulateSettings::default()
+    }
+}
+
+/// The simulator's entries: the fast gait (path, leg angles, energy, animation), Fig. 2B
+/// snapshots, and the two coexisting gaits at one bistable torque.
+pub fn simulation_entries(out: &Path, _quick: bool) -> Result<Vec<Entry>> {
+    use crate::simulate::write_outputs;
+    use benthic_figures::simulate::{SnapshotFigure, TrajectoryFigure};
+    use benthic_tasks::simulate::run as simulate;
+    let gamma = 0.1;
+    let v_fast = 1.648269625020;
+    let dir = out.join("simulate-fast-gait");
+    let fast = simulate(&sim_settings(gamma, v_fast, 20))?;
+    let w = write_outputs(&fast, &dir, true)?;
+    let (images, data) = rel(out, &w);
+    let m = &fast.metrics;
+    let body = format!(
+        "| metric (nondimensional) | value |\n|---|---|\n| mean speed v_m | {:.4} |\n| phase difference phi | {:.1} deg |\n| peak leg angle alpha_p | {:.4} rad |\n| step length | {:.4} L |\n| lateral undulation | {:.4} L |\n| cost of transport | {:.4} |\n",
+        m.mean_speed.mean, m.phase_deg.mean, m.peak_angle.mean, m.step_length.mean, m.lateral_amplitude, m.cost_of_transport.unwrap_or(f64::NAN)
+    );
+    let snap = SnapshotFigure {
+        sim: &fast,
+        frames: vec![200, 220, 240],
+        title: "fast gait".into(),
+    };
+    let snaps = benthic_figures::save(
+        &benthic_figures::Sized(&snap, (1200, 560)),
+        &out.join("fig2b/snapshots"),
+    )?;
+    // Two coexisting gaits at gamma = 0.1: from rest, and from a flying start.
+    let rest = simulate(&sim_settings(gamma, 0.0, 30))?;
+    let flying = simulate(&sim_settings(gamma, 2.4, 30))?;
+    let mut fig = TrajectoryFigure::of(&rest, "γ = 0.1, α0 = 2.25: two coexisting gaits");
+    let f2 = TrajectoryFigure::of(&flying, "");
+    let shift = 4.0;
+    fig.paths[0].0 = format!(
+        "from rest: v -> {:.4}",
+        rest.walker.stances.last().map_or(0.0, |s| s.w_start)
+    );
+    fig.paths.push((
+        format!(
+            "flying start v0 = 2.4 (shifted {shift} L right): v -> {:.4}",
+            flying.walker.stances.last().map_or(0.0, |s| s.w_start)
+        ),
+        f2.paths[0].1.iter().map(|&(x, y)| (x + shift, y)).collect(),
+    ));
+    fig.feet.push(
+        f2.feet[0]
+            .iter()
+            .map(|&(x, y, l)| (x + shift, y, l))
+            .collect(),
+    );
+    let bist = benthic_figures::save(&fig, &out.join("fig-bistable/coexisting_gaits"))?;
+    let rel1 = |v: Vec<PathBuf>| -> Vec<PathBuf> {
+        v.into_iter()
+            .filter(|p| p.extension().is_some_and(|e| e == "png"))
+            .map(|p| p.strip_prefix(out).unwrap_or(&p).to_path_buf())
+            .collect()
+    };
+    Ok(vec![
+        Entry {
+            title: "Fig. 1C / 1D (model): the fast gait at gamma = 0.1, alpha0 = 2.25".into(),
+            paper: "The model predicts undulatory behavior of the system body with a regular foot placement pattern which is also observed in the animal. (Fig. 1C: trajectory with footsteps; Fig. 1D: left and right leg angles against dimensionless time with the mean placement angle alpha0, and the speed.) The GIF is Fig. 2B in motion.".into(),
+            images,
+            body,
+            data,
+        },
+        Entry {
+            title: "Fig. 2B: the model at three subsequent times".into(),
+            paper: "Model sketch at three subsequent dimensionless times. Point mass m with moment of inertia I is constrained in its motion by a connected massless leg with length L to rotate around current active contact point c.".into(),
+            images: rel1(snaps),
+            body: "Stance leg solid (left blue, right red), swing leg dashed, contact point filled, earlier footfalls as open circles, grey: path so far.".into(),
+            data: vec![],
+        },
+        Entry {
+            title: "Bistability: two coexisting gaits at gamma = 0.1".into(),
+            paper: "For gamma <= 0.2 we found two solution branches that coexist... the upper branch for gamma < 0.2 is not reachable from rest with the bipedal control strategy, and the system will always converge to the lower, slower and less efficient branch. To switch to the upper branch, one has to literally leap onto it.".into(),
+            images: rel1(bist),
+            body: String::new(),
+            data: vec![],
+        },
+    ])
+}
+
+#[derive(serde::Serialize)]
+struct ZeroCost {
+    n: i64,
+    v: f64,
+}
+
+/// Fig. 3 at alpha0 = 2.25 and at the robot's 2.15, the paper's numbers beside ours, and the
+/// zero-cost gaits.
+pub fn fig3_entries(out: &Path, _quick: bool) -> Result<Vec<Entry>> {
+    let (d225, w225) = fig3(out, 2.25, 1.2, "fig3")?;
+    let (d215, w215) = fig3(out, 2.15, 1.2, "fig3-robot-alpha0-2.15")?;
+    let table = numbers_table(&d225, &d215);
+    write_text(&out.join("fig3/numbers.md"), &table)?;
+    write_json(
+        &out.join("fig3/special_points.json"),
+        &json!({"alpha0_2.25": special_points_json(&d225), "alpha0_2.15": special_points_json(&d215)}),
+    )?;
+    let zc = zero_cost_table()?;
+    let rows: Vec<(i64, f64)> = zero_cost_gaits(2.25, 12.0);
+    write_csv(
+        &out.join("fig3/zero_cost_gaits.csv"),
+        rows.iter().map(|&(n, v)| ZeroCost { n, v }),
+    )?;
+    let (i1, d1) = rel(out, &w225);
+    let (i2, d2) = rel(out, &w215);
+    Ok(vec![
+                Entry {
+                    title: "Fig. 3: bifurcation diagram, alpha0 = 2.25".into(),
+                    paper: "Bifurcation diagram with nondimensional torque gamma = T/omega^2 L^2 m for a fixed foot placement angle alpha0 = 2.25. Black lines are stable fixed-point velocities v*/omega L and blue lines unstable ones. The bifurcation around gamma ~ 0.75 is a period-doubling bifurcation and the solution jumps between the lower and upper black branch.".into(),
+                    images: i1,
+                    body: table,
+                    data: [d1, vec!["fig3/numbers.md".into(), "fig3/special_points.json".into()]].concat(),
+                },
+                Entry {
+                    title: "Zero-cost gaits at gamma = 0 (alpha0 = 2.25)".into(),
+                    paper: "For the second solution, recall that delta = 2 alpha0 - v* - gamma/2 - pi which implies v* = 2 alpha0 - n pi, n in Z. For n = 1 the solution corresponds to the energy-optimal gait... there are an infinite number of energy-optimal gaits.".into(),
+                    images: vec![],
+                    body: zc,
+                    data: vec!["fig3/zero_cost_gaits.csv".into()],
+                },
+                Entry {
+                    title: "Bifurcation diagram at the robot's alpha0 = 2.15".into(),
+                    paper: "The coexistence of fixed points at gamma < 0.13 was tested by initializing the robot from rest and with a flying start (Fig. 6C uses the model's diagram for alpha0 = 2.15).".into(),
+                    images: i2,
+                    body: String::new(),
+                    data: d2,
+                },
+            ])
+}
+
+/// What `benthic reproduce` makes.
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct ReproduceSettings {
+    /// Output folder.
+    pub out: PathBuf,
+    /// Shorter runs where a job is long (learning: 200 episodes; the study: 20 a run).
+    pub quick: bool,
+    /// Only these registry items (ids of [`crate::paper::ITEMS`]); none: all of them.
+    pub only: Option<Vec<String>>,
+}
+
+impl Default for ReproduceSettings {
+    fn default() -> Self {
+        ReproduceSettings {
+            out: PathBuf::from("out"),
+            quick: false,
+            only: None,
+        }
+    }
+}
+
+impl ReproduceSettings {
+    /// Checks the item ids and returns the items to make, in the paper's order.
+    pub fn items(&self) -> Result<Vec<&'static crate::paper::PaperItem>> {
+        let all = crate::paper::ITEMS;
+        let Some(only) = &self.only else {
+            return Ok(all.iter().collect());
+        };
+        for id in only {
+            if !all.iter().any(|i| i.id == id) {
+                return Err(benthic_tasks::input(format!(
+                    "invalid item {id:?}: expected one of {}",
+                    all.iter().map(|i| i.id).collect::<Vec<_>>().join(", ")
+                ))
+                .into());
+            }
+        }
+        Ok(all
+            .iter()
+            .filter(|i| only.iter().any(|o| o == i.id))
+            .collect())
+    }
+}
+
+/// The index entries made, and the index files.
+pub struct ReproduceResult {
+    /// Every entry, in order.
+    pub entries: Vec<Entry>,
+    /// `index.md` and `index.html`.
+    pub index: Vec<PathBuf>,
+}
+
+/// Makes every item asked for into `out` and writes the index, reporting one unit per item.
+pub fn run(
+    s: &ReproduceSettings,
+    progress: &dyn benthic_tasks::Progress,
+) -> Result<ReproduceResult> {
+    let items = s.items()?;
+    std::fs::create_dir_all(&s.out).map_err(|e| benthic_io::IoError::Write {
+        path: s.out.clone(),
+        source: e,
+    })?;
+    let n = items.len() as u64;
+    let mut entries = Vec::new();
+    for (k, item) in items.iter().enumerate() {
+        progress.update(k as u64, n, item.title);
+        entries.extend((item.make)(&s.out, s.quick)?);
+    }
+    progress.update(n, n, "done");
+    let index = write_index(&s.out, &entries)?;
+    Ok(ReproduceResult { entries, index })
+}
