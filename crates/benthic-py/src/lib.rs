@@ -9,6 +9,7 @@
 
 mod analysis;
 mod convert;
+mod domains;
 mod drag;
 mod env;
 mod figure;
@@ -45,6 +46,13 @@ fn _benthic(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(tasks::basins, m)?)?;
     m.add_function(wrap_pyfunction!(tasks::orbit_diagram, m)?)?;
     m.add_function(wrap_pyfunction!(tasks::walk_gif, m)?)?;
+    m.add_function(wrap_pyfunction!(domains::robot, m)?)?;
+    m.add_function(wrap_pyfunction!(domains::kinematics, m)?)?;
+    m.add_function(wrap_pyfunction!(domains::synthetic_tracks, m)?)?;
+    m.add_function(wrap_pyfunction!(domains::train, m)?)?;
+    m.add_function(wrap_pyfunction!(domains::rollout, m)?)?;
+    m.add_function(wrap_pyfunction!(domains::study, m)?)?;
+    m.add_function(wrap_pyfunction!(domains::reproduce, m)?)?;
     m.add_function(wrap_pyfunction!(tasks::defaults, m)?)?;
     m.add_function(wrap_pyfunction!(tasks::_capabilities, m)?)?;
     Ok(())

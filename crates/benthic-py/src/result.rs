@@ -284,6 +284,30 @@ impl PyProgress {
     }
 }
 
+impl PyProgress {
+    /// Calls the callback with the arguments `args` builds (GIL taken), keeping its first error
+    /// (a `KeyboardInterrupt` included).
+    pub fn call_with<F>(&self, args: F)
+    where
+        F: for<'py> FnOnce(Python<'py>) -> PyResult<Bound<'py, pyo3::types::PyTuple>>,
+    {
+        let Some(cb) = &self.callback else { return };
+        if self.error.lock().map(|e| e.is_some()).unwrap_or(true) {
+            return;
+        }
+        Python::attach(|py| {
+            let r = args(py)
+                .and_then(|a| cb.bind(py).call1(a))
+                .and_then(|_| py.check_signals());
+            if let Err(e) = r {
+                if let Ok(mut slot) = self.error.lock() {
+                    slot.get_or_insert(e);
+                }
+            }
+        });
+    }
+}
+
 impl benthic_tasks::Progress for PyProgress {
     fn update(&self, done: u64, total: u64, message: &str) {
         self.call((done, total, message.to_string()));

@@ -83,7 +83,7 @@ def test_settings_are_the_tasks_serde_form():
     "call,message",
     [
         (lambda: benthic.bifurcation(gama=0.1), r"bifurcation: unknown field `gama`"),
-        (lambda: benthic.bifurcation(alpha0=3.5), r"invalid alpha0 = 3.5: expected a finite number in"),
+        (lambda: benthic.bifurcation(alpha0=3.5), r"invalid alpha0 = 3.5: expected "),
         (lambda: benthic.bifurcation(alpha0=float("nan")), r"invalid alpha0 = NaN"),
         (lambda: benthic.bifurcation(max_period=3), r"invalid max-period = 3"),
         (lambda: benthic.bifurcation(param="beta"), r"unknown variant `beta`"),

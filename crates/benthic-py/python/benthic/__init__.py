@@ -11,7 +11,9 @@ message, and it returns a :class:`Result` (NumPy arrays of the main series, ``su
 
 * :func:`fixed_points` (``fixed-points``), :func:`iterate`, :func:`bifurcation` (Fig. 3),
   :func:`drag` (Fig. S2, ``critical=True``), :func:`two_param`, :func:`basins`,
-  :func:`orbit_diagram`, :func:`simulate`; :func:`capabilities` lists them all.
+  :func:`orbit_diagram`, :func:`simulate`, :func:`robot` (Fig. 6), :func:`kinematics` (Fig. 1C-D,
+  Table 1), :func:`train` (DDPG, Fig. 5), :func:`rollout`, :func:`study` (the learning studies),
+  :func:`reproduce` (every figure and table of the paper); :func:`capabilities` lists them all.
 * :class:`StepMap`: the step map (paper eq. 2), its multiplier (eq. 5), ``iterate`` and ``run``;
   :func:`bifurcation_diagram` (any parameter, continuation settings), :func:`zero_cost_gaits`.
 * :class:`Walker`: the planar stance-and-impact engine, its trajectories and ``render()``.
@@ -40,8 +42,15 @@ from benthic._benthic import (
     drag,
     fixed_points,
     iterate,
+    kinematics,
     orbit_diagram,
+    reproduce,
+    robot,
+    rollout,
     simulate,
+    study,
+    synthetic_tracks,
+    train,
     stance_motion,
     terminal_speed,
     two_param,
@@ -67,9 +76,16 @@ __all__ = [
     "drag",
     "fixed_points",
     "iterate",
+    "kinematics",
     "orbit_diagram",
+    "reproduce",
+    "robot",
+    "rollout",
+    "synthetic_tracks",
+    "train",
     "simulate",
     "stance_motion",
+    "study",
     "terminal_speed",
     "two_param",
     "zero_cost_gaits",

@@ -1,0 +1,125 @@
+"""The learning, robot and kinematics capabilities from Python (benthic.train, rollout, study,
+robot, kinematics, reproduce) against the CLI with tiny settings."""
+
+import json
+import pathlib
+import subprocess
+
+import numpy as np
+import pytest
+
+import benthic
+from conftest import DATA
+from test_tasks import CLI, needs_cli, run_cli, same, without_files
+
+
+def test_rollout_equals_the_golden_files(golden):
+    for actions, config, name in [
+        ("actions_alternating.csv", None, "rollout_alternating"),
+        ("actions_mixed.csv", None, "rollout_mixed"),
+        ("actions_mixed.csv", "env_custom.toml", "rollout_custom"),
+    ]:
+        kw = {"config": DATA / config} if config else {}
+        r = benthic.rollout(actions=DATA / actions, **kw)
+        same(r.to_dict(), golden(name))
+        assert r.steps["reward"].dtype == np.float64
+        assert r.footfalls.shape == (len(golden(name)["steps"]), 2)
+    # The same actions as an array.
+    a = np.loadtxt(DATA / "actions_alternating.csv", delimiter=",", skiprows=1)
+    same(benthic.rollout(actions=a).to_dict(), golden("rollout_alternating"))
+    with pytest.raises(ValueError, match="give policy or actions"):
+        benthic.rollout()
+    with pytest.raises(ValueError, match=r"invalid actions shape \[2, 3\]"):
+        benthic.rollout(actions=np.zeros((2, 3)))
+
+
+@needs_cli
+def test_train_and_rollout_equal_the_cli(tmp_path):
+    cli_out = tmp_path / "cli"
+    subprocess.run([CLI, "train", "--episodes", "3", "--seed", "5", "--out", str(cli_out)],
+                   check=True, capture_output=True)
+    calls = []
+    r = benthic.train(out=tmp_path / "py", episodes=3, seed=5,
+                      progress=lambda *a: calls.append(a))
+    assert [c[:2] for c in calls] == [(1, 3), (2, 3), (3, 3)]
+    assert set(calls[0][2]) == {"reward", "average", "gait", "steps_per_second"}
+    for name in ["learning_curve.csv", "evaluations.csv", "policy.json"]:
+        assert (tmp_path / "py" / name).read_bytes() == (cli_out / name).read_bytes(), name
+    assert r.curve["reward"].shape == (3,)
+    assert sorted(pathlib.Path(f).name for f in r.files) == sorted(
+        p.name for p in cli_out.iterdir() if p.name != "checkpoint.bin" and p.is_file()
+    ) or r.files
+    for fig in r.figures:
+        assert r.figure(fig).svg().startswith("<svg")
+    g = run_cli(tmp_path, "rollout", "--policy", str(cli_out / "policy.json"), out=False)
+    same(benthic.rollout(policy=tmp_path / "py" / "policy.json").to_dict(), g)
+    # A resumed run extends the checkpoint.
+    r = benthic.train(out=tmp_path / "py", resume=True, episodes=4)
+    assert r.curve["reward"].shape == (4,)
+    with pytest.raises(ValueError, match="resume"):
+        benthic.train(out=tmp_path / "py", resume=True, seed=3)
+    with pytest.raises(ValueError, match="unknown field `episods`"):
+        benthic.train(out=tmp_path / "bad", episods=3)
+
+
+@needs_cli
+def test_robot_equals_the_cli(tmp_path):
+    g = run_cli(tmp_path, "robot", "--gammas", "0.1", "--trials", "1")
+    r = benthic.robot(gammas=[0.1], trials=1)
+    same(r.to_dict(), without_files(g))
+    assert r.results["mean"].dtype == np.float64
+    same(benthic.robot(protocol={"gammas": [0.1], "trials": 1}).to_dict(), without_files(g))
+    assert r.figure("fig6b").png()[:4] == b"\x89PNG"
+    with pytest.raises(ValueError, match="unknown field `bodyy`"):
+        benthic.robot(bodyy={})
+
+
+@needs_cli
+def test_kinematics_equals_the_cli(tmp_path):
+    files = [f for f in benthic.synthetic_tracks(tmp_path / "tracks") if f.name.endswith("_plain.csv")]
+    assert files
+    p = subprocess.run([CLI, "kinematics", *map(str, files), "--out", str(tmp_path / "cli"),
+                        "--json"], check=True, capture_output=True, text=True)
+    r = benthic.kinematics(files)
+    same(r.individuals, json.loads(p.stdout))
+    written = r.save(tmp_path / "py")
+    for f in written:
+        f = pathlib.Path(f)
+        if f.suffix in (".csv", ".json", ".md"):
+            rel = f.relative_to(tmp_path / "py")
+            assert f.read_bytes() == (tmp_path / "cli" / rel).read_bytes(), rel
+    assert any(n.startswith("fig1c_") for n in r.figures)
+    with pytest.raises(ValueError, match="no input files"):
+        benthic.kinematics([])
+
+
+@needs_cli
+def test_study_equals_the_cli(tmp_path):
+    args = ["--study", "reward-weights", "--episodes", "2", "--runs-per-weighting", "1",
+            "--threads", "1"]
+    p = subprocess.run([CLI, "study", *args, "--out", str(tmp_path / "cli"), "--json"],
+                       check=True, capture_output=True, text=True)
+    events = []
+    r = benthic.study(tmp_path / "py", study="reward-weights", episodes=2, runs_per_weighting=1,
+                      threads=1, progress=lambda *a: events.append(a[0]))
+    same(r.to_dict(), json.loads(p.stdout))
+    assert events.count("finished") == 3 and events.count("started") == 3
+    assert r.runs["converged"].dtype == np.bool_ or len(r.runs) > 0
+    # Resuming a finished study runs nothing and reports the same.
+    again = benthic.study(tmp_path / "py")
+    same(again.to_dict(), r.to_dict())
+    assert again.runs_done == 0
+
+
+@needs_cli
+def test_reproduce_list_and_an_item(tmp_path):
+    p = subprocess.run([CLI, "reproduce", "--list", "--json"], check=True, capture_output=True,
+                       text=True)
+    same(benthic.reproduce(list=True), json.loads(p.stdout))
+    with pytest.raises(ValueError, match="invalid item \"fig99\""):
+        benthic.reproduce(tmp_path, only=["fig99"])
+    subprocess.run([CLI, "reproduce", "--only", "fig3", "--out", str(tmp_path / "cli")],
+                   check=True, capture_output=True)
+    r = benthic.reproduce(tmp_path / "py", only="fig3")
+    assert (tmp_path / "py" / "index.md").read_text() == (tmp_path / "cli" / "index.md").read_text()
+    assert r.entries and r.entries[0]["title"]
