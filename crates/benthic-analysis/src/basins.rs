@@ -1,6 +1,6 @@
 //! Basins of the two gaits: which initial (post-impact) speed leads to the slow and which to the
 //! fast gait, the threshold between them, and how many steps convergence takes (the robot's
-//! "flying starts" of paper Fig. 6 and MODEL.md section 6).
+//! "flying starts" of paper Fig. 6 and docs/model.md section 6).
 //!
 //! In the bistable range the walking family has three fixed points, slow (stable) < middle
 //! (unstable) < fast (stable). The map is increasing below the middle one, so every start below it

@@ -382,7 +382,7 @@ impl OrbitProblem {
     }
 
     /// A generic branch labelled with this problem's parameter; a fold at `gamma = 0` is the
-    /// zero-cost fold (MODEL.md section 1), which only the step map has.
+    /// zero-cost fold (docs/model.md section 1), which only the step map has.
     fn label(&self, branch: Branch<()>) -> Branch {
         let mut branch = branch.with_parameter(self.parameter);
         mark_zero_cost_folds(&mut branch);

@@ -1,5 +1,5 @@
 //! The critical drag at which bistability vanishes (paper: "Around Cd ~ 1.08 the bistable region
-//! disappears completely", supplementary Fig. S2; MODEL.md section 4).
+//! disappears completely", supplementary Fig. S2; docs/model.md section 4).
 //!
 //! With drag `kappa` the walking family has two folds in `gamma` (the upper one, at `gamma = 0`
 //! when `kappa = 0`, where the fast gait is born, and the lower one where the slow gait dies);

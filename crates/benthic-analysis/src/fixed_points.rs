@@ -4,7 +4,7 @@
 //! The range is cut at those kinks and at the zeros of `F'` (the extrema of `F`), so that `F` is
 //! monotone on every piece and each piece holds at most one root, found by bisection. An extremum
 //! where `F` vanishes is a double root: the `gamma = 0` zero-cost gaits are of this kind, and a
-//! search for sign changes alone misses them (MODEL.md section 1).
+//! search for sign changes alone misses them (docs/model.md section 1).
 
 use crate::roots::{bisect, bisect_root};
 use crate::Stability;

@@ -99,7 +99,7 @@ impl<M: ContinuableMap + ?Sized> ContinuableMap for &M {
 
 /// The step map of eq. (2) (with drag, if `map.kappa > 0`) as a family in one of its parameters:
 /// `x` is the post-impact speed `v`, `p` the value of `parameter` (the map's own value of it is
-/// ignored). Kinks are where `cos d = 0` (MODEL.md section 1: `|cos d|` is not smooth there).
+/// ignored). Kinks are where `cos d = 0` (docs/model.md section 1: `|cos d|` is not smooth there).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct StepMapFamily {
     /// The map at the other parameters.

@@ -63,3 +63,29 @@ fn main() -> ExitCode {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use clap::CommandFactory;
+
+    /// Every subcommand has a Python counterpart in the capabilities table (the Python tests
+    /// check that every listed Python name exists), and the table lists nothing the CLI lacks.
+    #[test]
+    fn every_subcommand_is_a_listed_capability() {
+        let table = benthic_tasks::capabilities::CAPABILITIES;
+        let cli = super::Cli::command();
+        let subs: Vec<String> = cli
+            .get_subcommands()
+            .map(|c| c.get_name().to_string())
+            .collect();
+        for s in &subs {
+            assert!(
+                table.iter().any(|c| c.cli == s),
+                "`benthic {s}` has no row in benthic_tasks::capabilities::CAPABILITIES"
+            );
+        }
+        for c in table {
+            assert!(subs.iter().any(|s| s == c.cli), "no subcommand {}", c.cli);
+        }
+    }
+}

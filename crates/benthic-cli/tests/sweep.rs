@@ -252,7 +252,7 @@ fn bad_input_exits_2_with_one_line() {
             "invalid --threads -2",
         ),
         (vec!["--study", "all"], "--out DIR is required"),
-        (vec!["--out", o], "--study is required"),
+        (vec!["--out", o], "a new study needs its name"),
         (
             vec![
                 "--study",

@@ -3,7 +3,6 @@
 
 use crate::{FigureError, Result};
 use plotters::prelude::*;
-use std::sync::Once;
 
 /// Stable branches and data: black.
 pub const STABLE: RGBColor = BLACK;
@@ -29,9 +28,15 @@ pub const FONT: &str = "sans-serif";
 /// Default figure size in pixels.
 pub const SIZE: (u32, u32) = (900, 640);
 
-/// Registers the embedded fonts (idempotent); needed before any bitmap drawing.
+/// Registers the embedded fonts (idempotent); needed before any drawing. In the browser plotters
+/// measures text with the page's own fonts instead.
+#[cfg(target_arch = "wasm32")]
+pub fn register_fonts() {}
+
+/// Registers the embedded fonts (idempotent); needed before any drawing.
+#[cfg(not(target_arch = "wasm32"))]
 pub fn register_fonts() {
-    static ONCE: Once = Once::new();
+    static ONCE: std::sync::Once = std::sync::Once::new();
     ONCE.call_once(|| {
         // The embedded font is valid; failure here would be a build defect.
         let _ = plotters::style::register_font(FONT, FontStyle::Normal, dejavu::sans::regular());

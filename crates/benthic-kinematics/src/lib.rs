@@ -1,5 +1,5 @@
 //! Animal kinematics: tracked pelvis, mouth and leg tips reduced to Fig. 1C-D and Table 1 of
-//! "Models of benthic bipedalism" (Methods, "Animal data"; MODEL.md section 7).
+//! "Models of benthic bipedalism" (Methods, "Animal data"; docs/model.md section 7).
 //!
 //! * [`track`]: one reader per format ([`TrackReader`]: Kinovea's CSV trajectory export,
 //!   DeepLabCut's CSV, a plain CSV); calibration (px per cm, fps), regular time, gap filling,

@@ -1,6 +1,6 @@
 //! LOESS smoothing as MATLAB's `smooth(x, y, span, 'loess')` (Curve Fitting Toolbox), the filter of
 //! the paper's Methods ("local regression using weighted linear least squares and a 2nd degree
-//! polynomial model using a span of 10% of the total number of data points", MODEL.md section 7).
+//! polynomial model using a span of 10% of the total number of data points", docs/model.md section 7).
 //!
 //! The rules, as MATLAB applies them:
 //!

@@ -1,5 +1,5 @@
 //! The reduction of a [`Track`] to Fig. 1C-D and a row of Table 1 (paper Methods, "Animal data";
-//! MODEL.md sections 2 and 7).
+//! docs/model.md sections 2 and 7).
 //!
 //! 1. **Nondimensionalise**: lengths by the leg length `L` (default 1.15 cm), time by the
 //!    leg-switching frequency `omega` (default 1.1 Hz): `tau = omega t`, speeds in `omega L`.

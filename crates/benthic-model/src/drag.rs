@@ -1,5 +1,5 @@
 //! Fluid drag in physical units: the body's `rho, Cd, A, m, L` and the nondimensional drag
-//! `kappa = rho Cd A L / (2 m)` of MODEL.md section 4 (paper eqs. 6-7, supplementary Fig. S2).
+//! `kappa = rho Cd A L / (2 m)` of docs/model.md section 4 (paper eqs. 6-7, supplementary Fig. S2).
 //!
 //! The nondimensional stance equation is `dv/dtau = gamma - kappa v^2` ([`crate::stance`]); the leg
 //! frequency cancels out of `kappa`, so one body has one `kappa per unit Cd` whatever its gait.
@@ -107,7 +107,7 @@ impl DragBody {
         self.fluid_density * self.frontal_area * self.leg_length / (2.0 * self.mass)
     }
 
-    /// `kappa = rho Cd A L / (2 m)` (MODEL.md section 4).
+    /// `kappa = rho Cd A L / (2 m)` (docs/model.md section 4).
     pub fn kappa(&self) -> f64 {
         self.drag_coefficient * self.kappa_per_cd()
     }

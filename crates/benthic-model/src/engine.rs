@@ -1,4 +1,4 @@
-//! The planar stance-and-impact engine (MODEL.md sections 2-3, paper Fig. 2).
+//! The planar stance-and-impact engine (docs/model.md sections 2-3, paper Fig. 2).
 //!
 //! The body is a point mass with moment of inertia; a massless leg of length `L` touches down at
 //! `r = L (l sin alpha0, -cos alpha0)` in the body frame (heading `+y`, `+x` to the right, leg
@@ -6,7 +6,7 @@
 //! impact: the velocity component along the new leg is removed. During the stance the body circles
 //! the foot, pushed forward round it by the torque (clockwise round a right foot, counter-clockwise
 //! round a left one) for `1/omega`, with the closed forms of [`crate::stance`] (drag included).
-//! The heading obeys `theta'' = -l T / I` during a stance (MODEL.md section 3).
+//! The heading obeys `theta'' = -l T / I` during a stance (docs/model.md section 3).
 //!
 //! Under alternating legs and constant controls the engine's post-impact speeds are those of
 //! [`crate::map::StepMap`] with [`crate::map::ImpactRule::Signed`], and of the paper's eq. (2)
@@ -47,7 +47,7 @@ impl Leg {
             Leg::Right => Leg::Left,
         }
     }
-    /// The leg of a signed number (MODEL.md section 5: negative is left, zero and positive right).
+    /// The leg of a signed number (docs/model.md section 5: negative is left, zero and positive right).
     pub fn from_signum(x: f64) -> Leg {
         if x < 0.0 {
             Leg::Left
@@ -160,7 +160,7 @@ impl BodyState {
     }
 
     /// Moving forward at `speed` with heading 0 and the decoupling angular velocity
-    /// `theta'_0 = l T / (2 I omega)` for a gait whose first stance is on `first` (MODEL.md section 3).
+    /// `theta'_0 = l T / (2 I omega)` for a gait whose first stance is on `first` (docs/model.md section 3).
     pub fn decoupled_start(body: &Body, speed: f64, first: &StepCommand) -> Self {
         BodyState {
             velocity: Vec2::new(0.0, speed),
@@ -235,7 +235,7 @@ impl Walker {
         }
     }
 
-    /// Where the foot of `command` lands from the current state (MODEL.md section 2).
+    /// Where the foot of `command` lands from the current state (docs/model.md section 2).
     pub fn touchdown_point(&self, command: &StepCommand) -> Vec2 {
         let (s, c) = command.alpha0.sin_cos();
         let r = Vec2::new(command.leg.sign() * s, -c) * self.body.leg_length;

@@ -1,14 +1,14 @@
 //! The benthic walker's physics: parameters, the step map, the stance-and-impact engine and drag.
 //!
 //! This crate implements the minimal model of "Models of benthic bipedalism" (Giardina and
-//! Mahadevan) with the conventions and corrections of `shared/MODEL.md`:
+//! Mahadevan) with the conventions and corrections of `docs/model.md`:
 //!
 //! * [`params`]: physical (`m, I, L, omega, T, alpha0`) and nondimensional (`gamma`, `v`) parameters.
 //! * [`stance`]: the tangential motion of the body about its foot during one stance, in closed form,
-//!   with and without fluid drag (paper eqs. 6-7, MODEL.md section 4).
+//!   with and without fluid drag (paper eqs. 6-7, docs/model.md section 4).
 //! * [`map`]: the post-impact speed map (paper eq. 2), its multiplier (eq. 5), and per-step energy
 //!   bookkeeping.
-//! * [`engine`]: the planar stance-and-impact engine (MODEL.md sections 2-3) that every simulator in
+//! * [`engine`]: the planar stance-and-impact engine (docs/model.md sections 2-3) that every simulator in
 //!   the workspace (learning environment, robot rig, synthetic kinematics) runs on.
 //! * [`metrics`]: gait metrics computed from sampled motion, shared with the kinematics pipeline.
 //! * [`names`]: one spelling per enum value for serde, `Display`, `FromStr` and the CLI.

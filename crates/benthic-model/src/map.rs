@@ -1,4 +1,4 @@
-//! The post-impact speed map (paper eqs. 1-5, MODEL.md section 1).
+//! The post-impact speed map (paper eqs. 1-5, docs/model.md section 1).
 //!
 //! `v_i = |cos d_i| w(v_{i-1})`, `d_i = 2 alpha0 - s(v_{i-1}) - pi`, where `w` and `s` are the speed
 //! at the end of the stance and the angle the leg swept ([`crate::stance`]); without drag
@@ -282,7 +282,7 @@ pub struct StepRecord {
     pub cost_of_transport: f64,
 }
 
-/// The zero-cost gaits at `gamma = 0` (MODEL.md section 1): `v = 2 alpha0 - n pi` for the integers `n`
+/// The zero-cost gaits at `gamma = 0` (docs/model.md section 1): `v = 2 alpha0 - n pi` for the integers `n`
 /// that give `0 < v <= v_max`, as `(n, v)`. `n = 1` is directed walking; the others are pirouettes.
 ///
 /// ```

@@ -1,4 +1,4 @@
-//! Physical and nondimensional parameters (paper eqs. 2-3, MODEL.md section 1).
+//! Physical and nondimensional parameters (paper eqs. 2-3, docs/model.md section 1).
 //!
 //! Time is measured in stances: one stance lasts `1/omega` (`omega` in Hz, switches per second), so
 //! the nondimensional time is `tau = omega t`, speeds are in units of `omega L` and torques in units

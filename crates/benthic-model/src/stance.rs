@@ -1,5 +1,5 @@
 //! One stance in closed form: the body's tangential speed about its foot and the angle the leg sweeps
-//! (paper eqs. 6-7 with the `1/m` of MODEL.md section 4).
+//! (paper eqs. 6-7 with the `1/m` of docs/model.md section 4).
 //!
 //! In nondimensional form (`tau = omega t` in `[0, 1]`, speeds in `omega L`) the signed tangential
 //! speed `w` obeys `dw/dtau = gamma - kappa w |w|` with `kappa = rho Cd A L / (2 m)`: the torque
@@ -26,7 +26,7 @@ use crate::Scalar;
 use serde::{Deserialize, Serialize};
 
 crate::named_enum! {
-    /// How the angle swept by the leg over a stance is computed when there is drag (MODEL.md section 4).
+    /// How the angle swept by the leg over a stance is computed when there is drag (docs/model.md section 4).
     #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default, Serialize, Deserialize)]
     #[serde(rename_all = "kebab-case")]
     pub enum SweepModel: "sweep model" {

@@ -1,4 +1,4 @@
-//! The drag closed forms of `stance` (MODEL.md section 4) against an independent numerical
+//! The drag closed forms of `stance` (docs/model.md section 4) against an independent numerical
 //! integration, and their continuity in `kappa -> 0` and across the terminal speed.
 
 use benthic_model::drag::DragBody;

@@ -76,7 +76,7 @@ pub fn drag(out: &Path, _quick: bool) -> Result<Vec<Entry>> {
     let (images, data) = rel(out, &w);
     entries.push(Entry {
         title: "Fig. S2: bifurcation diagrams with fluid drag, and the critical drag".into(),
-        paper: "Bifurcation diagram with fluid drag for various drag coefficients. Bifurcation diagram as a function of nondimensional torque gamma = T/omega^2 L^2 m. Black lines are stable fixed-point velocities v*/omega L and blue lines unstable ones. Equations for the fixed points are obtained by using (7) in (2). As Cd -> 0 the bifurcation diagram approaches the result shown in Fig. 3. (Main text: around Cd ~ 1.08 the bistable region disappears completely.)".into(),
+        paper: crate::paper::caption("figS2").into(),
         images,
         body: format!("{table}\nDefault body (our estimate; the paper does not state it): seawater rho = 1025 kg/m^3, juvenile little skate with L = 1.15 cm, frontal area A = 4 cm^2, mass m = 12 g, so kappa = {:.4} Cd. The critical kappa is the model-level result; Cd_c scales with m / (A L).", body.kappa_per_cd()),
         data,
@@ -130,7 +130,7 @@ pub fn two_param(out: &Path, quick: bool) -> Result<Vec<Entry>> {
         }
         entries.push(Entry {
             title: format!("Two-parameter diagram in (gamma, {})", t.second.name()),
-            paper: "Not in the paper: the fold (saddle-node) and period-doubling bifurcations of Fig. 3 continued in two parameters; the heat map counts stable fixed points and the period of the attractor reached from rest.".into(),
+            paper: crate::paper::caption("two-param").into(),
             images,
             body,
             data,
@@ -162,7 +162,7 @@ pub fn basins(out: &Path, quick: bool) -> Result<Vec<Entry>> {
     }
     entries.push(Entry {
         title: "Basins of the slow and fast gaits".into(),
-        paper: "The coexistence of fixed points at gamma < 0.13 was tested by initializing the robot from rest and with a flying start, i.e. an initial nonzero velocity. As expected we observed two steady solutions: a slow and a fast gait.".into(),
+        paper: crate::paper::caption("basins").into(),
         images,
         body,
         data,
@@ -218,7 +218,7 @@ pub fn orbit_diagram(out: &Path, quick: bool) -> Result<Vec<Entry>> {
     );
     entries.push(Entry {
         title: "Orbit diagram and Lyapunov exponent past the period doubling".into(),
-        paper: "Lastly, at around gamma ~ 0.75 a period doubling bifurcation occurs, and the system jumps between two solution branches for gamma > 0.75. (What lies beyond is not in the paper.)".into(),
+        paper: crate::paper::caption("orbit-diagram").into(),
         images,
         body,
         data,

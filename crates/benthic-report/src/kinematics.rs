@@ -304,7 +304,7 @@ pub fn entries(out: &Path, quick: bool) -> Result<Vec<Entry>> {
         .collect();
     Ok(vec![Entry {
         title: "Fig. 1C-D and Table 1: kinematics pipeline on synthetic skates".into(),
-        paper: "C, Trajectory of the pelvic girdle (black line) as a function of dimensionless position with footsteps (circles). D, Left and right leg angles alpha as a function of dimensionless time and mean foot placement angle alpha0. The inset shows the dimensionless speed of the pelvic girdle as a function of dimensionless time with v* (dashed line) the approximate lower speed bound during steady state locomotion. Table 1: Mean (bold) and standard deviation (parentheses) of kinematic data from 3 individual skates. Data averaged over 10 steps in experiment excluding initial acceleration.".into(),
+        paper: crate::paper::caption("fig1cd-table1").into(),
         images,
         body,
         data,

@@ -193,21 +193,21 @@ pub fn entries(out: &Path, quick: bool) -> Result<Vec<Entry>> {
     Ok(vec![
         Entry {
             title: "Fig. 5 / Fig. S3: learning progress of the DDPG agent".into(),
-            paper: "Training progress of one instance of the reinforcement learning agent for the little skate model with center of mass trajectories and footsteps at different episodes during learning.".into(),
+            paper: crate::paper::caption("fig5").into(),
             images: vec![img("learning_curve.png"), img("paths.png")],
             body,
             data: data.clone(),
         },
         Entry {
             title: "Fig. S4: control parameters of the learned policy".into(),
-            paper: "Control parameters of best episode learned from the DDPG agent as a function of step number. This solution corresponds to RL path shown in Fig.3.".into(),
+            paper: crate::paper::caption("figS4").into(),
             images: vec![img("best_controls.png")],
             body: "Torque T, frequency omega, placement angle alpha0 and leg l per step of one noise-free episode of the learned policy (the actor of the best greedy evaluation; greedy_episode.csv).".into(),
             data: data.clone(),
         },
         Entry {
             title: "Fig. 3 circles: the learned policy on the bifurcation diagram".into(),
-            paper: "Black circles show consecutive steps of the optimized reinforcement learning policy.".into(),
+            paper: crate::paper::caption("fig3-circles").into(),
             images: vec![img("best_on_bifurcation.png")],
             body: "Each step of the learned policy's noise-free episode at (gamma = T/(omega^2 L^2 m), v = post-impact speed/(omega L)), on the diagram at the episode's median placement angle (second half).".into(),
             data,

@@ -258,3 +258,134 @@ pub const ITEMS: &[PaperItem] = &[
         make: crate::dynamics::orbit_diagram,
     },
 ];
+
+/// The paper's caption (or the sentence reproduced) of every index entry, by entry id.
+pub const CAPTIONS: &[(&str, &str)] = &[
+    (
+        "fig1cd-table1",
+        "C, Trajectory of the pelvic girdle (black line) as a function of dimensionless position with footsteps (circles). D, Left and right leg angles alpha as a function of dimensionless time and mean foot placement angle alpha0. The inset shows the dimensionless speed of the pelvic girdle as a function of dimensionless time with v* (dashed line) the approximate lower speed bound during steady state locomotion. Table 1: Mean (bold) and standard deviation (parentheses) of kinematic data from 3 individual skates. Data averaged over 10 steps in experiment excluding initial acceleration.",
+    ),
+    (
+        "fig1cd-model",
+        "The model predicts undulatory behavior of the system body with a regular foot placement pattern which is also observed in the animal. (Fig. 1C: trajectory with footsteps; Fig. 1D: left and right leg angles against dimensionless time with the mean placement angle alpha0, and the speed.) The GIF is Fig. 2B in motion.",
+    ),
+    (
+        "fig2b",
+        "Model sketch at three subsequent dimensionless times. Point mass m with moment of inertia I is constrained in its motion by a connected massless leg with length L to rotate around current active contact point c.",
+    ),
+    (
+        "bistability",
+        "For gamma <= 0.2 we found two solution branches that coexist... the upper branch for gamma < 0.2 is not reachable from rest with the bipedal control strategy, and the system will always converge to the lower, slower and less efficient branch. To switch to the upper branch, one has to literally leap onto it.",
+    ),
+    (
+        "fig3",
+        "Bifurcation diagram with nondimensional torque gamma = T/omega^2 L^2 m for a fixed foot placement angle alpha0 = 2.25. Black lines are stable fixed-point velocities v*/omega L and blue lines unstable ones. The bifurcation around gamma ~ 0.75 is a period-doubling bifurcation and the solution jumps between the lower and upper black branch.",
+    ),
+    (
+        "zero-cost",
+        "For the second solution, recall that delta = 2 alpha0 - v* - gamma/2 - pi which implies v* = 2 alpha0 - n pi, n in Z. For n = 1 the solution corresponds to the energy-optimal gait... there are an infinite number of energy-optimal gaits.",
+    ),
+    (
+        "fig3-robot",
+        "The coexistence of fixed points at gamma < 0.13 was tested by initializing the robot from rest and with a flying start (Fig. 6C uses the model's diagram for alpha0 = 2.15).",
+    ),
+    (
+        "fig5",
+        "Training progress of one instance of the reinforcement learning agent for the little skate model with center of mass trajectories and footsteps at different episodes during learning.",
+    ),
+    (
+        "figS4",
+        "Control parameters of best episode learned from the DDPG agent as a function of step number. This solution corresponds to RL path shown in Fig.3.",
+    ),
+    (
+        "fig3-circles",
+        "Black circles show consecutive steps of the optimized reinforcement learning policy.",
+    ),
+    (
+        "study-hyperparameters",
+        "To test the effects of learning parameters on the converged solution we ran combinations of values for noise variance {0.1,0.2,0.3}, discount factor {0.8,0.9,0.99} and learning rates {5e-2,5e-3,5e-4}. We ran the RL routine for 5000 episodes ... and found convergence to the optimal bipedal gait in 17 of 27 cases ... (all routines with learning rates of 5e-2 did not converge).",
+    ),
+    (
+        "fig6c",
+        "Experimental fixed-point velocities as a function of nondimensional torque gamma. The shaded region is the range of observed little skate speeds. Insets show a selection of experimental trajectories of the center of mass (black line) as a function of dimensionless position with footsteps (circles). ... The observed locomotion speeds are low when started from rest for gamma < 0.13, but converge to the upper branch of the bifurcation diagram for gamma > 0.13.",
+    ),
+    (
+        "fig6b",
+        "Bottom-up view of sequence of robot walking gait for two cases initialized from rest. The black line indicates the center of mass trajectory of the robot. Circles indicate closed leg contact points for corresponding picture. Scale bar 5cm. (gamma = 0.123 and gamma = 0.148)",
+    ),
+    (
+        "fig6c-back-emf",
+        "The parameter gamma was tuned by changing the leg torque exerted by the DC motors, which was controlled by adjusting the supplied voltage set by the motor controller.",
+    ),
+    (
+        "figS2",
+        "Bifurcation diagram with fluid drag for various drag coefficients. Bifurcation diagram as a function of nondimensional torque gamma = T/omega^2 L^2 m. Black lines are stable fixed-point velocities v*/omega L and blue lines unstable ones. Equations for the fixed points are obtained by using (7) in (2). As Cd -> 0 the bifurcation diagram approaches the result shown in Fig. 3. (Main text: around Cd ~ 1.08 the bistable region disappears completely.)",
+    ),
+    (
+        "two-param",
+        "Not in the paper: the fold (saddle-node) and period-doubling bifurcations of Fig. 3 continued in two parameters; the heat map counts stable fixed points and the period of the attractor reached from rest.",
+    ),
+    (
+        "basins",
+        "The coexistence of fixed points at gamma < 0.13 was tested by initializing the robot from rest and with a flying start, i.e. an initial nonzero velocity. As expected we observed two steady solutions: a slow and a fast gait.",
+    ),
+    (
+        "orbit-diagram",
+        "Lastly, at around gamma ~ 0.75 a period doubling bifurcation occurs, and the system jumps between two solution branches for gamma > 0.75. (What lies beyond is not in the paper.)",
+    ),
+];
+
+/// The caption of an entry id (empty for an unknown id, which a test rules out).
+pub fn caption(id: &str) -> &'static str {
+    CAPTIONS
+        .iter()
+        .find(|(i, _)| *i == id)
+        .map_or("", |(_, c)| c)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_id_is_unique_and_every_reference_resolves() {
+        let mut ids: Vec<&str> = ITEMS.iter().map(|i| i.id).collect();
+        ids.sort_unstable();
+        ids.dedup();
+        assert_eq!(ids.len(), ITEMS.len());
+        for i in ITEMS {
+            for n in i.numbers {
+                assert!(number(n).is_some(), "{}: unknown paper number {n}", i.id);
+            }
+        }
+        let mut caps: Vec<&str> = CAPTIONS.iter().map(|c| c.0).collect();
+        caps.sort_unstable();
+        caps.dedup();
+        assert_eq!(caps.len(), CAPTIONS.len());
+        // Every caption the entries ask for is in the table.
+        for file in [
+            include_str!("dynamics.rs"),
+            include_str!("kinematics.rs"),
+            include_str!("learning.rs"),
+            include_str!("reproduce.rs"),
+            include_str!("robot.rs"),
+            include_str!("study.rs"),
+        ] {
+            for part in file.split("paper::caption(\"").skip(1) {
+                let id = &part[..part.find('"').unwrap()];
+                assert!(!caption(id).is_empty(), "no caption {id}");
+            }
+        }
+    }
+
+    #[test]
+    fn table1_is_printed_as_in_the_paper() {
+        let t = table1_markdown();
+        assert!(
+            t.contains("| 1 | **1.3** (0.2) | **162°** (34°) | **2.19** (0.7) | **0.088** (0.1) |")
+        );
+        assert!(t.contains(
+            "| 3 | **1.24** (0.3) | **186°** (10°) | **2.33** (0.02) | **0.006** (0.06) |"
+        ));
+    }
+}

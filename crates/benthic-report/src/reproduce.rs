@@ -241,21 +241,21 @@ pub fn simulation_entries(out: &Path, _quick: bool) -> Result<Vec<Entry>> {
     Ok(vec![
         Entry {
             title: "Fig. 1C / 1D (model): the fast gait at gamma = 0.1, alpha0 = 2.25".into(),
-            paper: "The model predicts undulatory behavior of the system body with a regular foot placement pattern which is also observed in the animal. (Fig. 1C: trajectory with footsteps; Fig. 1D: left and right leg angles against dimensionless time with the mean placement angle alpha0, and the speed.) The GIF is Fig. 2B in motion.".into(),
+            paper: crate::paper::caption("fig1cd-model").into(),
             images,
             body,
             data,
         },
         Entry {
             title: "Fig. 2B: the model at three subsequent times".into(),
-            paper: "Model sketch at three subsequent dimensionless times. Point mass m with moment of inertia I is constrained in its motion by a connected massless leg with length L to rotate around current active contact point c.".into(),
+            paper: crate::paper::caption("fig2b").into(),
             images: rel1(snaps),
             body: "Stance leg solid (left blue, right red), swing leg dashed, contact point filled, earlier footfalls as open circles, grey: path so far.".into(),
             data: vec![],
         },
         Entry {
             title: "Bistability: two coexisting gaits at gamma = 0.1".into(),
-            paper: "For gamma <= 0.2 we found two solution branches that coexist... the upper branch for gamma < 0.2 is not reachable from rest with the bipedal control strategy, and the system will always converge to the lower, slower and less efficient branch. To switch to the upper branch, one has to literally leap onto it.".into(),
+            paper: crate::paper::caption("bistability").into(),
             images: rel1(bist),
             body: String::new(),
             data: vec![],
@@ -289,28 +289,32 @@ pub fn fig3_entries(out: &Path, _quick: bool) -> Result<Vec<Entry>> {
     let (i1, d1) = rel(out, &w225);
     let (i2, d2) = rel(out, &w215);
     Ok(vec![
-                Entry {
-                    title: "Fig. 3: bifurcation diagram, alpha0 = 2.25".into(),
-                    paper: "Bifurcation diagram with nondimensional torque gamma = T/omega^2 L^2 m for a fixed foot placement angle alpha0 = 2.25. Black lines are stable fixed-point velocities v*/omega L and blue lines unstable ones. The bifurcation around gamma ~ 0.75 is a period-doubling bifurcation and the solution jumps between the lower and upper black branch.".into(),
-                    images: i1,
-                    body: table,
-                    data: [d1, vec!["fig3/numbers.md".into(), "fig3/special_points.json".into()]].concat(),
-                },
-                Entry {
-                    title: "Zero-cost gaits at gamma = 0 (alpha0 = 2.25)".into(),
-                    paper: "For the second solution, recall that delta = 2 alpha0 - v* - gamma/2 - pi which implies v* = 2 alpha0 - n pi, n in Z. For n = 1 the solution corresponds to the energy-optimal gait... there are an infinite number of energy-optimal gaits.".into(),
-                    images: vec![],
-                    body: zc,
-                    data: vec!["fig3/zero_cost_gaits.csv".into()],
-                },
-                Entry {
-                    title: "Bifurcation diagram at the robot's alpha0 = 2.15".into(),
-                    paper: "The coexistence of fixed points at gamma < 0.13 was tested by initializing the robot from rest and with a flying start (Fig. 6C uses the model's diagram for alpha0 = 2.15).".into(),
-                    images: i2,
-                    body: String::new(),
-                    data: d2,
-                },
-            ])
+        Entry {
+            title: "Fig. 3: bifurcation diagram, alpha0 = 2.25".into(),
+            paper: crate::paper::caption("fig3").into(),
+            images: i1,
+            body: table,
+            data: [
+                d1,
+                vec!["fig3/numbers.md".into(), "fig3/special_points.json".into()],
+            ]
+            .concat(),
+        },
+        Entry {
+            title: "Zero-cost gaits at gamma = 0 (alpha0 = 2.25)".into(),
+            paper: crate::paper::caption("zero-cost").into(),
+            images: vec![],
+            body: zc,
+            data: vec!["fig3/zero_cost_gaits.csv".into()],
+        },
+        Entry {
+            title: "Bifurcation diagram at the robot's alpha0 = 2.15".into(),
+            paper: crate::paper::caption("fig3-robot").into(),
+            images: i2,
+            body: String::new(),
+            data: d2,
+        },
+    ])
 }
 
 /// What `benthic reproduce` makes.

@@ -188,14 +188,14 @@ pub fn entries(out: &Path, quick: bool) -> Result<Vec<Entry>> {
         if !emf {
             entries.push(Entry {
                 title: "Fig. 6C: robot speeds against gamma (simulated rig)".into(),
-                paper: "Experimental fixed-point velocities as a function of nondimensional torque gamma. The shaded region is the range of observed little skate speeds. Insets show a selection of experimental trajectories of the center of mass (black line) as a function of dimensionless position with footsteps (circles). ... The observed locomotion speeds are low when started from rest for gamma < 0.13, but converge to the upper branch of the bifurcation diagram for gamma > 0.13.".into(),
+                paper: crate::paper::caption("fig6c").into(),
                 images: vec![img("fig6c.png")],
                 body: format!("Rig defaults (torque-source motors, bearing, tilt, stops, pads, servo delay, camera noise); speeds after the 20th transition or the last in view.\n\n{}", table(e)),
                 data: data.clone(),
             });
             entries.push(Entry {
                 title: "Fig. 6B: bottom view of two trials from rest (simulated rig)".into(),
-                paper: "Bottom-up view of sequence of robot walking gait for two cases initialized from rest. The black line indicates the center of mass trajectory of the robot. Circles indicate closed leg contact points for corresponding picture. Scale bar 5cm. (gamma = 0.123 and gamma = 0.148)".into(),
+                paper: crate::paper::caption("fig6b").into(),
                 images: vec![img("fig6b.png")],
                 body: String::new(),
                 data: vec![],
@@ -203,7 +203,7 @@ pub fn entries(out: &Path, quick: bool) -> Result<Vec<Entry>> {
         } else {
             entries.push(Entry {
                 title: "Fig. 6C with voltage-driven motors (back-EMF on)".into(),
-                paper: "The parameter gamma was tuned by changing the leg torque exerted by the DC motors, which was controlled by adjusting the supplied voltage set by the motor controller.".into(),
+                paper: crate::paper::caption("fig6c-back-emf").into(),
                 images: vec![img("fig6c.png")],
                 body: format!("The same rig with the assumed 50:1 MP gearmotor driven by voltage (torque falls along its line with the leg speed): the leg becomes a speed source and the bistability is gone.\n\n{}", table(e)),
                 data,

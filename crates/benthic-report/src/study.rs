@@ -315,7 +315,7 @@ pub fn entries(out: &Path, quick: bool) -> Result<Vec<Entry>> {
         .replace("\n## ", "\n#### ");
     Ok(vec![Entry {
         title: "Methods: the hyperparameter study (noise x discount x learning rate)".into(),
-        paper: "To test the effects of learning parameters on the converged solution we ran combinations of values for noise variance {0.1,0.2,0.3}, discount factor {0.8,0.9,0.99} and learning rates {5e-2,5e-3,5e-4}. We ran the RL routine for 5000 episodes ... and found convergence to the optimal bipedal gait in 17 of 27 cases ... (all routines with learning rates of 5e-2 did not converge).".into(),
+        paper: crate::paper::caption("study-hyperparameters").into(),
         images: vec![
             rel(&dir.join("table_hyperparameters.png")),
             rel(&dir.join("curves_hyperparameters.png")),

@@ -1,5 +1,5 @@
 //! Deep deterministic policy gradient (Lillicrap et al. 2015), the agent of the paper's Methods,
-//! with the defaults of MATLAB's toolbox as far as known (MODEL.md section 5).
+//! with the defaults of MATLAB's toolbox as far as known (docs/model.md section 5).
 //!
 //! Per environment step (once the buffer holds a minibatch): sample a minibatch uniformly with
 //! replacement; critic target `y = r + gamma (1 - terminated) Q'(s', mu'(s'))` (a truncated episode

@@ -1,5 +1,5 @@
 //! The learning environment of the paper (section "Reinforcement Learning of Bipedalism", Methods
-//! "Reinforcement learning framework", MODEL.md section 5), on the shared engine
+//! "Reinforcement learning framework", docs/model.md section 5), on the shared engine
 //! [`benthic_model::engine`].
 //!
 //! * Units: nondimensional body `m = L = 1` (`Body::unit`); time in the units in which

@@ -1,7 +1,7 @@
 //! Learning the benthic gait: the paper's stepping environment on the shared engine and a fast,
 //! deterministic DDPG agent with hand-fused network kernels.
 //!
-//! * [`env`](mod@env): the environment of the paper's Methods ("Reinforcement learning framework", MODEL.md
+//! * [`env`](mod@env): the environment of the paper's Methods ("Reinforcement learning framework", docs/model.md
 //!   section 5) with a Gymnasium-style `reset` / `step`.
 //! * [`mlp`]: the 400/300 ReLU networks, forward/backward, Adam and soft updates as fused loops over
 //!   `faer`'s GEMM, allocation-free.

@@ -17,7 +17,6 @@ use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
-use std::io::Write;
 use std::path::Path;
 
 /// A whole run's settings (the TOML file of `benthic train --config`).
@@ -469,18 +468,7 @@ impl Trainer {
     /// Writes a checkpoint atomically (temporary file in the same folder, synced, renamed).
     pub fn save(&self, path: &Path) -> Result<(), RlError> {
         let bytes = self.to_bytes()?;
-        let io = |e: std::io::Error| RlError::Checkpoint(format!("{}: {e}", path.display()));
-        if let Some(parent) = path.parent().filter(|p| !p.as_os_str().is_empty()) {
-            std::fs::create_dir_all(parent).map_err(io)?;
-        }
-        let tmp = path.with_extension("tmp");
-        {
-            let mut f = std::fs::File::create(&tmp).map_err(io)?;
-            f.write_all(&bytes).map_err(io)?;
-            f.sync_all().map_err(io)?;
-        }
-        std::fs::rename(&tmp, path).map_err(io)?;
-        Ok(())
+        benthic_io::write_atomic(path, &bytes).map_err(|e| RlError::Checkpoint(e.to_string()))
     }
 
     /// Loads a checkpoint.

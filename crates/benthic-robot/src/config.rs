@@ -1,5 +1,5 @@
 //! The rig's parts and the protocol, every number configurable from TOML (paper Methods "Robot
-//! experiment", Fig. 6, MODEL.md section 6).
+//! experiment", Fig. 6, docs/model.md section 6).
 //!
 //! Every section has `#[serde(default)]`: a TOML file lists only what it changes, e.g.
 //!
@@ -39,7 +39,7 @@ pub struct BodySpec {
     /// The leg of the first stance.
     pub first_leg: Leg,
     /// The stiff support bar holds the body's heading (yaw) fixed. ASSUMED (the paper's bar is
-    /// "long and stiff"); `false` lets the engine turn the body (MODEL.md section 3) from the
+    /// "long and stiff"); `false` lets the engine turn the body (docs/model.md section 3) from the
     /// decoupling start.
     pub heading_locked: bool,
 }
@@ -433,7 +433,7 @@ impl RigConfig {
         Ok(())
     }
 
-    /// Speed unit `f L` (m/s): nondimensional speeds are `v / (f L)` (MODEL.md section 1).
+    /// Speed unit `f L` (m/s): nondimensional speeds are `v / (f L)` (docs/model.md section 1).
     pub fn speed_unit(&self) -> f64 {
         self.body.switching_frequency * self.body.leg_length
     }

@@ -4,7 +4,7 @@
 //! hung from a bar on a ball bearing that slides along a rod tilted 0.5 degrees, walking on a 90 cm
 //! glass plate filmed from below at 30 fps. Two 50:1 DC gearmotors reverse at every switch
 //! (1.3 Hz), servos lift one foot and lower the other, pins keep the leg angle in `[0, 2.15]`, and
-//! the supply voltage sets the torque, hence `gamma` (paper Methods, MODEL.md section 6).
+//! the supply voltage sets the torque, hence `gamma` (paper Methods, docs/model.md section 6).
 //!
 //! This crate builds that rig around [`benthic_model::engine`]: every stance and every impact is
 //! [`benthic_model::engine::Walker::step`] with one [`benthic_model::engine::StepCommand`]; the

@@ -53,7 +53,7 @@ pub struct FixedPointResult {
     pub fixed_points: Vec<FixedPoint>,
 }
 
-/// Finds every fixed point in the range, double roots included (MODEL.md section 1).
+/// Finds every fixed point in the range, double roots included (docs/model.md section 1).
 pub fn run(s: &FixedPointSettings) -> Result<FixedPointResult> {
     let map = s.validate()?;
     let fixed_points = fixed_points(

@@ -11,7 +11,7 @@
 //! use benthic_tasks::bifurcation::{self, BifurcationSettings};
 //! let settings = BifurcationSettings::default(); // Fig. 3: alpha0 = 2.25, gamma in [0, 1.2]
 //! let diagram = bifurcation::run(&settings).unwrap();
-//! let fold = diagram.special_of(benthic_analysis::continuation::SpecialKind::Fold)[0];
+//! let fold = &diagram.special_of(benthic_analysis::continuation::SpecialKind::Fold)[0];
 //! assert!((fold.point.param - 0.216029181063).abs() < 1e-9);
 //! ```
 

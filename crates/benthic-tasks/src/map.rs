@@ -39,7 +39,7 @@ pub const GAMMA_MAX: f64 = 100.0;
 impl MapSettings {
     /// Checks every field.
     pub fn validate(&self) -> Result<()> {
-        check_range("alpha0", self.alpha0, 1e-9, std::f64::consts::PI - 1e-9)?;
+        benthic_model::params::validate_alpha0(self.alpha0)?;
         check_range("kappa", self.kappa, 0.0, KAPPA_MAX)?;
         Ok(())
     }

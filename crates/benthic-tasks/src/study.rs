@@ -119,12 +119,22 @@ pub const MAX_THREADS: usize = 256;
 pub fn open(dir: &Path, start: StudyStart) -> Result<Sweep> {
     Ok(match start {
         StudyStart::New(s) => Sweep::create(dir, s.plan()?)?,
-        StudyStart::Resume => Sweep::open(dir).map_err(|e| {
-            input(format!(
-                "cannot resume the study in {}: {e} (a new study needs a study name)",
-                dir.display()
-            ))
-        })?,
+        StudyStart::Resume => {
+            let manifest = dir.join("sweep.json");
+            if !manifest.exists() {
+                return Err(input(format!(
+                    "no study to resume in {} (no sweep.json): a new study needs its name",
+                    dir.display()
+                )));
+            }
+            Sweep::open(dir).map_err(|e| {
+                input(format!(
+                    "cannot resume the study in {}: {e} (delete {} to start anew)",
+                    dir.display(),
+                    manifest.display()
+                ))
+            })?
+        }
     })
 }
 

@@ -32,7 +32,7 @@ pub struct Args {
     /// Nondimensional moment of inertia I / (m L^2).
     #[arg(long, default_value_t = 0.5)]
     pub inertia_ratio: f64,
-    /// Start without the decoupling spin of MODEL.md section 3 (the heading then drifts).
+    /// Start without the decoupling spin of docs/model.md section 3 (the heading then drifts).
     #[arg(long)]
     pub no_decouple: bool,
     /// Nondimensional drag kappa.

@@ -1,4 +1,4 @@
-//! Reading tracked points (paper, Methods, "Animal data"; MODEL.md section 7): one reader per
+//! Reading tracked points (paper, Methods, "Animal data"; docs/model.md section 7): one reader per
 //! file format behind [`TrackReader`], then calibration, a regular time base and gap filling
 //! ([`prepare`]) to the [`Track`] the reduction to Fig. 1C-D and Table 1 works on.
 //!

@@ -1,5 +1,5 @@
 //! Learning studies of many runs: the paper's hyperparameter grid and reward-weight runs (Methods,
-//! "Reinforcement learning framework"; MODEL.md section 5), run in parallel, resumable, shardable
+//! "Reinforcement learning framework"; docs/model.md section 5), run in parallel, resumable, shardable
 //! across machines, and summarised against the paper's convergence counts.
 //!
 //! Called "study" rather than "sweep" so it is not confused with the swept-angle model

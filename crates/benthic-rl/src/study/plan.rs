@@ -1,5 +1,5 @@
 //! The plan of a study: which runs, with which settings and seeds, and how shards split them
-//! (paper, Methods, "Reinforcement learning framework"; MODEL.md section 5).
+//! (paper, Methods, "Reinforcement learning framework"; docs/model.md section 5).
 //!
 //! # Studies
 //! * **hyperparameters**: noise scale `{0.1, 0.2, 0.3}` x discount `{0.8, 0.9, 0.99}` x learning
