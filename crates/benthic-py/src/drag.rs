@@ -3,9 +3,7 @@
 //! critical drag where bistability vanishes (`benthic_analysis::critical`).
 
 use crate::convert::{as_f64_array, elementwise, finite, parse_sweep, value_err};
-use benthic_analysis::critical;
 use benthic_model::drag::DragBody;
-use benthic_model::map::StepMap;
 use benthic_model::stance::{self, motion_with_sweep};
 use numpy::{IntoPyArray, PyArrayDyn};
 use pyo3::prelude::*;
@@ -153,19 +151,21 @@ pub fn critical_drag<'py>(
     sweep: &str,
     body: Option<PyRef<'_, PyDragBody>>,
 ) -> PyResult<Bound<'py, PyDict>> {
-    let sweep = parse_sweep(sweep).map_err(value_err)?;
-    let map = StepMap::new(
-        alpha0,
-        0.0,
-        0.0,
-        sweep,
-        benthic_model::map::ImpactRule::Magnitude,
-    )
-    .map_err(value_err)?;
-    let c = py
-        .detach(|| critical::critical_drag(&map))
-        .map_err(value_err)?;
     let body = body.map_or_else(DragBody::little_skate, |b| b.inner);
+    // The task of `benthic drag --critical`: both sweep models, the chosen one reported here.
+    let settings = benthic_tasks::drag::DragSettings {
+        alpha0,
+        sweep: parse_sweep(sweep).map_err(value_err)?,
+        rho: body.fluid_density,
+        area: body.frontal_area,
+        mass: body.mass,
+        leg_length: body.leg_length,
+        ..benthic_tasks::drag::DragSettings::default()
+    };
+    let crit = py
+        .detach(|| benthic_tasks::drag::critical(&settings))
+        .map_err(crate::result::task_err)?;
+    let c = crit.chosen.1;
     let d = PyDict::new(py);
     d.set_item("alpha0", c.alpha0)?;
     d.set_item("kappa", c.kappa)?;

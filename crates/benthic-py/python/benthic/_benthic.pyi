@@ -167,16 +167,18 @@ class StepMap:
     def fixed_points(self, v_min: float = 0.0, v_max: float = 10.0, samples: int = 4000) -> List[FixedPointDict]: ...
 
 def fixed_points(
-    alpha0: float,
-    gamma: float,
+    alpha0: Optional[float] = None,
+    gamma: Optional[float] = None,
     *,
-    kappa: float = 0.0,
-    sweep: Sweep = "consistent",
-    impact: Impact = "magnitude",
-    v_min: float = 0.0,
-    v_max: float = 10.0,
     samples: int = 4000,
-) -> List[FixedPointDict]: ...
+    kappa: float = ...,
+    sweep: Sweep = ...,
+    impact: Impact = ...,
+    v_min: float = ...,
+    v_max: float = ...,
+) -> List[FixedPointDict]:
+    """``benthic fixed-points``: the ``fixed_points`` of its ``--json`` (alpha0 2.25, gamma 0.1)."""
+    ...
 def zero_cost_gaits(alpha0: float, v_max: float = 10.0) -> List[Tuple[int, float]]: ...
 def bifurcation_diagram(
     alpha0: float = 2.25,
@@ -346,3 +348,131 @@ class VecEnv:
     ) -> Tuple[FloatArray, FloatArray, npt.NDArray[np.bool_], npt.NDArray[np.bool_], npt.NDArray[np.bool_]]: ...
     def render(self, width: int = 600, height: int = 400) -> List[npt.NDArray[np.uint8]]: ...
     def command(self, action: ArrayLike) -> Tuple[float, float, float, int]: ...
+
+# --- The capabilities of the CLI (benthic_tasks), one function per subcommand -------------------
+
+Progress = Any  # a callable progress(done, total, message)
+
+class Figure:
+    """A figure of ``benthic-figures`` drawn from a result."""
+    @property
+    def name(self) -> str: ...
+    @property
+    def size(self) -> Tuple[int, int]: ...
+    def resized(self, width: int, height: int) -> "Figure": ...
+    def svg(self) -> str: ...
+    def png(self) -> bytes: ...
+    def rgb(self) -> npt.NDArray[np.uint8]: ...
+    def save(self, path: Any) -> Any:
+        """Writes SVG (``.svg``) or PNG (``.png``), atomically; returns the path."""
+        ...
+
+class Result:
+    """What every capability returns: series as NumPy arrays (items and attributes), the summary
+    (the CLI's ``--json``), the CLI's files (``save``) and figures (``figure``)."""
+    @property
+    def kind(self) -> str: ...
+    @property
+    def settings(self) -> Dict[str, Any]: ...
+    @property
+    def summary(self) -> Any: ...
+    def to_dict(self) -> Any: ...
+    def keys(self) -> List[str]: ...
+    @property
+    def figures(self) -> List[str]: ...
+    def figure(self, name: Optional[str] = None) -> Figure: ...
+    def save(self, folder: Any, *, gif: bool = True) -> List[Any]: ...
+    def __getitem__(self, key: str) -> Any: ...
+    def __contains__(self, key: str) -> bool: ...
+    def __getattr__(self, name: str) -> Any: ...
+
+def iterate(**settings: Any) -> Result:
+    """``benthic iterate``: alpha0, gamma, v0, steps, kappa, sweep, impact. Series: speeds, steps."""
+    ...
+def bifurcation(**settings: Any) -> Result:
+    """``benthic bifurcation`` (Fig. 3): alpha0, kappa, sweep, impact, param, gamma_max, gamma,
+    range, v_max, max_period. Series: branches, special_points. Figure: bifurcation."""
+    ...
+def simulate(**settings: Any) -> Result:
+    """``benthic simulate``: alpha0, gamma, v0, steps, first_leg, inertia_ratio, decouple, kappa,
+    mass, leg_length, frequency, torque, samples_per_step. Series: time, x, y, vx, vy, heading,
+    stance_leg, alpha_left, alpha_right, foot_x, foot_y, kinetic_energy, rotational_energy,
+    torque_work, footfalls, stances, walker. Figures: trajectory, leg_angles, energy, snapshots."""
+    ...
+def drag(*, critical: bool = False, progress: Optional[Progress] = None, **settings: Any) -> Result:
+    """``benthic drag`` (Fig. S2) / ``drag --critical``: cd, kappa, rho, area, mass, leg_length,
+    alpha0, sweep, gamma_max, v_max. Series: cases. Figure: fig_s2."""
+    ...
+def two_param(*, progress: Optional[Progress] = None, **settings: Any) -> Result:
+    """``benthic two-param``: plane, alpha0, kappa, sweep, gamma_range, range, grid, v0, v_max,
+    max_period. Series: gamma, second, fixed_points, stable_fixed_points, period, regime, curves."""
+    ...
+def basins(**settings: Any) -> Result:
+    """``benthic basins``: alpha0, kappa, sweep, impact, gamma, gamma_range, v0_range, grid,
+    max_steps, tol. Series: gamma, v0, outcome, period, steps, final_speed, thresholds."""
+    ...
+def orbit_diagram(*, progress: Optional[Progress] = None, **settings: Any) -> Result:
+    """``benthic orbit-diagram``: alpha0, kappa, sweep, impact, gamma_range, columns, v0,
+    transient, samples, max_period. Series: gamma, lyapunov, period, points, points_gamma,
+    points_v."""
+    ...
+def robot(*, progress: Optional[Progress] = None, **settings: Any) -> Result:
+    """``benthic robot`` (Fig. 6): sections body, motor, stops, servo, pads, bearing, camera,
+    noise, protocol (dicts) or config (TOML path); gammas, trials, seed, back_emf."""
+    ...
+def kinematics(files: Any = None, **settings: Any) -> Result:
+    """``benthic kinematics`` (Fig. 1C-D, Table 1): files and the pipeline settings."""
+    ...
+def synthetic_tracks(folder: Any) -> List[Any]:
+    """``benthic kinematics --synth DIR``: writes the synthetic tracking data set."""
+    ...
+def train(
+    out: Any,
+    *,
+    resume: bool = False,
+    config: Optional[Any] = None,
+    progress: Optional[Any] = None,
+    **settings: Any,
+) -> Result:
+    """``benthic train``: DDPG into ``out``; ``progress(episode, total, stats)`` per episode."""
+    ...
+def rollout(
+    *,
+    policy: Optional[Any] = None,
+    actions: Optional[Any] = None,
+    env: Optional[Dict[str, Any]] = None,
+    config: Optional[Any] = None,
+) -> Result:
+    """``benthic rollout``: a policy.json or actions (CSV path or (n, 4) array)."""
+    ...
+def study(
+    out: Any,
+    *,
+    config: Optional[Any] = None,
+    shard: Optional[str] = None,
+    threads: Optional[int] = None,
+    merge: Optional[Sequence[Any]] = None,
+    progress: Optional[Any] = None,
+    **settings: Any,
+) -> Result:
+    """``benthic study`` (alias ``sweep``) and ``study merge``; ``progress(event, run, info)``."""
+    ...
+def reproduce(
+    out: Optional[Any] = None,
+    *,
+    quick: bool = False,
+    only: Optional[Union[str, Sequence[str]]] = None,
+    list: bool = False,
+    progress: Optional[Progress] = None,
+) -> Any:
+    """``benthic reproduce``: every paper item into ``out``; ``list=True`` returns the items."""
+    ...
+def walk_gif(result: Result) -> bytes:
+    """``walk.gif`` of a ``simulate`` result."""
+    ...
+def defaults(capability: str) -> Dict[str, Any]:
+    """The default settings of a capability, as keywords."""
+    ...
+def _capabilities() -> List[Dict[str, str]]:
+    """``benthic_tasks::capabilities::CAPABILITIES``: cli, python, what."""
+    ...

@@ -76,7 +76,8 @@ class SkateWalkEnv(gym.Env):
 
     Args:
         render_mode: ``None`` or ``"rgb_array"`` (``render()`` returns an ``(H, W, 3)`` uint8
-            array: lateral bounds, footfalls (left blue, right orange), path, body and legs).
+            array, the walker scene of ``benthic-figures``: lateral bounds, footfalls and legs
+            (left blue, right red), path, body and heading).
         render_size: ``(width, height)`` of rendered frames in pixels.
         **settings: ``target_speed``, ``speed_weight``, ``progress_weight``, ``torque``,
             ``omega``, ``alpha0`` (ranges ``(lo, hi)``, ``(lo, hi, "linear" | "log")`` or dicts
