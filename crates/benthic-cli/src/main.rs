@@ -33,8 +33,61 @@ enum Command {
     Study(cmd::study::Args),
 }
 
+/// The arguments, with a negative non-finite value glued to its option: clap takes `-inf` after
+/// `--gamma` for a short flag, while `--gamma=-inf` reaches the settings, which refuse it by name.
+fn arguments() -> Vec<std::ffi::OsString> {
+    let mut out: Vec<std::ffi::OsString> = Vec::new();
+    for a in std::env::args_os() {
+        let glue = a.to_str().is_some_and(|s| {
+            matches!(
+                s.to_ascii_lowercase().as_str(),
+                "-inf" | "-infinity" | "-nan"
+            )
+        });
+        match out.last_mut() {
+            Some(prev)
+                if glue
+                    && prev
+                        .to_str()
+                        .is_some_and(|p| p.starts_with("--") && !p.contains('=')) =>
+            {
+                prev.push("=");
+                prev.push(&a);
+            }
+            _ => out.push(a),
+        }
+    }
+    out
+}
+
 fn main() -> ExitCode {
-    let cli = Cli::parse();
+    let cli = match Cli::try_parse_from(arguments()) {
+        Ok(cli) => cli,
+        Err(e) => {
+            use clap::error::ErrorKind;
+            match e.kind() {
+                ErrorKind::DisplayHelp | ErrorKind::DisplayVersion => {
+                    let _ = e.print();
+                    return ExitCode::SUCCESS;
+                }
+                ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand => {
+                    let _ = e.print();
+                    return ExitCode::from(2);
+                }
+                _ => {}
+            }
+            // One line: clap's message (with the names it lists), without its usage and tips.
+            let text = e.render().to_string();
+            let line: Vec<&str> = text
+                .lines()
+                .map(str::trim)
+                .skip_while(|l| l.is_empty())
+                .take_while(|l| !l.is_empty() && !l.starts_with("Usage:"))
+                .collect();
+            eprintln!("{} (see --help)", line.join(" "));
+            return ExitCode::from(2);
+        }
+    };
     let result = match cli.command {
         Command::FixedPoints(a) => cmd::fixed_points::run(&a),
         Command::Iterate(a) => cmd::iterate::run(&a),
@@ -53,8 +106,9 @@ fn main() -> ExitCode {
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
+        Err(e) if output::is_broken_pipe(&e) => ExitCode::SUCCESS,
         Err(e) => {
-            eprintln!("error: {e:#}");
+            eprintln!("error: {}", format!("{e:#}").replace('\n', " "));
             if cmd::is_input_error(&e) {
                 ExitCode::from(2)
             } else {

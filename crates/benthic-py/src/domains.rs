@@ -481,14 +481,7 @@ pub fn rollout(
         _ => return Err(value_err("rollout: give policy or actions (one of them)")),
     };
     let r = Arc::new(py.detach(|| t::rollout::run(&s)).map_err(task_err)?);
-    let summary = json!({
-        "steps": r.rows,
-        "total_reward": r.total_reward,
-        "terminated": r.terminated,
-        "truncated": r.truncated,
-        "gait": r.gait.name(),
-        "target_speed": r.env.target_speed,
-    });
+    let summary = benthic_report::learning::rollout_json(&r);
     let data = PyDict::new(py);
     data.set_item("steps", columns(py, &r.rows)?)?;
     let feet: Vec<f64> = r.rows.iter().flat_map(|s| [s.foot_x, s.foot_y]).collect();
@@ -567,7 +560,7 @@ pub fn study(
             }
             let s: StudySettings = crate::settings::from_val("study", Val::Map(m))?;
             s.plan().map_err(task_err)?;
-            StudyStart::New(s)
+            StudyStart::New(Box::new(s))
         };
         let shard: Shard = match &shard {
             Some(s) => s.parse().map_err(value_err)?,
@@ -648,18 +641,7 @@ pub fn reproduce<'py>(
     }
     let items = s.items().map_err(report_err)?;
     if list {
-        let rows = items
-            .iter()
-            .map(|i| {
-                let numbers: Vec<Value> = i
-                    .numbers
-                    .iter()
-                    .filter_map(|id| benthic_report::paper::NUMBERS.iter().find(|n| n.id == *id))
-                    .map(|n| json!({"id": n.id, "value": n.value, "what": n.what}))
-                    .collect();
-                json!({"id": i.id, "title": i.title, "paper_numbers": numbers})
-            })
-            .collect::<Vec<_>>();
+        let rows = benthic_report::paper::items_json(&items);
         return json_to_py(py, &Value::Array(rows));
     }
     let progress = PyProgress::new(progress)?;

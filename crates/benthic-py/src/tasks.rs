@@ -16,7 +16,6 @@ use numpy::ndarray::Array2;
 use numpy::{IntoPyArray, PyArray1};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
-use serde_json::json;
 use std::path::Path;
 use std::sync::Arc;
 
@@ -89,21 +88,12 @@ pub fn fixed_points<'py>(
     if let Some(g) = gamma {
         given.push(("gamma", Val::Float(g)));
     }
+    given.push(("samples", Val::Int(samples as i64)));
     let s: t::fixed_points::FixedPointSettings = settings_with("fixed_points", given, settings)?;
-    let fps = if samples == 4000 {
-        py.detach(|| t::fixed_points::run(&s))
-            .map_err(task_err)?
-            .fixed_points
-    } else {
-        let map = s.validate().map_err(task_err)?;
-        benthic_tasks::check_count("samples", samples, 16, 10_000_000).map_err(task_err)?;
-        let opts = benthic_analysis::fixed_points::SearchOptions {
-            v_min: s.v_min,
-            v_max: s.v_max,
-            samples,
-        };
-        py.detach(|| benthic_analysis::fixed_points::fixed_points(&map, opts))
-    };
+    let fps = py
+        .detach(|| t::fixed_points::run(&s))
+        .map_err(task_err)?
+        .fixed_points;
     let items = fps
         .iter()
         .map(|f| fixed_point_dict(py, f))
@@ -156,14 +146,7 @@ pub fn iterate(py: Python<'_>, settings: Option<&Bound<'_, PyDict>>) -> PyResult
     let s: t::iterate::IterateSettings = crate::settings::settings("iterate", settings)?;
     let r = Arc::new(py.detach(|| t::iterate::run(&s)).map_err(task_err)?);
     let speeds = r.speeds();
-    let summary = json!({
-        "alpha0": r.map.alpha0,
-        "gamma": r.map.gamma,
-        "kappa": r.map.kappa,
-        "v0": r.v0,
-        "speeds": speeds,
-        "steps": r.steps,
-    });
+    let summary = benthic_report::maps::iterate_json(&r);
     let data = PyDict::new(py);
     data.set_item("speeds", speeds.into_pyarray(py))?;
     data.set_item("steps", records_dict(py, &r.steps)?)?;
@@ -331,12 +314,7 @@ pub fn drag(
     let r = py.detach(|| t::drag::run_with(&s, &progress));
     progress.finish()?;
     let r = Arc::new(r.map_err(task_err)?);
-    let critical = benthic_report::drag::critical_json(&r.critical);
-    let summary = json!({
-        "body": critical["body"],
-        "cases": r.cases.iter().map(benthic_report::drag::case_row).collect::<Vec<_>>(),
-        "critical": critical,
-    });
+    let summary = benthic_report::drag::summary_json(&r);
     let data = PyDict::new(py);
     let cases = r
         .cases
@@ -382,13 +360,7 @@ pub fn two_param(
     let t = py.detach(|| t::two_param::run_with(&s, &progress));
     progress.finish()?;
     let t = Arc::new(t.map_err(task_err)?);
-    let summary = json!({
-        "map": t.map,
-        "second_parameter": t.second,
-        "events": benthic_report::two_param::events_json(&t),
-        "curves": t.curves.iter().map(|c| json!({"kind": c.kind, "period": c.period, "points": c.points.len()})).collect::<Vec<_>>(),
-        "regime_counts": benthic_report::two_param::regime_counts(&t.cells),
-    });
+    let summary = benthic_report::two_param::summary_json(&t);
     let data = PyDict::new(py);
     let (nx, ny) = (t.xs.len(), t.ys.len());
     data.set_item("second_parameter", t.second.name())?;

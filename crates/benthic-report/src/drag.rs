@@ -165,3 +165,13 @@ pub fn write_outputs(r: &DragResult, out: &Path) -> Result<Written> {
     save_figure(&mut w, &fig, &out.join("fig_s2"), fig.pixels())?;
     Ok(w)
 }
+
+/// `benthic drag --json` (without the file list): the body, one row per drag value, the cusp.
+pub fn summary_json(r: &DragResult) -> Value {
+    let critical = critical_json(&r.critical);
+    json!({
+        "body": critical["body"],
+        "cases": r.cases.iter().map(case_row).collect::<Vec<_>>(),
+        "critical": critical,
+    })
+}

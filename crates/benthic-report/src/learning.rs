@@ -214,3 +214,15 @@ pub fn entries(out: &Path, quick: bool) -> Result<Vec<Entry>> {
         },
     ])
 }
+
+/// `benthic rollout --json`: every step, the total reward, how it ended, the gait.
+pub fn rollout_json(r: &benthic_tasks::rollout::RolloutResult) -> serde_json::Value {
+    json!({
+        "steps": r.rows,
+        "total_reward": r.total_reward,
+        "terminated": r.terminated,
+        "truncated": r.truncated,
+        "gait": r.gait.name(),
+        "target_speed": r.env.target_speed,
+    })
+}

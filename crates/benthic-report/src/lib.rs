@@ -14,6 +14,7 @@ pub mod drag;
 pub mod dynamics;
 pub mod kinematics;
 pub mod learning;
+pub mod maps;
 pub mod orbit_diagram;
 pub mod paper;
 pub mod reproduce;

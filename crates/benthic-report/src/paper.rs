@@ -343,6 +343,22 @@ pub fn caption(id: &str) -> &'static str {
         .map_or("", |(_, c)| c)
 }
 
+/// The items as `reproduce --list --json` prints them: id, title and the paper's numbers.
+pub fn items_json(items: &[&PaperItem]) -> Vec<serde_json::Value> {
+    items
+        .iter()
+        .map(|i| {
+            let numbers: Vec<serde_json::Value> = i
+                .numbers
+                .iter()
+                .filter_map(|id| NUMBERS.iter().find(|n| n.id == *id))
+                .map(|n| serde_json::json!({"id": n.id, "value": n.value, "what": n.what}))
+                .collect();
+            serde_json::json!({"id": i.id, "title": i.title, "paper_numbers": numbers})
+        })
+        .collect()
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -298,7 +298,7 @@ pub fn entries(out: &Path, quick: bool) -> Result<Vec<Entry>> {
         episodes: Some(episodes),
         ..StudySettings::default()
     };
-    let sweep = benthic_tasks::study::open(&dir, StudyStart::New(settings))?;
+    let sweep = benthic_tasks::study::open(&dir, StudyStart::New(Box::new(settings)))?;
     let threads = std::thread::available_parallelism().map_or(1, |n| n.get());
     let r = benthic_tasks::study::run(sweep, Shard::ALL, threads, &|_| {})?;
     let w = write_outputs(&r)?;

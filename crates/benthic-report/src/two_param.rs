@@ -132,3 +132,14 @@ fn write_csv_named<T: Serialize>(
     let head = head.replace("second", name);
     Ok(benthic_io::write_text(f, &format!("{head}\n{rest}"))?)
 }
+
+/// `benthic two-param --json` (without the file list).
+pub fn summary_json(t: &TwoParam) -> serde_json::Value {
+    json!({
+        "map": t.map,
+        "second_parameter": t.second,
+        "events": events_json(t),
+        "curves": t.curves.iter().map(|c| json!({"kind": c.kind, "period": c.period, "points": c.points.len()})).collect::<Vec<_>>(),
+        "regime_counts": regime_counts(&t.cells),
+    })
+}

@@ -19,6 +19,8 @@ pub struct FixedPointSettings {
     pub v_min: f64,
     /// Highest speed searched (raise it to see more pirouette families).
     pub v_max: f64,
+    /// Samples of the speed range between which roots are bracketed.
+    pub samples: usize,
 }
 
 impl Default for FixedPointSettings {
@@ -28,6 +30,7 @@ impl Default for FixedPointSettings {
             gamma: 0.1,
             v_min: 0.0,
             v_max: 10.0,
+            samples: 4000,
         }
     }
 }
@@ -38,6 +41,7 @@ impl FixedPointSettings {
         let map = self.map.map(self.gamma)?;
         check_range("v-min", self.v_min, 0.0, 1e4)?;
         check_range("v-max", self.v_max, self.v_min + 1e-9, 1e4)?;
+        crate::check_count("samples", self.samples, 16, 10_000_000)?;
         Ok(map)
     }
 }
@@ -61,7 +65,7 @@ pub fn run(s: &FixedPointSettings) -> Result<FixedPointResult> {
         SearchOptions {
             v_min: s.v_min,
             v_max: s.v_max,
-            samples: 4000,
+            samples: s.samples,
         },
     );
     Ok(FixedPointResult {

@@ -57,7 +57,7 @@ impl StudySettings {
 /// Where a run of a study starts.
 pub enum StudyStart {
     /// A new study directory with this plan.
-    New(StudySettings),
+    New(Box<StudySettings>),
     /// The study already in the directory (its `sweep.json`).
     Resume,
 }

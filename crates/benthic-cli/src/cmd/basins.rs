@@ -71,23 +71,24 @@ pub fn run(a: &Args) -> Result<()> {
     } else {
         match &r.threshold {
             Some(t) => {
-                println!(
+                crate::outln!(
                     "alpha0 = {}, gamma = {}, kappa = {}: slow gait v* = {:.10}, fast gait v* = {:.10}",
                     r.map.alpha0, r.map.gamma, r.map.kappa, t.slow, t.fast
                 );
-                println!(
+                crate::outln!(
                     "smallest initial speed reaching the fast gait (unstable fixed point): {:.12} (by iterating starts: {})",
                     t.unstable,
                     r.threshold_by_iteration.map_or("-".into(), |x| format!("{x:.12}"))
                 );
             }
-            None => println!(
+            None => crate::outln!(
                 "alpha0 = {}, gamma = {}: not bistable",
-                r.map.alpha0, r.map.gamma
+                r.map.alpha0,
+                r.map.gamma
             ),
         }
         for (v0, end, n) in &r.convergence {
-            println!(
+            crate::outln!(
                 "  from v0 = {v0:.4}: attractor v = {end:.10} after {} steps (tol {})",
                 n.map_or("more than max".into(), |n| n.to_string()),
                 a.tol

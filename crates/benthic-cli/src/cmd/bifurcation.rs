@@ -78,14 +78,14 @@ pub fn run(a: &Args) -> Result<()> {
     if a.json {
         return print_json(&benthic_report::bifurcation::summary_json(&d, &written));
     }
-    println!(
+    crate::outln!(
         "{} branch(es); special points ({}):",
         d.branches.len(),
         d.parameter.name()
     );
     for s in d.special_points() {
         let p = &s.point;
-        println!(
+        crate::outln!(
             "  {:<16} period {:<2} {} = {:<16.12} v = {:<14.10} multiplier = {:<10.6} (param tol {:.1e})",
             benthic_report::serde_name(p.kind),
             p.period,

@@ -95,11 +95,11 @@ pub fn run(a: &Args) -> Result<()> {
         }
         let (sweep, k) = &c.chosen;
         let body = &c.body;
-        println!(
+        crate::outln!(
             "critical drag ({sweep} sweep, alpha0 = {}): kappa_c = {:.12}  (cusp at gamma = {:.10}, v = {:.10})",
             a.alpha0, k.kappa, k.gamma, k.v
         );
-        println!(
+        crate::outln!(
             "for the body rho = {} kg/m^3, A = {} m^2, m = {} kg, L = {} m (kappa/Cd = {:.6}): Cd_c = {:.6} (paper: ~{PAPER_CRITICAL_CD})",
             body.fluid_density, body.frontal_area, body.mass, body.leg_length, body.kappa_per_cd(), body.cd_for_kappa(k.kappa)
         );
@@ -108,25 +108,25 @@ pub fn run(a: &Args) -> Result<()> {
     }
     let r = task::run_with(&s, &Bar::new("drag"))?;
     let w = benthic_report::drag::write_outputs(&r, &a.out)?;
-    let critical = critical_json(&r.critical);
     if a.json {
-        return print_json(&json!({
-            "body": critical["body"],
-            "cases": r.cases.iter().map(case_row).collect::<Vec<_>>(),
-            "critical": critical,
-            "files": w,
-        }));
+        let mut v = benthic_report::drag::summary_json(&r);
+        v["files"] = json!(w);
+        return print_json(&v);
     }
     let body = &r.critical.body;
-    println!("body: kappa = {:.6} x Cd", body.kappa_per_cd());
-    println!(
+    crate::outln!("body: kappa = {:.6} x Cd", body.kappa_per_cd());
+    crate::outln!(
         "{:>8} {:>10} {:>14} {:>14} {:>14}",
-        "Cd", "kappa", "upper fold", "lower fold", "PD"
+        "Cd",
+        "kappa",
+        "upper fold",
+        "lower fold",
+        "PD"
     );
     let f = |x: Option<f64>| x.map_or("-".to_string(), |v| format!("{v:.8}"));
     for c in &r.cases {
         let row = case_row(c);
-        println!(
+        crate::outln!(
             "{:>8.4} {:>10.6} {:>14} {:>14} {:>14}",
             row.cd,
             row.kappa,
@@ -136,7 +136,7 @@ pub fn run(a: &Args) -> Result<()> {
         );
     }
     let (sweep, k) = &r.critical.chosen;
-    println!(
+    crate::outln!(
         "critical drag ({sweep}): kappa_c = {:.12}, Cd_c = {:.6} for this body (paper ~{PAPER_CRITICAL_CD})",
         k.kappa,
         body.cd_for_kappa(k.kappa)

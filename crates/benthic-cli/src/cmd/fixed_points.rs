@@ -4,7 +4,6 @@ use super::MapOptions;
 use crate::output::print_json;
 use anyhow::Result;
 use benthic_tasks::fixed_points::{self as task, FixedPointSettings};
-use serde_json::json;
 
 /// Every fixed point (periodic gait) in a speed range, with multiplier, stability and family.
 ///
@@ -39,6 +38,7 @@ impl TryFrom<&Args> for FixedPointSettings {
             gamma: a.gamma,
             v_min: a.v_min,
             v_max: a.v_max,
+            ..FixedPointSettings::default()
         };
         s.validate()?;
         Ok(s)
@@ -50,15 +50,9 @@ pub fn run(a: &Args) -> Result<()> {
     let r = task::run(&FixedPointSettings::try_from(a)?)?;
     let (map, fps) = (r.map, &r.fixed_points);
     if a.json {
-        print_json(&json!({
-            "alpha0": map.alpha0,
-            "gamma": map.gamma,
-            "kappa": map.kappa,
-            "v_range": r.v_range,
-            "fixed_points": fps,
-        }))
+        print_json(&benthic_report::maps::fixed_points_json(&r))
     } else {
-        println!(
+        crate::outln!(
             "alpha0 = {}, gamma = {}, kappa = {}: {} fixed point(s) in [{}, {}]",
             map.alpha0,
             map.gamma,
@@ -67,12 +61,17 @@ pub fn run(a: &Args) -> Result<()> {
             a.v_min,
             a.v_max
         );
-        println!(
+        crate::outln!(
             "{:>16} {:>12} {:>9} {:>7} {:>5} {:>10}",
-            "v*", "multiplier", "stability", "family", "root", "CoT"
+            "v*",
+            "multiplier",
+            "stability",
+            "family",
+            "root",
+            "CoT"
         );
         for f in fps {
-            println!(
+            crate::outln!(
                 "{:>16.12} {:>12.6} {:>9} {:>7} {:>5} {:>10.4}",
                 f.v,
                 f.multiplier,

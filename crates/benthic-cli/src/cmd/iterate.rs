@@ -4,7 +4,6 @@ use super::MapOptions;
 use crate::output::print_json;
 use anyhow::Result;
 use benthic_tasks::iterate::{self as task, IterateSettings};
-use serde_json::json;
 
 /// Iterates the step map (eq. 2) and prints every step with its energy bookkeeping.
 #[derive(clap::Args, Debug)]
@@ -46,23 +45,22 @@ impl TryFrom<&Args> for IterateSettings {
 /// Runs the subcommand.
 pub fn run(a: &Args) -> Result<()> {
     let r = task::run(&IterateSettings::try_from(a)?)?;
-    let (map, records) = (r.map, &r.steps);
+    let records = &r.steps;
     if a.json {
-        print_json(&json!({
-            "alpha0": map.alpha0,
-            "gamma": map.gamma,
-            "kappa": map.kappa,
-            "v0": a.v0,
-            "speeds": r.speeds(),
-            "steps": records,
-        }))
+        print_json(&benthic_report::maps::iterate_json(&r))
     } else {
-        println!(
+        crate::outln!(
             "{:>5} {:>14} {:>14} {:>14} {:>12} {:>12} {:>10}",
-            "step", "v_start", "v_pre", "v_post", "impact_loss", "torque_work", "CoT"
+            "step",
+            "v_start",
+            "v_pre",
+            "v_post",
+            "impact_loss",
+            "torque_work",
+            "CoT"
         );
         for r in records {
-            println!(
+            crate::outln!(
                 "{:>5} {:>14.10} {:>14.10} {:>14.10} {:>12.6} {:>12.6} {:>10.4}",
                 r.index,
                 r.v_start,

@@ -171,7 +171,7 @@ pub fn run(a: &Args) -> Result<()> {
                 .collect::<Vec<_>>(),
         )?;
     } else {
-        print!("{}", table_markdown(&r.individuals));
+        crate::out!("{}", table_markdown(&r.individuals));
     }
     report(&w);
     Ok(())

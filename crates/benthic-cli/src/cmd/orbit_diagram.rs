@@ -72,9 +72,9 @@ pub fn run(a: &Args) -> Result<()> {
         j["files"] = json!(w);
         print_json(&j)?;
     } else {
-        println!("period-doubling cascade (continuation):");
+        crate::outln!("period-doubling cascade (continuation):");
         for c in benthic_report::orbit_diagram::cascade_rows(&r.cascade) {
-            println!(
+            crate::outln!(
                 "  {:>2} -> {:<3} gamma = {:.12}  v = {:.10}  ratio {}",
                 c.from_period,
                 c.to_period,
@@ -86,17 +86,17 @@ pub fn run(a: &Args) -> Result<()> {
         if let Some(g) = benthic_report::orbit_diagram::accumulation(
             &benthic_report::orbit_diagram::cascade_rows(&r.cascade),
         ) {
-            println!("  accumulation point (geometric estimate): gamma = {g:.6}");
+            crate::outln!("  accumulation point (geometric estimate): gamma = {g:.6}");
         }
         match r.summary.chaos_onset {
-            Some(g) => println!(
+            Some(g) => crate::outln!(
                 "chaos (lambda > 1e-3) first at gamma = {g:.4}; chaotic fraction beyond {:.2}",
                 r.summary.chaotic_fraction
             ),
-            None => println!("no positive Lyapunov exponent in the range"),
+            None => crate::outln!("no positive Lyapunov exponent in the range"),
         }
         for wdw in &r.summary.windows {
-            println!(
+            crate::outln!(
                 "  periodic window gamma in [{:.4}, {:.4}], period {}",
                 wdw.gamma_start,
                 wdw.gamma_end,

@@ -3,9 +3,8 @@
 
 use crate::output::{print_json, Bar};
 use anyhow::Result;
-use benthic_report::paper::{number, NUMBERS};
+use benthic_report::paper::{items_json, number};
 use benthic_report::reproduce::{self as task, ReproduceSettings};
-use serde_json::json;
 use std::path::PathBuf;
 
 /// Regenerates every figure and table of the paper that the project can make.
@@ -47,19 +46,8 @@ pub fn run(a: &Args) -> Result<()> {
     let s = ReproduceSettings::from(a);
     let items = s.items()?;
     if a.list {
-        let described = |ids: &[&str]| -> Vec<serde_json::Value> {
-            ids.iter()
-                .filter_map(|id| NUMBERS.iter().find(|n| n.id == *id))
-                .map(|n| json!({"id": n.id, "value": n.value, "what": n.what}))
-                .collect()
-        };
         if a.json {
-            return print_json(
-                &items
-                    .iter()
-                    .map(|i| json!({"id": i.id, "title": i.title, "paper_numbers": described(i.numbers)}))
-                    .collect::<Vec<_>>(),
-            );
+            return print_json(&items_json(&items));
         }
         for i in items {
             let nums: Vec<String> = i
@@ -67,9 +55,9 @@ pub fn run(a: &Args) -> Result<()> {
                 .iter()
                 .filter_map(|id| number(id).map(|v| format!("{id} = {v}")))
                 .collect();
-            println!("{:<14} {}", i.id, i.title);
+            crate::outln!("{:<14} {}", i.id, i.title);
             if !nums.is_empty() {
-                println!("{:<14} paper: {}", "", nums.join(", "));
+                crate::outln!("{:<14} paper: {}", "", nums.join(", "));
             }
         }
         return Ok(());

@@ -73,16 +73,16 @@ pub fn run(a: &Args) -> Result<()> {
         v["files"] = serde_json::json!(w);
         print_json(&v)?;
     } else {
-        println!(
+        crate::outln!(
             "robot rig: alpha0 = {}, {} trials x {} transitions, back-EMF {}",
             c.body.alpha_touchdown,
             c.protocol.trials,
             c.protocol.steps,
             if c.motor.back_emf { "on" } else { "off" }
         );
-        println!("  gamma   start    n  mean v   sd      model   applied-gamma  slip/step  V");
+        crate::outln!("  gamma   start    n  mean v   sd      model   applied-gamma  slip/step  V");
         for s in &e.summaries {
-            println!(
+            crate::outln!(
                 "  {:<7.3} {:<7} {:>2}  {:<7.3} {:<7.3} {:<7.3} {:<14.3} {:<10.4} {:.3}",
                 s.gamma,
                 s.start,

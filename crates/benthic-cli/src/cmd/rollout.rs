@@ -6,7 +6,6 @@ use crate::output::print_json;
 use anyhow::Result;
 use benthic_rl::env::EnvConfig;
 use benthic_tasks::rollout::{self as task, parse_actions, parse_policy, RolloutSettings};
-use serde_json::json;
 use std::path::{Path, PathBuf};
 
 /// Replays a policy (greedy, no noise) or a CSV of actions; prints every step.
@@ -79,26 +78,30 @@ pub fn run(a: &Args) -> Result<()> {
     let r = task::run(&RolloutSettings::try_from(a)?)?;
     let rows = &r.rows;
     if a.json {
-        return print_json(&json!({
-            "steps": rows,
-            "total_reward": r.total_reward,
-            "terminated": r.terminated,
-            "truncated": r.truncated,
-            "gait": r.gait.name(),
-            "target_speed": r.env.target_speed,
-        }));
+        return print_json(&benthic_report::learning::rollout_json(&r));
     }
-    println!(
+    crate::outln!(
         "{:>4} {:>3} {:>8} {:>9} {:>7} {:>9} {:>8} {:>9} {:>9} {:>9} {:>9} {:>9}",
-        "step", "leg", "T", "omega", "alpha0", "gamma", "v", "x", "y", "vx", "vy", "reward"
+        "step",
+        "leg",
+        "T",
+        "omega",
+        "alpha0",
+        "gamma",
+        "v",
+        "x",
+        "y",
+        "vx",
+        "vy",
+        "reward"
     );
     for r in rows {
-        println!(
+        crate::outln!(
             "{:>4} {:>3} {:>8.4} {:>9.3} {:>7.4} {:>9.5} {:>8.4} {:>9.4} {:>9.4} {:>9.4} {:>9.4} {:>9.4}",
             r.step, r.leg, r.torque, r.omega, r.alpha0, r.gamma, r.v, r.x, r.y, r.vx, r.vy, r.reward
         );
     }
-    println!(
+    crate::outln!(
         "total reward {:.4}, {} steps, {}, gait {}",
         r.total_reward,
         rows.len(),

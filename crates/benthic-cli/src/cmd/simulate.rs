@@ -109,7 +109,7 @@ pub fn run(a: &Args) -> Result<()> {
         return print_json(&v);
     }
     let m = &sim.metrics;
-    println!(
+    crate::outln!(
         "{} steps, gamma = {:.6}: mean speed {:.4}, phase {:.1} deg, peak angle {:.4} rad, step length {:.4}, lateral undulation {:.4}, cost of transport {:.4} (nondimensional)",
         sim.walker.stances.len(),
         sim.gamma,
@@ -121,7 +121,7 @@ pub fn run(a: &Args) -> Result<()> {
         m.cost_of_transport.unwrap_or(f64::NAN)
     );
     if let Some(last) = sim.walker.stances.last() {
-        println!(
+        crate::outln!(
             "final post-impact speed {:.6} (nondimensional)",
             last.w_start / sim.speed_unit
         );

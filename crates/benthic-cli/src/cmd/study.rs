@@ -116,7 +116,7 @@ impl TryFrom<&Args> for StudyStart {
             base: base_config(a.config.as_deref())?,
         };
         s.plan()?;
-        Ok(StudyStart::New(s))
+        Ok(StudyStart::New(Box::new(s)))
     }
 }
 

@@ -90,29 +90,24 @@ pub fn run(a: &Args) -> Result<()> {
     let t = task::run_with(&TwoParamSettings::try_from(a)?, &Bar::new("two-param"))?;
     let w = benthic_report::two_param::write_outputs(&t, &a.out)?;
     if a.json {
-        print_json(&json!({
-            "map": t.map,
-            "second_parameter": t.second,
-            "events": benthic_report::two_param::events_json(&t),
-            "curves": t.curves.iter().map(|c| json!({"kind": c.kind, "period": c.period, "points": c.points.len()})).collect::<Vec<_>>(),
-            "regime_counts": benthic_report::two_param::regime_counts(&t.cells),
-            "files": w,
-        }))?;
+        let mut v = benthic_report::two_param::summary_json(&t);
+        v["files"] = json!(w);
+        print_json(&v)?;
     } else {
-        println!(
+        crate::outln!(
             "{} curve(s) in the (gamma, {}) plane",
             t.curves.len(),
             t.second.name()
         );
         for (i, c) in t.curves.iter().enumerate() {
-            println!(
+            crate::outln!(
                 "  curve {i}: {} of period {} ({} points)",
                 c.kind.label(),
                 c.period,
                 c.points.len()
             );
             for e in &c.events {
-                println!(
+                crate::outln!(
                     "    {:?} at gamma = {:.12}, {} = {:.12}, v = {:.10}",
                     e.kind,
                     e.a,
