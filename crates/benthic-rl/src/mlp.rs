@@ -63,6 +63,68 @@ impl Shape {
     }
 }
 
+/// The most parameters a network read from a file may have (a 100000-wide layer is allowed by the
+/// settings, but not several of them).
+pub const MAX_PARAMETERS: usize = 100_000_000;
+
+impl Shape {
+    /// Checks a shape read from a file before anything is allocated for it: at least one layer,
+    /// every width in `1..=100000`, the given input and output widths and output activation, and
+    /// at most [`MAX_PARAMETERS`] parameters (computed without overflow). Returns the parameter
+    /// count. `what` names the network in the message.
+    pub fn check(
+        &self,
+        what: &str,
+        inputs: usize,
+        outputs: usize,
+        output: Output,
+    ) -> Result<usize, String> {
+        let s = &self.sizes;
+        if s.len() < 2 || s.len() > 1000 || s.iter().any(|&w| w == 0 || w > 100_000) {
+            return Err(format!(
+                "{what}: layer sizes {}: expected two to 1000 widths in 1..=100000",
+                short_list(s)
+            ));
+        }
+        if s[0] != inputs || s[s.len() - 1] != outputs {
+            return Err(format!(
+                "{what}: layer sizes {} do not fit the environment: expected {inputs} inputs and {outputs} outputs",
+                short_list(s)
+            ));
+        }
+        if self.output != output {
+            return Err(format!(
+                "{what}: output activation {:?}: expected {output:?}",
+                self.output
+            ));
+        }
+        let mut count = 0usize;
+        for k in 0..s.len() - 1 {
+            count = s[k]
+                .checked_mul(s[k + 1])
+                .and_then(|w| w.checked_add(s[k + 1]))
+                .and_then(|l| l.checked_add(count))
+                .filter(|&c| c <= MAX_PARAMETERS)
+                .ok_or_else(|| {
+                    format!(
+                        "{what}: layer sizes {} give more than {MAX_PARAMETERS} parameters",
+                        short_list(s)
+                    )
+                })?;
+        }
+        Ok(count)
+    }
+}
+
+/// Layer sizes for a message (the first few).
+fn short_list(s: &[usize]) -> String {
+    if s.len() <= 12 {
+        format!("{s:?}")
+    } else {
+        format!("{:?}... ({} layers)", &s[..12], s.len())
+    }
+}
+
 /// A network: its shape and flat parameters `[W1, b1, W2, b2, ...]`.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Mlp<F> {
@@ -70,6 +132,31 @@ pub struct Mlp<F> {
     pub shape: Shape,
     /// All parameters.
     pub params: Vec<F>,
+}
+
+impl<F: Real> Mlp<F> {
+    /// Checks a network read from a file: its shape ([`Shape::check`]), one parameter per weight
+    /// and bias, every parameter finite.
+    pub fn check(
+        &self,
+        what: &str,
+        inputs: usize,
+        outputs: usize,
+        output: Output,
+    ) -> Result<(), String> {
+        let n = self.shape.check(what, inputs, outputs, output)?;
+        if self.params.len() != n {
+            return Err(format!(
+                "{what}: {} parameters where layer sizes {} need {n}",
+                self.params.len(),
+                short_list(&self.shape.sizes)
+            ));
+        }
+        if let Some(i) = self.params.iter().position(|p| !p.to_f64().is_finite()) {
+            return Err(format!("{what}: parameter {i} is not finite"));
+        }
+        Ok(())
+    }
 }
 
 /// Buffers for one network at a maximum batch size (no allocation during training).
@@ -377,6 +464,38 @@ impl<F: Real> Adam<F> {
             m: vec![F::ZERO; n],
             v: vec![F::ZERO; n],
         }
+    }
+
+    /// Checks an optimiser read from a file for `n` parameters: finite settings, `n` finite
+    /// moments each.
+    pub fn check(&self, what: &str, n: usize) -> Result<(), String> {
+        for (name, v) in [
+            ("lr", self.lr),
+            ("beta1", self.beta1),
+            ("beta2", self.beta2),
+            ("eps", self.eps),
+            ("weight_decay", self.weight_decay),
+        ] {
+            if !v.is_finite() {
+                return Err(format!("{what}: {name} = {v} is not finite"));
+            }
+        }
+        if self.m.len() != n || self.v.len() != n {
+            return Err(format!(
+                "{what}: {} and {} moments for {n} parameters",
+                self.m.len(),
+                self.v.len()
+            ));
+        }
+        if self
+            .m
+            .iter()
+            .chain(&self.v)
+            .any(|x| !x.to_f64().is_finite())
+        {
+            return Err(format!("{what}: a moment is not finite"));
+        }
+        Ok(())
     }
 
     /// One step: `p -= lr * m_hat / (sqrt(v_hat) + eps)`.

@@ -13,6 +13,7 @@ use crate::gait::{classify, GaitKind, GaitRules, StepSummary};
 use crate::mlp::Mlp;
 use crate::RlError;
 use benthic_model::engine::StepCommand;
+use bincode::Options;
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
@@ -166,8 +167,25 @@ pub struct Policy {
 }
 
 impl Policy {
-    /// Runs one greedy (noise-free) episode.
+    /// Checks a policy read from a file: its environment, a finite observation scale, and an
+    /// actor that fits the environment (4 observations in, 4 actions out, `tanh` output), with one
+    /// finite parameter per weight and bias.
+    pub fn check(&self) -> Result<(), RlError> {
+        self.env.validate()?;
+        if self.obs_scale.iter().any(|s| !s.is_finite()) {
+            return Err(RlError::Config(format!(
+                "invalid obs_scale = {:?}: expected finite numbers",
+                self.obs_scale
+            )));
+        }
+        self.actor
+            .check("actor", OBS_DIM, ACT_DIM, crate::mlp::Output::Tanh)
+            .map_err(RlError::Config)
+    }
+
+    /// Runs one greedy (noise-free) episode ([`Policy::check`]ed first).
     pub fn rollout(&self) -> Result<Vec<StepResult>, RlError> {
+        self.check()?;
         let mut ws = crate::mlp::Workspace::new(&self.actor.shape, 1);
         let mut env = Env::new(self.env.clone())?;
         let mut obs = env.reset(None);
@@ -221,6 +239,157 @@ struct Saved {
     evaluations: Vec<EvalRecord>,
     first_seen_greedy: BTreeMap<GaitKind, usize>,
     best_greedy: Option<(EvalRecord, Mlp<f32>)>,
+}
+
+/// The first bytes of a checkpoint file.
+pub const CHECKPOINT_MAGIC: [u8; 8] = *b"BNTHCKPT";
+
+/// The version of the checkpoint format (1: the header of [`Trainer::to_bytes`]; files written
+/// before it, without a header, are refused).
+pub const CHECKPOINT_VERSION: u32 = 1;
+
+/// Bytes of the checkpoint header: magic, version (u32), payload length (u64), CRC-32 (u32),
+/// little endian.
+pub const CHECKPOINT_HEADER: usize = 8 + 4 + 8 + 4;
+
+/// A checkpoint file around `payload`: the header of [`Trainer::to_bytes`], then the payload.
+pub fn seal_checkpoint(payload: &[u8]) -> Vec<u8> {
+    let mut out = Vec::with_capacity(CHECKPOINT_HEADER + payload.len());
+    out.extend_from_slice(&CHECKPOINT_MAGIC);
+    out.extend_from_slice(&CHECKPOINT_VERSION.to_le_bytes());
+    out.extend_from_slice(&(payload.len() as u64).to_le_bytes());
+    out.extend_from_slice(&crc32fast::hash(payload).to_le_bytes());
+    out.extend_from_slice(payload);
+    out
+}
+
+/// The payload of a checkpoint file, after checking its header, length and checksum.
+fn open_checkpoint(bytes: &[u8]) -> Result<&[u8], String> {
+    let magic = bytes.len().min(8);
+    if bytes[..magic] != CHECKPOINT_MAGIC[..magic] {
+        return Err(
+            "not a benthic-rl checkpoint (or one written before checkpoints had a version)".into(),
+        );
+    }
+    if bytes.len() < CHECKPOINT_HEADER {
+        return Err(format!(
+            "truncated ({} bytes, not even a header)",
+            bytes.len()
+        ));
+    }
+    let u32_at =
+        |a: usize| u32::from_le_bytes([bytes[a], bytes[a + 1], bytes[a + 2], bytes[a + 3]]);
+    let version = u32_at(8);
+    if version != CHECKPOINT_VERSION {
+        return Err(format!(
+            "checkpoint format version {version}, this program reads version {CHECKPOINT_VERSION}"
+        ));
+    }
+    let length = u64::from(u32_at(12)) | (u64::from(u32_at(16)) << 32);
+    let crc = u32_at(20);
+    let have = (bytes.len() - CHECKPOINT_HEADER) as u64;
+    if have < length {
+        return Err(format!("truncated ({have} of {length} bytes of state)"));
+    }
+    if have > length {
+        return Err(format!(
+            "{} bytes of trailing garbage after the state",
+            have - length
+        ));
+    }
+    let payload = &bytes[CHECKPOINT_HEADER..];
+    if crc32fast::hash(payload) != crc {
+        return Err("corrupt (its checksum does not match)".into());
+    }
+    Ok(payload)
+}
+
+/// Checks that a decoded state fits its settings (see [`Trainer::from_bytes`]).
+fn check_state(s: &Saved) -> Result<(), String> {
+    use crate::mlp::Output;
+    let a = &s.agent;
+    let cfg = &s.config.agent;
+    let hidden = |m: &Mlp<f32>| m.shape.sizes[1..m.shape.sizes.len() - 1].to_vec();
+    for (what, m) in [("actor", &a.actor), ("target actor", &a.actor_target)] {
+        m.check(what, OBS_DIM, ACT_DIM, Output::Tanh)?;
+        if hidden(m) != cfg.hidden {
+            return Err(format!(
+                "{what}: hidden layers do not match the settings' hidden"
+            ));
+        }
+    }
+    for (what, m) in [("critic", &a.critic), ("target critic", &a.critic_target)] {
+        m.check(what, OBS_DIM + ACT_DIM, 1, Output::Identity)?;
+        if hidden(m) != cfg.hidden {
+            return Err(format!(
+                "{what}: hidden layers do not match the settings' hidden"
+            ));
+        }
+    }
+    a.actor_opt.check("actor optimiser", a.actor.params.len())?;
+    a.critic_opt
+        .check("critic optimiser", a.critic.params.len())?;
+    if let Some((_, m)) = &s.best_greedy {
+        m.check("best evaluated actor", OBS_DIM, ACT_DIM, Output::Tanh)?;
+    }
+    let n = &a.noise;
+    if n.x.len() != ACT_DIM
+        || !n
+            .x
+            .iter()
+            .chain([&n.theta, &n.sigma, &n.decay])
+            .all(|v| v.is_finite())
+    {
+        return Err(format!(
+            "exploration noise: expected {ACT_DIM} finite components and finite settings"
+        ));
+    }
+    check_replay(&a.replay, cfg.buffer_size)
+}
+
+/// Checks the experience buffer's sizes. Its fields are private to the agent; their layout is
+/// read from its own encoding (sizes, then five vectors, in declaration order), which a unit test
+/// pins.
+fn check_replay(r: &crate::ddpg::Replay, capacity: usize) -> Result<(), String> {
+    let bytes = bincode::serialize(r).map_err(|e| format!("experience buffer: {e}"))?;
+    let fields = replay_layout(&bytes).ok_or("experience buffer: unreadable")?;
+    let [cap, od, ad, len, head, obs, act, reward, next, done] = fields;
+    let c = capacity as u64;
+    let ok = cap == c
+        && od == OBS_DIM as u64
+        && ad == ACT_DIM as u64
+        && len <= c
+        && head < c
+        && obs == c * od
+        && act == c * ad
+        && reward == c
+        && next == c * od
+        && done == c;
+    if !ok {
+        return Err(format!(
+            "experience buffer of capacity {cap}, {len} stored, head {head}, observations {od}, actions {ad}: does not fit buffer_size = {capacity} and the environment's {OBS_DIM} and {ACT_DIM}"
+        ));
+    }
+    Ok(())
+}
+
+/// The five sizes and the five vector lengths of an encoded [`crate::ddpg::Replay`].
+fn replay_layout(bytes: &[u8]) -> Option<[u64; 10]> {
+    let mut out = [0u64; 10];
+    let mut at = 0usize;
+    let next = |at: &mut usize| -> Option<u64> {
+        let w = bytes.get(*at..*at + 8)?;
+        *at += 8;
+        Some(u64::from_le_bytes(w.try_into().ok()?))
+    };
+    for v in out.iter_mut().take(5) {
+        *v = next(&mut at)?;
+    }
+    for v in out.iter_mut().skip(5) {
+        *v = next(&mut at)?;
+        at = at.checked_add(usize::try_from(*v).ok()?.checked_mul(4)?)?;
+    }
+    (at == bytes.len()).then_some(out)
 }
 
 /// A training run.
@@ -421,7 +590,8 @@ impl Trainer {
         }
     }
 
-    /// The whole state as bytes.
+    /// The whole state as bytes: a [`CHECKPOINT_MAGIC`] header with the format version
+    /// ([`CHECKPOINT_VERSION`]), the payload's length and its CRC-32, then the payload (bincode).
     pub fn to_bytes(&self) -> Result<Vec<u8>, RlError> {
         let saved = Saved {
             config: self.config.clone(),
@@ -437,17 +607,35 @@ impl Trainer {
             first_seen_greedy: self.first_seen_greedy.clone(),
             best_greedy: self.best_greedy.clone(),
         };
-        bincode::serialize(&saved).map_err(|e| RlError::Checkpoint(e.to_string()))
+        let payload = bincode::serialize(&saved).map_err(|e| RlError::Checkpoint(e.to_string()))?;
+        Ok(seal_checkpoint(&payload))
     }
 
-    /// A run from [`Trainer::to_bytes`].
+    /// A run from [`Trainer::to_bytes`]. Refuses (with one line saying what is wrong) anything
+    /// else: another format or version, a truncated or extended file, a flipped byte (the
+    /// checksum), and a state that does not fit its own settings (network shapes, parameter
+    /// counts, optimiser moments, the buffer, the noise), so that nothing read is ever indexed
+    /// out of range or allocated without bound.
     pub fn from_bytes(bytes: &[u8]) -> Result<Self, RlError> {
-        let s: Saved = bincode::deserialize(bytes)
-            .map_err(|e| RlError::Checkpoint(format!("not a benthic-rl checkpoint: {e}")))?;
-        s.config.validate()?;
+        Self::decode(bytes).map_err(RlError::Checkpoint)
+    }
+
+    fn decode(bytes: &[u8]) -> Result<Self, String> {
+        let payload = open_checkpoint(bytes)?;
+        // The limit keeps reads within the payload, and serde preallocates at most 1 MiB per
+        // vector from a length prefix, so what is allocated follows the bytes present.
+        let s: Saved = bincode::DefaultOptions::new()
+            .with_fixint_encoding()
+            .with_limit(payload.len() as u64)
+            .deserialize(payload)
+            .map_err(|e| format!("unreadable state ({e})"))?;
+        s.config
+            .validate()
+            .map_err(|e| format!("its settings: {e}"))?;
+        check_state(&s)?;
         let agent = Ddpg::from_state(s.config.agent.clone(), s.agent);
         Ok(Trainer {
-            env: Env::new(s.config.env.clone())?,
+            env: Env::new(s.config.env.clone()).map_err(|e| format!("its settings: {e}"))?,
             episode: s.episode,
             rng: s.rng,
             agent,
@@ -471,10 +659,15 @@ impl Trainer {
         benthic_io::write_atomic(path, &bytes).map_err(|e| RlError::Checkpoint(e.to_string()))
     }
 
-    /// Loads a checkpoint.
+    /// Loads a checkpoint; an error names the file and says how to go on.
     pub fn load(path: &Path) -> Result<Self, RlError> {
         let bytes = std::fs::read(path)
             .map_err(|e| RlError::Checkpoint(format!("{}: {e}", path.display())))?;
-        Self::from_bytes(&bytes)
+        Self::decode(&bytes).map_err(|e| {
+            RlError::Checkpoint(format!(
+                "{}: {e}; delete it to restart the run from scratch",
+                path.display()
+            ))
+        })
     }
 }

@@ -47,9 +47,9 @@ pub struct RolloutResult {
 pub fn parse_policy(name: &str, text: &str) -> Result<Policy> {
     let policy: Policy =
         serde_json::from_str(text).map_err(|e| input(format!("invalid policy {name}: {e}")))?;
+    // Its environment, and an actor that fits it (sizes, parameter count, finite values).
     policy
-        .env
-        .validate()
+        .check()
         .map_err(|e| input(format!("invalid policy {name}: {e}")))?;
     Ok(policy)
 }

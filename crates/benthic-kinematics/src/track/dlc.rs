@@ -3,7 +3,7 @@
 //! the first column being the frame index. Points with likelihood below the cut-off
 //! ([`ReadOptions::pcutoff`]) are missing. Multi-animal files (an `individuals` row) are refused.
 
-use super::fields::{number, split_rows};
+use super::fields::{check_width, list, number, short, split_rows};
 use super::{Format, Meta, RawPart, RawTrack, ReadOptions, TrackReader, Units};
 use crate::KinematicsError;
 
@@ -41,7 +41,7 @@ fn read_dlc(file: &str, text: &str, opts: &ReadOptions) -> Result<RawTrack, Kine
                 file: file.into(),
                 row: *r,
                 column: format!("DeepLabCut header row {name:?}"),
-                found: c.first().cloned().unwrap_or_default(),
+                found: c.first().map(|s| short(s)).unwrap_or_default(),
             }),
             None => Err(KinematicsError::format(
                 file,
@@ -59,8 +59,9 @@ fn read_dlc(file: &str, text: &str, opts: &ReadOptions) -> Result<RawTrack, Kine
             "multi-animal DeepLabCut file (an 'individuals' row): export one individual per file",
         ));
     }
-    let (_, parts_row) = find("bodyparts", 1)?;
+    let (parts_line, parts_row) = find("bodyparts", 1)?;
     let (coords_line, coords) = find("coords", 2)?;
+    check_width(file, parts_line, &parts_row, &coords)?;
     struct Col {
         name: String,
         x: usize,
@@ -82,15 +83,27 @@ fn read_dlc(file: &str, text: &str, opts: &ReadOptions) -> Result<RawTrack, Kine
                 cols.len() - 1
             }
         };
+        let col = &mut cols[entry];
+        let twice = || {
+            KinematicsError::cell(
+                file,
+                parts_line,
+                &format!("{} {}", short(&name), short(c)),
+                format!("body part {:?} is named twice", short(&name)),
+            )
+        };
         match c.to_ascii_lowercase().as_str() {
-            "x" => cols[entry].x = j,
-            "y" => cols[entry].y = j,
-            "likelihood" => cols[entry].p = Some(j),
+            "x" if col.x != usize::MAX => return Err(twice()),
+            "y" if col.y != usize::MAX => return Err(twice()),
+            "likelihood" if col.p.is_some() => return Err(twice()),
+            "x" => col.x = j,
+            "y" => col.y = j,
+            "likelihood" => col.p = Some(j),
             other => {
                 return Err(KinematicsError::cell(
                     file,
                     coords_line,
-                    &format!("{name} {other}"),
+                    &format!("{} {}", short(&name), short(other)),
                     "expected x, y or likelihood",
                 ))
             }
@@ -103,7 +116,7 @@ fn read_dlc(file: &str, text: &str, opts: &ReadOptions) -> Result<RawTrack, Kine
                     file: file.into(),
                     row: coords_line,
                     column: format!("{} {axis}", c.name),
-                    found: coords.join(", "),
+                    found: list(&coords),
                 });
             }
         }
@@ -112,6 +125,7 @@ fn read_dlc(file: &str, text: &str, opts: &ReadOptions) -> Result<RawTrack, Kine
     let mut line_rows = Vec::new();
     let mut points: Vec<Vec<Option<[f64; 2]>>> = vec![Vec::new(); cols.len()];
     for (row, cells) in &rows[3..] {
+        check_width(file, *row, cells, &coords)?;
         let cell = |j: usize| cells.get(j).map(String::as_str).unwrap_or("");
         let f = number(file, *row, "frame", cell(0), false)?
             .ok_or_else(|| KinematicsError::cell(file, *row, "frame", "missing frame index"))?;
@@ -121,13 +135,19 @@ fn read_dlc(file: &str, text: &str, opts: &ReadOptions) -> Result<RawTrack, Kine
             let x = number(file, *row, &format!("{} x", c.name), cell(c.x), false)?;
             let y = number(file, *row, &format!("{} y", c.name), cell(c.y), false)?;
             let p = match c.p {
-                Some(j) => number(
-                    file,
-                    *row,
-                    &format!("{} likelihood", c.name),
-                    cell(j),
-                    false,
-                )?,
+                Some(j) => {
+                    let column = format!("{} likelihood", c.name);
+                    let p = number(file, *row, &column, cell(j), false)?;
+                    if let Some(p) = p.filter(|p| !(0.0..=1.0).contains(p)) {
+                        return Err(KinematicsError::cell(
+                            file,
+                            *row,
+                            &column,
+                            format!("likelihood {p} is not in [0, 1]"),
+                        ));
+                    }
+                    p
+                }
                 None => Some(1.0),
             };
             points[k].push(match (x, y, p) {

@@ -37,6 +37,60 @@ pub(super) fn split_rows(text: &str) -> (char, Vec<(usize, Vec<String>)>) {
     (sep, rows)
 }
 
+/// Refuses a data row with more or fewer cells than the header (one line: file, row, column).
+pub(super) fn check_width(
+    file: &str,
+    row: usize,
+    cells: &[String],
+    header: &[String],
+) -> Result<(), KinematicsError> {
+    if cells.len() == header.len() {
+        return Ok(());
+    }
+    let column = if cells.len() > header.len() {
+        (header.len() + 1).to_string()
+    } else {
+        short(&header[cells.len()])
+    };
+    Err(KinematicsError::cell(
+        file,
+        row,
+        &column,
+        format!(
+            "{} fields where the header has {}",
+            cells.len(),
+            header.len()
+        ),
+    ))
+}
+
+/// At most this many characters of a cell or a list of cells go into a message.
+const SHOWN: usize = 200;
+
+/// A cell for a message: at most [`SHOWN`] characters, control characters escaped.
+pub(super) fn short(s: &str) -> String {
+    let mut out: String = s
+        .chars()
+        .take(SHOWN)
+        .flat_map(|c| {
+            if c.is_control() {
+                c.escape_default().collect::<Vec<_>>()
+            } else {
+                vec![c]
+            }
+        })
+        .collect();
+    if s.chars().count() > SHOWN {
+        out.push_str("...");
+    }
+    out
+}
+
+/// Cells for a message (`a, b, c`), shortened like [`short`].
+pub(super) fn list(cells: &[String]) -> String {
+    short(&cells.join(", "))
+}
+
 /// A numeric cell: `Ok(None)` for missing, an error naming the row and column otherwise.
 pub(super) fn number(
     file: &str,
@@ -66,7 +120,7 @@ pub(super) fn number(
             file,
             row,
             column,
-            format!("{c:?} is not a number"),
+            format!("{:?} is not a number", short(c)),
         )),
     }
 }
@@ -92,7 +146,7 @@ pub(super) fn parse_meta(file: &str, text: &str) -> Result<(Meta, Option<Units>)
                     file,
                     i + 1,
                     name,
-                    format!("{val:?} is not a positive number"),
+                    format!("{:?} is not a positive number", short(&val)),
                 )),
             }
         };
@@ -110,7 +164,7 @@ pub(super) fn parse_meta(file: &str, text: &str) -> Result<(Meta, Option<Units>)
                             file,
                             i + 1,
                             "y_axis",
-                            format!("{val:?}: expected up or down"),
+                            format!("{:?}: expected up or down", short(&val)),
                         ))
                     }
                 }
@@ -121,7 +175,7 @@ pub(super) fn parse_meta(file: &str, text: &str) -> Result<(Meta, Option<Units>)
                         file,
                         i + 1,
                         "units",
-                        format!("{val:?}: expected px, mm, cm or m"),
+                        format!("{:?}: expected px, mm, cm or m", short(&val)),
                     )
                 })?)
             }

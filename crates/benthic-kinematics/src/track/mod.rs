@@ -374,6 +374,9 @@ pub struct Track {
     pub meta: Meta,
 }
 
+/// The most frames a regular time grid may hold (frames in the file and filled ones).
+pub const MAX_GRID: usize = 10_000_000;
+
 /// Calibrates, checks and gap-fills a [`RawTrack`].
 pub fn prepare(raw: &RawTrack, o: &PrepareOptions) -> Result<Track, KinematicsError> {
     let file = raw.file.as_str();
@@ -384,8 +387,36 @@ pub fn prepare(raw: &RawTrack, o: &PrepareOptions) -> Result<Track, KinematicsEr
             .collect::<Vec<_>>()
             .join(", ")
     };
+    for (name, v) in [("px-per-cm", o.px_per_cm), ("fps", o.fps)] {
+        if let Some(v) = v.filter(|v| !(v.is_finite() && *v > 0.0)) {
+            return Err(KinematicsError::Invalid {
+                name: name.into(),
+                value: v,
+                allowed: "a finite number > 0".into(),
+            });
+        }
+    }
+    let names = o.parts.names();
+    for (i, name) in names.iter().enumerate() {
+        if names[..i].contains(name) {
+            return Err(KinematicsError::format(
+                file,
+                format!(
+                    "body part {:?} is named twice in the parts list (pelvis, mouth, left leg tip, right leg tip: four different names)",
+                    fields::short(name)
+                ),
+            ));
+        }
+    }
+    let n = raw.time.len();
+    if raw.rows.len() != n || raw.parts.iter().any(|p| p.points.len() != n) {
+        return Err(KinematicsError::format(
+            file,
+            "inconsistent track: the time, the rows and every body part need one entry per frame",
+        ));
+    }
     let mut sel = Vec::with_capacity(4);
-    for name in o.parts.names() {
+    for name in names {
         let p = raw.parts.iter().find(|p| p.name == name).ok_or_else(|| {
             KinematicsError::UnknownPart {
                 file: file.into(),
@@ -396,13 +427,14 @@ pub fn prepare(raw: &RawTrack, o: &PrepareOptions) -> Result<Track, KinematicsEr
         })?;
         sel.push(p);
     }
-    let n = raw.time.len();
-    if n < o.min_frames {
+    // Two frames at least: a frame interval is needed.
+    let min_frames = o.min_frames.max(2);
+    if n < min_frames {
         return Err(KinematicsError::TooFew {
             file: file.into(),
             what: "frames".into(),
             found: n,
-            needed: o.min_frames,
+            needed: min_frames,
         });
     }
     for k in 1..n {
@@ -428,6 +460,24 @@ pub fn prepare(raw: &RawTrack, o: &PrepareOptions) -> Result<Track, KinematicsEr
     } else {
         raw.time.clone()
     };
+    for k in 0..n {
+        let previous = if k > 0 {
+            time_s[k - 1]
+        } else {
+            f64::NEG_INFINITY
+        };
+        if !time_s[k].is_finite() || time_s[k] <= previous {
+            return Err(KinematicsError::cell(
+                file,
+                raw.rows[k],
+                &raw.time_column,
+                format!(
+                    "time {} s is not a finite time after the previous frame's",
+                    time_s[k]
+                ),
+            ));
+        }
+    }
     // The regular grid: each interval must be a whole number of the median interval.
     let mut diffs: Vec<f64> = time_s.windows(2).map(|w| w[1] - w[0]).collect();
     diffs.sort_by(f64::total_cmp);
@@ -438,7 +488,7 @@ pub fn prepare(raw: &RawTrack, o: &PrepareOptions) -> Result<Track, KinematicsEr
         if k > 0 {
             let r = (time_s[k] - time_s[k - 1]) / dt;
             let m = r.round();
-            if m < 1.0 || (r - m).abs() > 0.25 {
+            if !(dt > 0.0 && r.is_finite() && m >= 1.0 && (r - m).abs() <= 0.25) {
                 return Err(KinematicsError::cell(
                     file,
                     raw.rows[k],
@@ -449,6 +499,24 @@ pub fn prepare(raw: &RawTrack, o: &PrepareOptions) -> Result<Track, KinematicsEr
                     ),
                 ));
             }
+            // Frames absent from the time column: more than `max_gap` cannot be filled, and
+            // the grid is bounded before it is allocated.
+            if m - 1.0 > o.max_gap as f64 {
+                return Err(KinematicsError::LongGap {
+                    file: file.into(),
+                    first_row: raw.rows[k - 1],
+                    last_row: raw.rows[k],
+                    column: raw.time_column.clone(),
+                    frames: if m < 1e15 { m as usize - 1 } else { usize::MAX },
+                    max: o.max_gap,
+                });
+            }
+            if slot as f64 + m >= MAX_GRID as f64 {
+                return Err(KinematicsError::format(
+                    file,
+                    format!("more than {MAX_GRID} frames on the regular time grid"),
+                ));
+            }
             slot += m as usize;
         }
         slots.push(slot);
@@ -456,6 +524,12 @@ pub fn prepare(raw: &RawTrack, o: &PrepareOptions) -> Result<Track, KinematicsEr
     let total = slot + 1;
     // The mean interval over the whole record: exact even when times are rounded (Kinovea's ms).
     let dt = (time_s[n - 1] - time_s[0]) / slot as f64;
+    if !(dt.is_finite() && dt > 0.0 && (1.0 / dt).is_finite()) {
+        return Err(KinematicsError::format(
+            file,
+            format!("frame interval {dt} s: expected a finite time > 0"),
+        ));
+    }
     let scale = match raw.units {
         Units::Length(cm) => cm,
         Units::Px => {
@@ -475,7 +549,16 @@ pub fn prepare(raw: &RawTrack, o: &PrepareOptions) -> Result<Track, KinematicsEr
     let mut grid: Vec<Vec<Option<[f64; 2]>>> = vec![vec![None; total]; 4];
     for (p, part) in sel.iter().enumerate() {
         for k in 0..n {
-            grid[p][slots[k]] = part.points[k].map(|[x, y]| [x * scale, y * scale]);
+            let point = part.points[k].map(|[x, y]| [x * scale, y * scale]);
+            if point.is_some_and(|q| !(q[0].is_finite() && q[1].is_finite())) {
+                return Err(KinematicsError::cell(
+                    file,
+                    raw.rows[k],
+                    &format!("{} / {}", part.x_column, part.y_column),
+                    "the point is not finite in centimetres",
+                ));
+            }
+            grid[p][slots[k]] = point;
         }
     }
     // Trim frames at the ends where any point is missing.

@@ -1,7 +1,7 @@
 //! The column table shared by the Kinovea and plain readers: notes and lines before one header
 //! row, a time (or frame) column, and an x and a y column per body part.
 
-use super::fields::{number, parse_meta, split_rows, unit_of};
+use super::fields::{check_width, list, number, parse_meta, split_rows, unit_of};
 use super::{Format, RawPart, RawTrack, Units};
 use crate::KinematicsError;
 
@@ -45,7 +45,7 @@ pub(super) fn read(file: &str, text: &str, t: &Layout) -> Result<RawTrack, Kinem
             file: file.into(),
             row: rows.first().map(|r| r.0).unwrap_or(1),
             column: t.header_wanted.into(),
-            found: rows.first().map(|r| r.1.join(", ")).unwrap_or_default(),
+            found: rows.first().map(|r| list(&r.1)).unwrap_or_default(),
         })?;
     let (header_row, header) = rows[header_idx].clone();
     // Time column: the layout's (time_s, Kinovea's Time) preferred over a frame counter.
@@ -70,6 +70,18 @@ pub(super) fn read(file: &str, text: &str, t: &Layout) -> Result<RawTrack, Kinem
             continue;
         }
         let parsed = (t.coordinate)(h);
+        if let Some((name, axis, _)) = &parsed {
+            let seen_x = xs.iter().any(|(n, _, _)| n == name);
+            let paired = parts.iter().any(|(n, _, _, _)| n == name);
+            if paired || (*axis == 'x' && seen_x) {
+                return Err(KinematicsError::cell(
+                    file,
+                    header_row,
+                    h,
+                    format!("body part {name:?} is named twice in the header"),
+                ));
+            }
+        }
         match parsed {
             Some((name, 'x', unit)) => xs.push((name, j, unit)),
             Some((name, _, _)) => {
@@ -81,7 +93,7 @@ pub(super) fn read(file: &str, text: &str, t: &Layout) -> Result<RawTrack, Kinem
                         file: file.into(),
                         row: header_row,
                         column: format!("{name} x (before {h:?})"),
-                        found: header.join(", "),
+                        found: list(&header),
                     });
                 }
             }
@@ -93,7 +105,7 @@ pub(super) fn read(file: &str, text: &str, t: &Layout) -> Result<RawTrack, Kinem
             file: file.into(),
             row: header_row,
             column: format!("{name} y"),
-            found: header.join(", "),
+            found: list(&header),
         });
     }
     if parts.is_empty() {
@@ -101,7 +113,7 @@ pub(super) fn read(file: &str, text: &str, t: &Layout) -> Result<RawTrack, Kinem
             file: file.into(),
             row: header_row,
             column: "x/y columns of at least one body part".into(),
-            found: header.join(", "),
+            found: list(&header),
         });
     }
     let units = match units_meta {
@@ -124,6 +136,7 @@ pub(super) fn read(file: &str, text: &str, t: &Layout) -> Result<RawTrack, Kinem
     let mut line_rows = Vec::new();
     let mut points: Vec<Vec<Option<[f64; 2]>>> = vec![Vec::new(); parts.len()];
     for (row, cells) in &rows[header_idx + 1..] {
+        check_width(file, *row, cells, &header)?;
         let cell = |j: usize| cells.get(j).map(String::as_str).unwrap_or("");
         let t = number(file, *row, &time_header, cell(time_col), decimal_comma)?
             .ok_or_else(|| KinematicsError::cell(file, *row, &time_header, "missing time"))?;

@@ -11,6 +11,19 @@
 //!
 //! A restarted study skips runs with a result and resumes the others from their checkpoints;
 //! [`merge`] joins the directories of shards ([`Shard`]) into one.
+//!
+//! # Damaged files
+//! * `sweep.json` that does not parse, is of another format, or whose runs are not the ones its
+//!   own settings plan, is refused ([`Sweep::open`]).
+//! * A result file counts only if it parses, belongs to its run and is whole (one reward per
+//!   episode, finite numbers); otherwise the run is not finished and runs again, overwriting it
+//!   ([`Sweep::is_finished`]), and reading the results names it ([`Sweep::results`]).
+//! * A checkpoint that is truncated, corrupt (its CRC-32) or of another version stops the resume
+//!   with an error naming the file ("delete it to restart the run from scratch"): the run is
+//!   never silently restarted, so no finished work is thrown away unasked. [`merge`] copies only
+//!   checkpoints that load.
+//! * Temporaries left by a writer killed mid-write are removed when a study starts
+//!   ([`Sweep::run`]).
 
 use super::report::best_average;
 use super::{io_err, report, Plan, Report, RunSpec, Shard, SweepError, FORMAT};
@@ -217,6 +230,21 @@ impl Sweep {
                 plan.format
             )));
         }
+        // The runs (their ids name files) must be the ones the plan's own settings give.
+        let rebuilt = Plan::with_rule(
+            plan.study,
+            plan.base.clone(),
+            Some(plan.episodes),
+            plan.runs_per_weighting,
+            plan.rule.clone(),
+        )
+        .map_err(|e| SweepError::Input(format!("invalid {}: {e}", manifest.display())))?;
+        if rebuilt != plan {
+            return Err(SweepError::Input(format!(
+                "invalid {}: its runs are not the ones its settings plan (edited or corrupt); delete the directory or restore the file",
+                manifest.display()
+            )));
+        }
         Ok(Sweep {
             dir: dir.to_path_buf(),
             plan,
@@ -235,9 +263,10 @@ impl Sweep {
             .join(format!("{}.bin", spec.id))
     }
 
-    /// Whether a run has its result.
+    /// Whether a run has its result: a result file that parses and belongs to the run (a
+    /// truncated or corrupt one does not count, and the run is run again).
     pub fn is_finished(&self, spec: &RunSpec) -> bool {
-        self.result_path(spec).is_file()
+        matches!(self.read_result(spec), Ok(Some(_)))
     }
 
     /// The unfinished runs of a shard, in plan order.
@@ -306,6 +335,14 @@ impl Sweep {
         threads: usize,
         on: &(dyn Fn(Event) + Sync),
     ) -> Result<usize, SweepError> {
+        // Temporaries of writers killed mid-write (this process is the directory's only writer).
+        for d in [
+            self.dir.clone(),
+            self.dir.join("runs"),
+            self.dir.join("checkpoints"),
+        ] {
+            benthic_io::remove_stale_temporaries(&d);
+        }
         let todo = self.todo(shard);
         // Leftovers of a run finished just before a kill.
         for s in &self.plan.runs {
@@ -343,8 +380,15 @@ impl Sweep {
             Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Ok(None),
             Err(e) => return Err(io_err(&p)(e)),
         };
+        let again = "delete it to run the run again";
         let mut r: RunResult = serde_json::from_str(&text)
-            .map_err(|e| SweepError::Input(format!("invalid {}: {e}", p.display())))?;
+            .map_err(|e| SweepError::Input(format!("invalid {}: {e}; {again}", p.display())))?;
+        if let Err(what) = check_result(&r, self.plan.episodes) {
+            return Err(SweepError::Input(format!(
+                "invalid {}: {what}; {again}",
+                p.display()
+            )));
+        }
         // The report applies the plan's rule to the stored curve and gait, so it never depends
         // on which version of the rule wrote the file.
         r.converged =
@@ -353,7 +397,7 @@ impl Sweep {
                 .converged(r.greedy.gait, &r.averages, self.plan.base.average_window);
         if &r.spec != spec {
             return Err(SweepError::Input(format!(
-                "{} is not the result of run {} of this plan",
+                "{} is not the result of run {} of this plan; {again}",
                 p.display(),
                 spec.id
             )));
@@ -365,6 +409,47 @@ impl Sweep {
     pub fn report(&self) -> Result<Report, SweepError> {
         Ok(report(&self.plan, &self.results()?))
     }
+}
+
+/// Checks that a result read from a file is whole: `episodes` episodes, one reward and one
+/// running average per episode, finite numbers, the greedy episode's commands.
+fn check_result(r: &RunResult, episodes: usize) -> Result<(), String> {
+    if r.episodes != episodes || r.rewards.len() != episodes || r.averages.len() != episodes {
+        return Err(format!(
+            "{} episodes, {} rewards and {} running averages where the plan has {episodes} episodes",
+            r.episodes,
+            r.rewards.len(),
+            r.averages.len()
+        ));
+    }
+    let g = &r.greedy;
+    let numbers = [
+        r.final_reward,
+        r.final_average,
+        r.best_average,
+        r.best_reward,
+        r.seconds,
+        g.reward,
+        g.distance,
+        g.final_x,
+    ];
+    if !numbers
+        .iter()
+        .chain(&r.rewards)
+        .chain(&r.averages)
+        .all(|x| x.is_finite())
+    {
+        return Err("a number is not finite".into());
+    }
+    if g.steps != g.commands.len() || g.leg_switches >= g.steps.max(1) {
+        return Err(format!(
+            "greedy episode of {} steps with {} commands and {} leg switches",
+            g.steps,
+            g.commands.len(),
+            g.leg_switches
+        ));
+    }
+    Ok(())
 }
 
 /// Joins study directories of one plan (shards) into `out`: copies each finished run's result
@@ -419,11 +504,13 @@ pub fn merge(dirs: &[PathBuf], out: &Path) -> Result<Sweep, SweepError> {
             }
             Some(_) => {}
             None => {
-                // The most advanced checkpoint, if any.
+                // The most advanced checkpoint that loads, if any.
                 let best = sweeps
                     .iter()
                     .filter(|s| s.dir != target.dir && s.checkpoint_path(spec).is_file())
-                    .max_by_key(|s| s.done_episodes(spec));
+                    .filter_map(|s| Trainer::load(&s.checkpoint_path(spec)).ok().map(|t| (s, t)))
+                    .max_by_key(|(_, t)| t.episode)
+                    .map(|(s, _)| s);
                 if let Some(s) = best {
                     let src = s.checkpoint_path(spec);
                     let bytes = std::fs::read(&src).map_err(io_err(&src))?;

@@ -1,0 +1,236 @@
+//! Hostile input (issue 14): for any bytes, and for valid files with a few bytes changed, every
+//! reader (each format and detection) and `prepare` return `Ok` with finite numbers or an error
+//! of one line, never panic, and finish quickly. Plus the bad cases the fuzzers and the issue name.
+
+use benthic_kinematics::synth::{self, Rig};
+use benthic_kinematics::track::{self, Format, PrepareOptions, ReadOptions};
+use proptest::prelude::*;
+use std::time::{Duration, Instant};
+
+/// A generous bound: the files here are small, every call takes microseconds.
+const BOUND: Duration = Duration::from_secs(10);
+
+fn given() -> PrepareOptions {
+    PrepareOptions {
+        px_per_cm: Some(40.0),
+        fps: Some(27.5),
+        min_frames: 2,
+        ..PrepareOptions::default()
+    }
+}
+
+/// Every entry point on `text`; panics (fails the property) on a message of several lines, a
+/// non-finite result or a slow call.
+fn all_entry_points(text: &str) {
+    let formats = Format::ALL.into_iter().map(Some).chain([None]);
+    for f in formats {
+        let start = Instant::now();
+        match track::read_str("h.csv", text, f, &ReadOptions::default()) {
+            Err(e) => assert_one_line(&e.to_string()),
+            Ok(raw) => {
+                for o in [PrepareOptions::default(), given()] {
+                    match track::prepare(&raw, &o) {
+                        Err(e) => assert_one_line(&e.to_string()),
+                        Ok(t) => {
+                            assert!(t.fps.is_finite() && t.time.iter().all(|x| x.is_finite()));
+                            assert!(t
+                                .points
+                                .iter()
+                                .flatten()
+                                .all(|p| p.iter().all(|x| x.is_finite())));
+                        }
+                    }
+                }
+            }
+        }
+        assert!(start.elapsed() < BOUND, "{f:?} took {:?}", start.elapsed());
+    }
+}
+
+fn assert_one_line(m: &str) {
+    assert!(!m.is_empty() && !m.contains('\n'), "not one line: {m:?}");
+}
+
+/// Short valid files of every format (the first 40 frames of a synthetic track).
+fn seeds() -> Vec<String> {
+    let rig = Rig::default();
+    let sim = synth::simulate(&synth::default_individuals()[0], &rig, true);
+    let cut = |s: String| s.lines().take(45).collect::<Vec<_>>().join("\n") + "\n";
+    vec![
+        cut(synth::write_plain(&sim, &rig)),
+        cut(synth::write_kinovea(&sim, &rig)),
+        cut(synth::write_dlc(&sim, &rig)),
+    ]
+}
+
+/// Applies byte edits (position, byte, kind: replace, insert, delete) to `text`.
+fn mutate(text: &str, edits: &[(usize, u8, u8)]) -> String {
+    let mut b = text.as_bytes().to_vec();
+    for &(at, byte, kind) in edits {
+        if b.is_empty() {
+            b.push(byte);
+            continue;
+        }
+        let i = at % b.len();
+        match kind % 3 {
+            0 => b[i] = byte,
+            1 => b.insert(i, byte),
+            _ => {
+                b.remove(i);
+            }
+        }
+    }
+    String::from_utf8_lossy(&b).into_owned()
+}
+
+/// Bytes that matter to the readers, so random text reaches past the first check.
+fn interesting() -> impl Strategy<Value = u8> {
+    prop_oneof![
+        any::<u8>(),
+        prop::sample::select(b",;\t\n#.-0123456789eExyXY=()/_ ".to_vec()),
+    ]
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(256))]
+
+    #[test]
+    fn any_bytes_give_ok_or_one_line(data in prop::collection::vec(interesting(), 0..600)) {
+        all_entry_points(&String::from_utf8_lossy(&data));
+    }
+
+    #[test]
+    fn mutated_files_give_ok_or_one_line(
+        seed in 0..3usize,
+        edits in prop::collection::vec((any::<usize>(), interesting(), any::<u8>()), 1..12),
+    ) {
+        let seeds = seeds();
+        all_entry_points(&mutate(&seeds[seed], &edits));
+    }
+
+    #[test]
+    fn prefixes_of_files_give_ok_or_one_line(seed in 0..3usize, cut in any::<usize>()) {
+        let s = &seeds()[seed];
+        let mut n = cut % (s.len() + 1);
+        while !s.is_char_boundary(n) {
+            n -= 1;
+        }
+        all_entry_points(&s[..n]);
+    }
+}
+
+fn read(text: &str, f: Option<Format>) -> Result<track::RawTrack, String> {
+    track::read_str("h.csv", text, f, &ReadOptions::default()).map_err(|e| e.to_string())
+}
+
+const HEADER: &str = "frame,time_s,pelvis_x,pelvis_y,mouth_x,mouth_y,left_foot_x,left_foot_y,right_foot_x,right_foot_y";
+
+#[test]
+fn a_row_with_more_or_fewer_fields_than_the_header_is_refused() {
+    let more = format!("# units = cm\n{HEADER}\n0,0.0,1,2,1,4,0,1,2,1\n1,0.1,1,2,1,4,0,1,2,1,7\n");
+    let e = read(&more, None).unwrap_err();
+    assert_eq!(
+        e,
+        "h.csv: row 4, column 11: 11 fields where the header has 10"
+    );
+    let fewer = format!("# units = cm\n{HEADER}\n0,0.0,1,2,1,4,0,1,2\n");
+    let e = read(&fewer, None).unwrap_err();
+    assert_eq!(
+        e,
+        "h.csv: row 3, column right_foot_y: 9 fields where the header has 10"
+    );
+    let dlc = "scorer,S,S,S\nbodyparts,a,a,a\ncoords,x,y,likelihood\n0,1,2,0.9,5\n";
+    let e = read(dlc, None).unwrap_err();
+    assert_eq!(e, "h.csv: row 4, column 5: 5 fields where the header has 4");
+    let kinovea = "Time (ms);a/X;a/Y\n0;1;2\n40;1\n";
+    let e = read(kinovea, None).unwrap_err();
+    assert_eq!(
+        e,
+        "h.csv: row 3, column a/Y: 2 fields where the header has 3"
+    );
+}
+
+#[test]
+fn a_body_part_named_twice_is_refused() {
+    let plain = "# units = cm\nframe,time_s,a_x,a_y,a_x,a_y\n0,0,1,2,3,4\n";
+    let e = read(plain, None).unwrap_err();
+    assert!(e.contains("body part \"a\" is named twice"), "{e}");
+    let dlc = "scorer,S,S,S,S\nbodyparts,a,a,a,a\ncoords,x,y,likelihood,x\n0,1,2,0.9,5\n";
+    let e = read(dlc, None).unwrap_err();
+    assert!(e.contains("body part \"a\" is named twice"), "{e}");
+    // In the parts asked for.
+    let raw = read(&seeds()[0], None).unwrap();
+    let mut o = PrepareOptions::default();
+    o.parts.mouth = "pelvis".into();
+    let e = track::prepare(&raw, &o).unwrap_err().to_string();
+    assert!(
+        e.contains("\"pelvis\" is named twice in the parts list"),
+        "{e}"
+    );
+}
+
+#[test]
+fn dlc_likelihoods_outside_0_1_are_refused() {
+    for p in ["1.5", "-0.1"] {
+        let dlc = format!("scorer,S,S,S\nbodyparts,a,a,a\ncoords,x,y,likelihood\n0,1,2,{p}\n");
+        let e = read(&dlc, None).unwrap_err();
+        assert_eq!(
+            e,
+            format!("h.csv: row 4, column a likelihood: likelihood {p} is not in [0, 1]")
+        );
+    }
+}
+
+#[test]
+fn a_huge_jump_in_time_is_refused_before_the_grid_is_allocated() {
+    let mut text = format!("# units = cm\n{HEADER}\n");
+    for k in 0..30 {
+        let t = if k == 29 { 1e15 } else { k as f64 * 0.01 };
+        text.push_str(&format!("{k},{t},1,2,1,4,0,1,2,1\n"));
+    }
+    let raw = read(&text, None).unwrap();
+    let mut o = PrepareOptions {
+        max_gap: usize::MAX,
+        ..PrepareOptions::default()
+    };
+    let e = track::prepare(&raw, &o).unwrap_err().to_string();
+    assert!(e.contains("frames on the regular time grid"), "{e}");
+    o.max_gap = 5;
+    let e = track::prepare(&raw, &o).unwrap_err().to_string();
+    assert!(e.contains("consecutive missing frames"), "{e}");
+}
+
+#[test]
+fn bad_options_and_tiny_frame_rates_are_refused() {
+    let raw = read(&seeds()[2], None).unwrap();
+    for fps in [0.0, -1.0, f64::NAN, f64::INFINITY] {
+        let o = PrepareOptions {
+            fps: Some(fps),
+            px_per_cm: Some(40.0),
+            ..PrepareOptions::default()
+        };
+        let e = track::prepare(&raw, &o).unwrap_err().to_string();
+        assert!(e.starts_with("invalid fps"), "{e}");
+    }
+    // Frame numbers over a tiny frame rate: finite times or an error, never infinite ones.
+    for fps in [1e-300, f64::MIN_POSITIVE] {
+        let o = PrepareOptions {
+            fps: Some(fps),
+            px_per_cm: Some(40.0),
+            ..PrepareOptions::default()
+        };
+        match track::prepare(&raw, &o) {
+            Ok(t) => assert!(t.fps.is_finite() && t.time.iter().all(|x| x.is_finite())),
+            Err(e) => assert_one_line(&e.to_string()),
+        }
+    }
+    // One frame is not a track, whatever min_frames says.
+    let one = format!("# units = cm\n{HEADER}\n0,0.0,1,2,1,4,0,1,2,1\n");
+    let raw = read(&one, None).unwrap();
+    let o = PrepareOptions {
+        min_frames: 0,
+        ..PrepareOptions::default()
+    };
+    let e = track::prepare(&raw, &o).unwrap_err().to_string();
+    assert_eq!(e, "h.csv: frames: 1 found, at least 2 needed");
+}
