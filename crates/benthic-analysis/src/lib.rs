@@ -74,7 +74,7 @@ pub enum AnalysisError {
     #[error(transparent)]
     Model(#[from] benthic_model::ModelError),
     /// An analysis setting is out of range.
-    #[error("invalid {name} = {value}: expected {allowed}")]
+    #[error("invalid {name} = {}: expected {allowed}", benthic_model::show(*.value))]
     InvalidSetting {
         /// The setting.
         name: &'static str,

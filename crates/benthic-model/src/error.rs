@@ -1,10 +1,31 @@
 //! Errors of the model crate.
 
+/// A number as a user would write it in a message: the shortest form that reads back to the same
+/// value, in exponent form for very large or very small magnitudes, so that no message echoes 300
+/// digits of `1e308`.
+///
+/// ```
+/// assert_eq!(benthic_model::show(0.25), "0.25");
+/// assert_eq!(benthic_model::show(1e308), "1e308");
+/// assert_eq!(benthic_model::show(-3e-7), "-3e-7");
+/// ```
+pub fn show(x: f64) -> String {
+    if !x.is_finite() || x == 0.0 || (1e-4..1e6).contains(&x.abs()) {
+        format!("{x}")
+    } else {
+        format!("{x:e}")
+    }
+}
+
+fn show_ref(x: &f64) -> String {
+    show(*x)
+}
+
 /// What can go wrong when building or running the model.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum ModelError {
     /// A parameter is non-finite or out of range.
-    #[error("invalid {name} = {value}: expected {allowed}")]
+    #[error("invalid {name} = {}: expected {allowed}", show_ref(.value))]
     InvalidParameter {
         /// The parameter's name as the user writes it.
         name: &'static str,

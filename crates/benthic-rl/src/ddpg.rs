@@ -87,6 +87,32 @@ impl Default for DdpgConfig {
 }
 
 impl DdpgConfig {
+    /// The most memory an agent may take (bytes).
+    pub const MEMORY_BUDGET: u64 = 2_000_000_000;
+
+    /// The memory an agent of these settings takes (bytes, an upper estimate): actor and critic
+    /// with their targets, gradients and Adam moments (6 copies of the f32 parameters), the
+    /// activations of a minibatch, and the replay buffer.
+    pub fn memory_bytes(&self, obs_dim: usize, act_dim: usize) -> u64 {
+        let params = |sizes: &[usize]| -> u64 {
+            sizes
+                .windows(2)
+                .map(|w| (w[0] as u64 + 1) * w[1] as u64)
+                .sum()
+        };
+        let mut actor = vec![obs_dim];
+        actor.extend(&self.hidden);
+        actor.push(act_dim);
+        let mut critic = vec![obs_dim + act_dim];
+        critic.extend(&self.hidden);
+        critic.push(1);
+        let weights = params(&actor) + params(&critic);
+        let widest = self.hidden.iter().copied().max().unwrap_or(1) as u64;
+        let activations = 4 * self.batch_size as u64 * widest * self.hidden.len() as u64;
+        let transition = (2 * obs_dim + act_dim + 2) as u64;
+        4 * (6 * weights + activations + self.buffer_size as u64 * transition)
+    }
+
     /// Checks every setting.
     pub fn validate(&self) -> Result<(), RlError> {
         let bad = |name: &str, v: f64, want: &str| {
@@ -101,14 +127,15 @@ impl DdpgConfig {
                 self.hidden
             )));
         }
-        for (n, v) in [
-            ("actor_lr", self.actor_lr),
-            ("critic_lr", self.critic_lr),
-            ("adam_eps", self.adam_eps),
-        ] {
-            if !pos(v) {
-                return bad(n, v, "a finite number > 0");
+        for (n, v) in [("actor_lr", self.actor_lr), ("critic_lr", self.critic_lr)] {
+            // Adam's step is about the learning rate: past 1 every update throws the weights
+            // across the whole range of the tanh/ReLU units and training ends in NaN.
+            if !(pos(v) && v <= 1.0) {
+                return bad(n, v, "a learning rate in (0, 1]");
             }
+        }
+        if !pos(self.adam_eps) {
+            return bad("adam_eps", self.adam_eps, "a finite number > 0");
         }
         for (n, v) in [
             ("beta1", self.beta1),
@@ -137,12 +164,23 @@ impl DdpgConfig {
         if self.batch_size == 0 || self.batch_size > 100_000 {
             return bad("batch_size", self.batch_size as f64, "1 to 100000");
         }
-        if self.buffer_size < self.batch_size || self.buffer_size > 100_000_000 {
+        if self.buffer_size < self.batch_size || self.buffer_size > 10_000_000 {
             return bad(
                 "buffer_size",
                 self.buffer_size as f64,
-                "at least batch_size and at most 1e8",
+                "at least batch_size and at most 1e7 (about 600 MB)",
             );
+        }
+        let bytes = self.memory_bytes(4, 4);
+        if bytes > Self::MEMORY_BUDGET {
+            return Err(RlError::Config(format!(
+                "invalid hidden = {:?} with batch_size = {} and buffer_size = {}: the agent would need about {:.1} GB, at most {:.0} GB",
+                self.hidden,
+                self.batch_size,
+                self.buffer_size,
+                bytes as f64 / 1e9,
+                Self::MEMORY_BUDGET as f64 / 1e9
+            )));
         }
         if self.obs_scale.iter().any(|s| !s.is_finite()) {
             return Err(RlError::Config(format!(

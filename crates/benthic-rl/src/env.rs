@@ -141,18 +141,20 @@ impl Default for EnvConfig {
 impl EnvConfig {
     /// Checks every setting.
     pub fn validate(&self) -> Result<(), RlError> {
-        let finite = |name: &str, v: f64| {
-            if v.is_finite() {
+        let within = |name: &str, v: f64, bound: f64| {
+            if v.is_finite() && v.abs() <= bound {
                 Ok(())
             } else {
                 Err(RlError::Config(format!(
-                    "invalid {name} = {v}: expected a finite number"
+                    "invalid {name} = {}: expected a finite number in [-{bound}, {bound}]",
+                    benthic_model::show(v)
                 )))
             }
         };
-        finite("target_speed", self.target_speed)?;
-        finite("speed_weight", self.speed_weight)?;
-        finite("progress_weight", self.progress_weight)?;
+        // Speeds are of order 1 (units of omega L); weights of order 1 (the paper's 1:3 to 3:1).
+        within("target_speed", self.target_speed, 100.0)?;
+        within("speed_weight", self.speed_weight, 1e3)?;
+        within("progress_weight", self.progress_weight, 1e3)?;
         self.torque.validate("torque")?;
         self.omega.validate("omega")?;
         self.alpha0.validate("alpha0")?;
@@ -160,6 +162,13 @@ impl EnvConfig {
             return Err(RlError::Config(format!(
                 "invalid torque range [{}, {}]: expected 0 <= lo < hi",
                 self.torque.lo, self.torque.hi
+            )));
+        }
+        if self.torque.hi > 1e3 || self.omega.hi > 1e6 {
+            return Err(RlError::Config(format!(
+                "invalid torque or omega range (torque up to {}, omega up to {}): expected torque <= 1000 and omega <= 1e6 (the paper: T in [0, 1], omega in [1, 1000])",
+                benthic_model::show(self.torque.hi),
+                benthic_model::show(self.omega.hi)
             )));
         }
         if self.omega.lo <= 0.0 {
@@ -174,10 +183,13 @@ impl EnvConfig {
                 self.alpha0.lo, self.alpha0.hi
             )));
         }
-        if !(self.lateral_bound.is_finite() && self.lateral_bound > 0.0) {
+        if !(self.lateral_bound.is_finite()
+            && self.lateral_bound > 0.0
+            && self.lateral_bound <= 1e3)
+        {
             return Err(RlError::Config(format!(
-                "invalid lateral_bound = {}: expected a finite number > 0",
-                self.lateral_bound
+                "invalid lateral_bound = {}: expected a number in (0, 1000] (leg lengths)",
+                benthic_model::show(self.lateral_bound)
             )));
         }
         if self.max_steps == 0 || self.max_steps > 100_000 {

@@ -387,11 +387,16 @@ impl RigConfig {
                 "an offset shorter than the plate",
             ));
         }
-        if c.fit_frames < 2 {
+        // The fit uses frames after a transition, within one stance: more frames than a stance
+        // lasts would leave no window to fit (and a NaN speed).
+        let frames_per_stance = (c.fps / b.switching_frequency).floor();
+        if c.fit_frames < 2 || c.fit_frames as f64 > frames_per_stance {
             return Err(RobotError::invalid(
                 "camera.fit_frames",
                 c.fit_frames as f64,
-                "at least 2 frames",
+                &format!(
+                    "an integer in [2, {frames_per_stance}] (the frames of one stance at camera.fps)"
+                ),
             ));
         }
         let n = &self.noise;
@@ -403,10 +408,32 @@ impl RigConfig {
         if pr.gammas.is_empty() {
             return Err(RobotError::Config("protocol.gammas is empty".into()));
         }
-        for &g in &pr.gammas {
+        for (i, &g) in pr.gammas.iter().enumerate() {
             if !(g.is_finite() && (0.0..=2.0).contains(&g)) {
                 return Err(RobotError::invalid("gamma", g, "a finite number in [0, 2]"));
             }
+            if pr.gammas[..i].contains(&g) {
+                return Err(RobotError::invalid(
+                    "gamma",
+                    g,
+                    "each gamma once (it is listed twice)",
+                ));
+            }
+        }
+        // Memory: every trial keeps its camera frames and stances (about 10 kB a trial).
+        let kinds = usize::from(pr.rest) + usize::from(pr.flying);
+        let trials = pr.gammas.len() * kinds * pr.trials;
+        if trials > 20_000 {
+            return Err(RobotError::invalid(
+                "protocol.trials",
+                pr.trials as f64,
+                &format!(
+                    "at most 20000 trials in all ({} gammas x {kinds} starts x {} = {trials}, about {} MB)",
+                    pr.gammas.len(),
+                    pr.trials,
+                    trials / 100
+                ),
+            ));
         }
         if pr.trials == 0 || pr.trials > 10_000 {
             return Err(RobotError::invalid(

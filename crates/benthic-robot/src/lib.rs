@@ -44,7 +44,7 @@ pub mod rig;
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum RobotError {
     /// A parameter is non-finite or out of range.
-    #[error("invalid {name} = {value}: expected {allowed}")]
+    #[error("invalid {name} = {}: expected {allowed}", benthic_model::show(*.value))]
     InvalidParameter {
         /// The parameter's name as the config writes it.
         name: &'static str,

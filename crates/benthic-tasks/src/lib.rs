@@ -44,17 +44,7 @@ pub use error::{check_count, check_range, input, TaskError};
 /// The result type of every task.
 pub type Result<T, E = TaskError> = std::result::Result<T, E>;
 
-/// A number as a user would write it: shortest round-trip form, at most 6 significant digits for
-/// very large or very small magnitudes, so that messages never echo 300 digits.
-pub fn show(x: f64) -> String {
-    if !x.is_finite() || x == 0.0 || (1e-4..1e6).contains(&x.abs()) {
-        let s = format!("{x}");
-        if s.len() <= 20 {
-            return s;
-        }
-    }
-    format!("{x:.6e}")
-}
+pub use benthic_model::show;
 
 /// Parses a settings type from TOML text, naming the key and line of an error on one line.
 pub fn from_toml<T: serde::de::DeserializeOwned>(what: &str, text: &str) -> Result<T> {
