@@ -109,6 +109,25 @@ pub fn write_csv<T: Serialize>(
     write_atomic(path, &bytes)
 }
 
+/// Writes rows as CSV; with no rows, the header alone (taken from `sample`'s field names), so that
+/// an empty table is still a table and never a 0-byte file.
+pub fn write_csv_or_header<T: Serialize>(
+    path: &Path,
+    rows: &[T],
+    sample: &T,
+) -> Result<(), IoError> {
+    if !rows.is_empty() {
+        return write_csv(path, rows);
+    }
+    let bytes = csv_bytes(std::iter::once(sample)).map_err(|message| IoError::Serialise {
+        path: path.to_path_buf(),
+        message,
+    })?;
+    let text = String::from_utf8_lossy(&bytes);
+    let header = text.lines().next().unwrap_or("");
+    write_text(path, &format!("{header}\n"))
+}
+
 /// Writes a value as pretty JSON with a final newline.
 pub fn write_json<T: Serialize + ?Sized>(path: &Path, value: &T) -> Result<(), IoError> {
     let mut s = serde_json::to_string_pretty(value).map_err(|e| IoError::Serialise {
@@ -171,6 +190,36 @@ mod tests {
             .map(|e| e.unwrap().file_name())
             .collect();
         assert_eq!(names.len(), 1);
+    }
+
+    #[test]
+    fn an_empty_table_keeps_its_header() {
+        #[derive(Serialize)]
+        struct Row {
+            episode: u32,
+            reward: f64,
+        }
+        let dir = tempfile::tempdir().unwrap();
+        let p = dir.path().join("e.csv");
+        let sample = Row {
+            episode: 0,
+            reward: 0.0,
+        };
+        write_csv_or_header(&p, &[], &sample).unwrap();
+        assert_eq!(std::fs::read_to_string(&p).unwrap(), "episode,reward\n");
+        write_csv_or_header(
+            &p,
+            &[Row {
+                episode: 3,
+                reward: 1.5,
+            }],
+            &sample,
+        )
+        .unwrap();
+        assert_eq!(
+            std::fs::read_to_string(&p).unwrap(),
+            "episode,reward\n3,1.5\n"
+        );
     }
 
     #[test]

@@ -22,7 +22,15 @@ pub fn write_outputs(r: &TrainResult, out: &Path) -> Result<(Written, serde_json
     write_csv(&curve_csv, &t.curve)?;
     w.push(curve_csv);
     let eval_csv = out.join("evaluations.csv");
-    write_csv(&eval_csv, &t.evaluations)?;
+    let sample = benthic_rl::train::EvalRecord {
+        episode: 0,
+        reward: 0.0,
+        steps: 0,
+        distance: 0.0,
+        mean_torque: 0.0,
+        gait: GaitKind::NoLocomotion,
+    };
+    benthic_io::write_csv_or_header(&eval_csv, &t.evaluations, &sample)?;
     w.push(eval_csv);
     save_figure(
         &mut w,

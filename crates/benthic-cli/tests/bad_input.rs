@@ -1,0 +1,332 @@
+//! The bad-input table: one row per class of hostile input that once broke the README's promise
+//! (exit code 2 and one clear line; never a panic, a hang, a runaway allocation or a NaN result
+//! with exit 0). Each row is a command, the exit code it must give, and a fragment of its message.
+
+use assert_cmd::Command;
+use std::path::Path;
+use std::time::{Duration, Instant};
+
+fn benthic() -> Command {
+    Command::cargo_bin("benthic").unwrap()
+}
+
+/// A file in `dir` with `text`, as a path argument.
+fn file(dir: &Path, name: &str, text: &str) -> String {
+    let p = dir.join(name);
+    std::fs::write(&p, text).unwrap();
+    p.display().to_string()
+}
+
+#[test]
+fn every_class_of_bad_input_exits_2_with_one_line() {
+    let dir = tempfile::tempdir().unwrap();
+    let d = dir.path();
+    let out = |name: &str| d.join(name).display().to_string();
+    let train_cfg = |name: &str, text: &str| file(d, name, text);
+    let rows: Vec<(&str, Vec<String>, &str)> = vec![
+        // Figure code once hung on absurd ranges: the values are refused before any drawing.
+        (
+            "huge torque",
+            vec![
+                "simulate".into(),
+                "--gamma".into(),
+                "1e308".into(),
+                "--steps".into(),
+                "3".into(),
+                "--out".into(),
+                out("s1"),
+            ],
+            "invalid gamma = 1e308",
+        ),
+        (
+            "absurd target speed",
+            vec![
+                "train".into(),
+                "--config".into(),
+                train_cfg("t1.toml", "[env]\ntarget_speed = 1e308\n"),
+                "--out".into(),
+                out("t1"),
+            ],
+            "invalid target_speed = 1e308",
+        ),
+        // Memory: every size follows from the memory it implies.
+        (
+            "huge networks",
+            vec![
+                "train".into(),
+                "--config".into(),
+                train_cfg("t2.toml", "[agent]\nhidden = [100000, 100000]\n"),
+                "--out".into(),
+                out("t2"),
+            ],
+            "GB",
+        ),
+        (
+            "huge replay buffer",
+            vec![
+                "train".into(),
+                "--config".into(),
+                train_cfg("t3.toml", "[agent]\nbuffer_size = 100000000\n"),
+                "--out".into(),
+                out("t3"),
+            ],
+            "invalid buffer_size",
+        ),
+        (
+            "too many samples",
+            vec![
+                "simulate".into(),
+                "--steps".into(),
+                "100000".into(),
+                "--samples-per-step".into(),
+                "10000".into(),
+                "--out".into(),
+                out("s2"),
+            ],
+            "samples",
+        ),
+        (
+            "too many steps",
+            vec![
+                "iterate".into(),
+                "--gamma".into(),
+                "0.1".into(),
+                "--steps".into(),
+                "10000000".into(),
+            ],
+            "invalid steps = 10000000",
+        ),
+        (
+            "too many orbit points",
+            vec![
+                "orbit-diagram".into(),
+                "--samples".into(),
+                "1000000".into(),
+                "--out".into(),
+                out("o1"),
+            ],
+            "points",
+        ),
+        (
+            "too many robot trials",
+            vec![
+                "robot".into(),
+                "--trials".into(),
+                "10000".into(),
+                "--out".into(),
+                out("r1"),
+            ],
+            "at most 20000 trials",
+        ),
+        // Unbounded parameters once gave NaN results with exit 0.
+        (
+            "huge drag in the map",
+            vec![
+                "iterate".into(),
+                "--gamma".into(),
+                "0.1".into(),
+                "--kappa".into(),
+                "1e308".into(),
+            ],
+            "invalid kappa = 1e308",
+        ),
+        (
+            "huge drag in the basins",
+            vec![
+                "basins".into(),
+                "--kappa".into(),
+                "1e308".into(),
+                "--out".into(),
+                out("b1"),
+            ],
+            "invalid kappa = 1e308",
+        ),
+        (
+            "huge torque in the fixed points",
+            vec!["fixed-points".into(), "--gamma".into(), "1e308".into()],
+            "invalid gamma = 1e308",
+        ),
+        // Errors name the value the user gave.
+        (
+            "negative drag",
+            vec![
+                "drag".into(),
+                "--kappa".into(),
+                "-1".into(),
+                "--out".into(),
+                out("d1"),
+            ],
+            "invalid kappa = -1",
+        ),
+        (
+            "absurd learning rate",
+            vec![
+                "train".into(),
+                "--config".into(),
+                train_cfg("t4.toml", "[agent]\nactor_lr = 1e30\n"),
+                "--out".into(),
+                out("t4"),
+            ],
+            "invalid actor_lr = 1e30",
+        ),
+        // Settings are never ignored silently.
+        (
+            "range with param gamma",
+            vec![
+                "bifurcation".into(),
+                "--range".into(),
+                "1".into(),
+                "2".into(),
+                "--out".into(),
+                out("f1"),
+            ],
+            "the range is for param = alpha0",
+        ),
+        (
+            "resume with a config",
+            vec![
+                "train".into(),
+                "--resume".into(),
+                "--config".into(),
+                train_cfg("t5.toml", ""),
+                "--out".into(),
+                out("t5"),
+            ],
+            "keeps the checkpoint's settings",
+        ),
+        // The robot rig.
+        (
+            "fit window longer than a stance",
+            vec![
+                "robot".into(),
+                "--config".into(),
+                file(d, "rig.toml", "[camera]\nfit_frames = 1000000\n"),
+                "--out".into(),
+                out("r2"),
+            ],
+            "invalid camera.fit_frames = 1e6",
+        ),
+        (
+            "a gamma listed twice",
+            vec![
+                "robot".into(),
+                "--gammas".into(),
+                "0.1,0.1,0.1".into(),
+                "--out".into(),
+                out("r3"),
+            ],
+            "listed twice",
+        ),
+        // A study directory without (or with a corrupt) sweep.json.
+        (
+            "no study to resume",
+            vec!["study".into(), "--out".into(), out("empty-study")],
+            "no sweep.json",
+        ),
+        (
+            "too many threads",
+            vec![
+                "study".into(),
+                "--study".into(),
+                "hyperparameters".into(),
+                "--threads".into(),
+                "4096".into(),
+                "--out".into(),
+                out("st1"),
+            ],
+            "invalid --threads 4096",
+        ),
+        // Messages: the argument parser's errors on one line, -inf reaching the settings, short numbers.
+        (
+            "unknown option",
+            vec![
+                "fixed-points".into(),
+                "--gamma".into(),
+                "0.1".into(),
+                "--frobnicate".into(),
+            ],
+            "unexpected argument '--frobnicate'",
+        ),
+        (
+            "missing option",
+            vec!["fixed-points".into()],
+            "--gamma <GAMMA>",
+        ),
+        (
+            "negative infinity",
+            vec!["fixed-points".into(), "--gamma".into(), "-inf".into()],
+            "invalid gamma = -inf",
+        ),
+        (
+            "an output folder that cannot be made",
+            vec![
+                "bifurcation".into(),
+                "--out".into(),
+                "/proc/benthic-cannot".into(),
+            ],
+            "/proc/benthic-cannot",
+        ),
+    ];
+    std::fs::create_dir_all(d.join("empty-study")).unwrap();
+    let mut failures = Vec::new();
+    for (class, args, fragment) in &rows {
+        let started = Instant::now();
+        let r = benthic()
+            .args(args)
+            .timeout(Duration::from_secs(60))
+            .output()
+            .unwrap();
+        let err = String::from_utf8_lossy(&r.stderr);
+        let lines = err.trim().lines().count();
+        if r.status.code() != Some(2) || lines != 1 || !err.contains(fragment) {
+            failures.push(format!(
+                "{class}: {args:?} gave exit {:?} and {lines} line(s): {err}",
+                r.status.code()
+            ));
+        }
+        assert!(
+            started.elapsed() < Duration::from_secs(30),
+            "{class} took {:?}",
+            started.elapsed()
+        );
+    }
+    assert!(
+        failures.is_empty(),
+        "{} of {} rows failed:\n{}",
+        failures.len(),
+        rows.len(),
+        failures.join("\n")
+    );
+}
+
+/// A closed pipe (`benthic iterate ... | head -1`) ends the command quietly, without a panic.
+#[test]
+fn a_closed_pipe_exits_quietly() {
+    use std::io::Read;
+    use std::process::{Command as Std, Stdio};
+    let bin = assert_cmd::cargo::cargo_bin("benthic");
+    let mut child = Std::new(bin)
+        .args(["iterate", "--gamma", "0.1", "--steps", "200000"])
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let mut first = [0u8; 16];
+    child
+        .stdout
+        .as_mut()
+        .unwrap()
+        .read_exact(&mut first)
+        .unwrap();
+    drop(child.stdout.take());
+    let mut err = String::new();
+    child
+        .stderr
+        .take()
+        .unwrap()
+        .read_to_string(&mut err)
+        .unwrap();
+    let status = child.wait().unwrap();
+    assert!(status.success(), "{status:?}: {err}");
+    assert!(!err.contains("panicked"), "{err}");
+}
