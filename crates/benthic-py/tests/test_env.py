@@ -217,7 +217,7 @@ def test_render_rgb_array():
         ({"max_steps": 2.5}, r"invalid max_steps = 2.5: expected an integer 1 to 100000"),
         ({"max_steps": True}, r"invalid max_steps = True"),
         ({"max_steps": -3}, r"invalid max_steps = -3"),
-        ({"lateral_bound": -1.0}, r"invalid lateral_bound = -1: expected a finite number > 0"),
+        ({"lateral_bound": -1.0}, r"invalid lateral_bound = -1: expected a number in \(0, 1000\] \(leg lengths\)"),
         ({"target_speed": "fast"}, r"invalid target_speed = 'fast': expected a finite number"),
         ({"target_speed": float("nan")}, r"invalid target_speed = NaN: expected a finite number"),
         ({"torque": (1.0, 0.0)}, r"invalid torque range \[1, 0\]"),

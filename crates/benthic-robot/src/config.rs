@@ -305,8 +305,13 @@ impl RigConfig {
     /// Parses a TOML file's text.
     pub fn from_toml(text: &str) -> Result<Self, RobotError> {
         // The message alone: the error's own rendering spans several lines.
-        let c: RigConfig =
-            toml::from_str(text).map_err(|e| RobotError::Config(e.message().to_string()))?;
+        let c: RigConfig = toml::from_str(text).map_err(|e| {
+            let line = e.span().map_or(String::new(), |s| {
+                let n = text[..s.start.min(text.len())].matches('\n').count() + 1;
+                format!(" (line {n})")
+            });
+            RobotError::Config(format!("{}{line}", e.message().replace('\n', " ")))
+        })?;
         c.validate()?;
         Ok(c)
     }
