@@ -241,6 +241,11 @@ struct Saved {
     best_greedy: Option<(EvalRecord, Mlp<f32>)>,
 }
 
+/// A message on one line: what a parser quotes of a file may hold line breaks.
+pub(crate) fn one_line(e: &impl std::fmt::Display) -> String {
+    e.to_string().replace('\n', "\\n").replace('\r', "\\r")
+}
+
 /// The first bytes of a checkpoint file.
 pub const CHECKPOINT_MAGIC: [u8; 8] = *b"BNTHCKPT";
 
@@ -628,7 +633,7 @@ impl Trainer {
             .with_fixint_encoding()
             .with_limit(payload.len() as u64)
             .deserialize(payload)
-            .map_err(|e| format!("unreadable state ({e})"))?;
+            .map_err(|e| format!("unreadable state ({})", one_line(&e)))?;
         s.config
             .validate()
             .map_err(|e| format!("its settings: {e}"))?;

@@ -251,7 +251,8 @@ fn load_names_the_file_and_the_way_forward() {
 fn policies_that_do_not_fit_are_refused() {
     let good: Policy = serde_json::from_str(policy_json()).unwrap();
     good.check().unwrap();
-    let cases: [(fn(&mut Policy), &str); 5] = [
+    type Edit = fn(&mut Policy);
+    let cases: [(Edit, &str); 5] = [
         (|p| { p.actor.params.pop(); }, "actor: 30 parameters where layer sizes [4, 3, 4] need 31"),
         (|p| p.actor.shape.sizes = vec![], "actor: layer sizes []: expected two to 1000 widths in 1..=100000"),
         (|p| p.actor.shape.sizes = vec![5, 3, 4], "actor: layer sizes [5, 3, 4] do not fit the environment: expected 4 inputs and 4 outputs"),
@@ -332,4 +333,13 @@ fn an_edited_plan_is_refused() {
         e.contains("its runs are not the ones its settings plan"),
         "{e}"
     );
+}
+
+#[test]
+fn a_quoted_line_break_in_a_study_file_stays_on_one_line() {
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::write(dir.path().join("sweep.json"), "{\"study\": \"a\\nb\"}").unwrap();
+    let e = Sweep::open(dir.path()).unwrap_err().to_string();
+    assert_one_line(&e);
+    assert!(e.contains("a\\nb"), "{e}");
 }

@@ -45,13 +45,18 @@ pub struct RolloutResult {
 
 /// A policy from the text of a `policy.json`, checked against its environment.
 pub fn parse_policy(name: &str, text: &str) -> Result<Policy> {
-    let policy: Policy =
-        serde_json::from_str(text).map_err(|e| input(format!("invalid policy {name}: {e}")))?;
+    let policy: Policy = serde_json::from_str(text)
+        .map_err(|e| input(format!("invalid policy {name}: {}", one_line(&e))))?;
     // Its environment, and an actor that fits it (sizes, parameter count, finite values).
     policy
         .check()
         .map_err(|e| input(format!("invalid policy {name}: {e}")))?;
     Ok(policy)
+}
+
+/// A parser's message on one line: the values it quotes may hold line breaks.
+fn one_line(e: &impl std::fmt::Display) -> String {
+    e.to_string().replace('\n', "\\n").replace('\r', "\\r")
 }
 
 #[derive(Deserialize)]
@@ -72,8 +77,9 @@ pub fn parse_actions(name: &str, text: &str) -> Result<Vec<StepCommand>> {
     for (i, row) in r.deserialize::<ActionRow>().enumerate() {
         let row = row.map_err(|e| {
             input(format!(
-                "invalid actions {name} row {}: {e} (expected columns torque, omega, alpha0, leg)",
-                i + 1
+                "invalid actions {name} row {}: {} (expected columns torque, omega, alpha0, leg)",
+                i + 1,
+                one_line(&e)
             ))
         })?;
         for (field, v) in [

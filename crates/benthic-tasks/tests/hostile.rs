@@ -191,3 +191,83 @@ fn a_policy_that_does_not_fit_its_environment_is_refused_naming_the_file() {
         "invalid policy policy.json: actor: 31 parameters where layer sizes [4, 2, 4] need 22"
     );
 }
+
+/// Writes the committed seed corpus of the fuzz targets (`fuzz/seeds/<target>/`): small valid
+/// files of every format. Run by hand when a format changes:
+/// `cargo test -p benthic-tasks --test hostile -- --ignored write_fuzz_seeds`.
+#[test]
+#[ignore]
+fn write_fuzz_seeds() {
+    use benthic_kinematics::synth::{self, Rig};
+    use benthic_rl::study::{Plan, Study, Sweep};
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../fuzz/seeds");
+    let put = |target: &str, name: &str, bytes: &[u8]| {
+        let d = root.join(target);
+        std::fs::create_dir_all(&d).unwrap();
+        std::fs::write(d.join(name), bytes).unwrap();
+    };
+    // Tracks: the first 30 frames of a noisy synthetic track in each format.
+    let rig = Rig::default();
+    let sim = synth::simulate(&synth::default_individuals()[0], &rig, true);
+    let cut = |s: String| s.lines().take(34).collect::<Vec<_>>().join("\n") + "\n";
+    let tracks = [
+        ("plain", cut(synth::write_plain(&sim, &rig))),
+        ("kinovea", cut(synth::write_kinovea(&sim, &rig))),
+        ("dlc", cut(synth::write_dlc(&sim, &rig))),
+    ];
+    for (f, text) in &tracks {
+        put(&format!("track_{f}"), &format!("{f}.csv"), text.as_bytes());
+        put("track_detect", &format!("{f}.csv"), text.as_bytes());
+    }
+    put("train_toml", "train.toml", seeds()[0].as_bytes());
+    put("robot_toml", "rig.toml", seeds()[1].as_bytes());
+    put("study_toml", "study.toml", seeds()[2].as_bytes());
+    put("policy_json", "policy.json", seeds()[3].as_bytes());
+    put("actions_csv", "actions.csv", seeds()[4].as_bytes());
+    // A checkpoint of a tiny run, as it is and (first byte odd) as a payload to seal.
+    let mut c = TrainConfig {
+        episodes: 2,
+        eval_every: 1,
+        ..TrainConfig::default()
+    };
+    c.env.max_steps = 4;
+    c.agent.hidden = vec![3];
+    c.agent.batch_size = 2;
+    c.agent.buffer_size = 4;
+    let mut t = Trainer::new(c).unwrap();
+    t.run(None, |_, _| {}).unwrap();
+    let ck = t.to_bytes().unwrap();
+    put("checkpoint", "checkpoint.bin", &ck);
+    let payload = [&[1u8][..], &ck[benthic_rl::train::CHECKPOINT_HEADER..]].concat();
+    put("checkpoint", "payload.bin", &payload);
+    // A study directory: the plan of the fuzz target, a result of its first run, a checkpoint.
+    let plan = Plan::new(Study::RewardWeights, TrainConfig::default(), Some(3), 1).unwrap();
+    let dir = tempfile_dir();
+    let s = Sweep::create(&dir, plan.clone()).unwrap();
+    s.run_one(&plan.runs[0], &|_| {}).unwrap();
+    let result = std::fs::read(s.result_path(&plan.runs[0])).unwrap();
+    put(
+        "study_dir",
+        "sweep.json",
+        &[&[0u8][..], plan.to_json().as_bytes()].concat(),
+    );
+    put("study_dir", "run.json", &[&[1u8][..], &result].concat());
+    put("study_dir", "checkpoint.bin", &[&[2u8][..], &ck].concat());
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+fn tempfile_dir() -> std::path::PathBuf {
+    let d = std::env::temp_dir().join(format!("benthic-seeds-{}", std::process::id()));
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+/// Found by the fuzzer (policy_json): serde's message quoted a string with a line break.
+#[test]
+fn a_quoted_line_break_stays_on_one_line() {
+    let text = seeds()[3].replacen("\"linear\"", "\"\\n\"", 1);
+    assert_ne!(text, seeds()[3]);
+    let e = parse_policy("policy.json", &text).unwrap_err().to_string();
+    assert_one_line(&e);
+    assert!(e.contains("unknown variant `\\n`"), "{e}");
+}

@@ -28,7 +28,7 @@
 use super::report::best_average;
 use super::{io_err, report, Plan, Report, RunSpec, Shard, SweepError, FORMAT};
 use crate::gait::{classify, GaitKind, StepSummary};
-use crate::train::Trainer;
+use crate::train::{one_line, Trainer};
 use crate::RlError;
 use benthic_model::engine::StepCommand;
 use rayon::prelude::*;
@@ -219,8 +219,9 @@ impl Sweep {
                 manifest.display()
             ))
         })?;
-        let plan: Plan = serde_json::from_str(&text)
-            .map_err(|e| SweepError::Input(format!("invalid {}: {e}", manifest.display())))?;
+        let plan: Plan = serde_json::from_str(&text).map_err(|e| {
+            SweepError::Input(format!("invalid {}: {}", manifest.display(), one_line(&e)))
+        })?;
         // Settings added to the configuration since the sweep was planned take their defaults,
         // so finished sweeps stay readable; `create` still refuses to mix plans.
         if plan.format != FORMAT {
@@ -381,8 +382,13 @@ impl Sweep {
             Err(e) => return Err(io_err(&p)(e)),
         };
         let again = "delete it to run the run again";
-        let mut r: RunResult = serde_json::from_str(&text)
-            .map_err(|e| SweepError::Input(format!("invalid {}: {e}; {again}", p.display())))?;
+        let mut r: RunResult = serde_json::from_str(&text).map_err(|e| {
+            SweepError::Input(format!(
+                "invalid {}: {}; {again}",
+                p.display(),
+                one_line(&e)
+            ))
+        })?;
         if let Err(what) = check_result(&r, self.plan.episodes) {
             return Err(SweepError::Input(format!(
                 "invalid {}: {what}; {again}",
