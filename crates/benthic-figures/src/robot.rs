@@ -10,7 +10,12 @@ use plotters::coord::Shift;
 use plotters::prelude::*;
 
 /// The little skate's steady speeds (paper Discussion: v* in [1.1, 1.26]).
-const SKATE_BAND: (f64, f64) = (1.1, 1.26);
+fn skate_band() -> (f64, f64) {
+    (
+        benthic_paper::paper("skate_speed_low"),
+        benthic_paper::paper("skate_speed_high"),
+    )
+}
 
 /// A trajectory for an inset: centre of mass and footsteps in leg lengths.
 struct Inset {
@@ -130,7 +135,7 @@ impl Figure for Fig6c {
         let band = RGBColor(120, 170, 230);
         chart
             .draw_series(std::iter::once(Rectangle::new(
-                [(x0, SKATE_BAND.0), (x1, SKATE_BAND.1)],
+                [(x0, skate_band().0), (x1, skate_band().1)],
                 band.mix(0.3).filled(),
             )))
             .map_err(perr)?

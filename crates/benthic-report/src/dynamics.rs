@@ -37,12 +37,13 @@ pub fn drag(out: &Path, _quick: bool) -> Result<Vec<Entry>> {
     let mut table = String::from("| sweep model | critical kappa (cusp) | gamma at cusp | v* at cusp | Cd for the default skate body | paper |\n|---|---|---|---|---|---|\n");
     for (s, c) in &crit.by_sweep {
         table += &format!(
-            "| {} | {:.12} | {:.10} | {:.10} | {:.4} | Cd ~ 1.08 |\n",
+            "| {} | {:.12} | {:.10} | {:.10} | {:.4} | Cd ~ {} |\n",
             s,
             c.kappa,
             c.gamma,
             c.v,
-            body.cd_for_kappa(c.kappa)
+            body.cd_for_kappa(c.kappa),
+            crate::paper::PAPER_CRITICAL_CD
         );
     }
     let mut w = Written::default();

@@ -2,7 +2,7 @@
 //! `best_episode.csv`, `greedy_episode.csv` (columns in `StepRow`), `policy.json`,
 //! `policy_final.json`, `config.toml`, `summary.json` and the learning figures.
 
-use crate::paper::{data_files, Entry};
+use crate::paper::{count, data_files, Entry};
 use crate::{save_figure, Result, Written};
 use benthic_figures::learning::{learned_on_diagram, ControlsFigure, CurveFigure, PathsFigure};
 use benthic_io::{write_csv, write_json, write_text};
@@ -65,7 +65,11 @@ pub fn write_outputs(r: &TrainResult, out: &Path) -> Result<(Written, serde_json
         "seed": t.config.seed,
         "first_episode": t.first_seen.iter().map(|(k, e)| (k.name().to_string(), json!(e))).collect::<serde_json::Map<_, _>>(),
         "first_evaluation": t.first_seen_greedy.iter().map(|(k, e)| (k.name().to_string(), json!(e))).collect::<serde_json::Map<_, _>>(),
-        "paper_first_episode": {"one-legged": 4, "two-legged": 200, "alternating-periodic": 600},
+        "paper_first_episode": {
+            "one-legged": count("episode_one_legged"),
+            "two-legged": count("episode_two_legged"),
+            "alternating-periodic": count("episode_alternating"),
+        },
         "best_evaluation": t.best_greedy.as_ref().map(|(e, _)| json!(e)),
         "final_average": t.curve.last().map(|e| e.average),
     });
@@ -191,11 +195,14 @@ pub fn entries(out: &Path, quick: bool) -> Result<Vec<Entry>> {
         .collect::<Vec<_>>()
         .join("\n");
     let body = format!(
-        "{} episodes (seed {}), {} environment steps, one DDPG update per step; the greedy (noise-free) policy evaluated every {} episodes.\n\n| gait | first training episode (with exploration noise) | first greedy evaluation |\n|---|---|---|\n{firsts}\n\nPaper: one-legged by episode ~4, two-legged by ~200, alternating periodic by ~600.\n\nSummary:\n\n```json\n{}\n```\n",
+        "{} episodes (seed {}), {} environment steps, one DDPG update per step; the greedy (noise-free) policy evaluated every {} episodes.\n\n| gait | first training episode (with exploration noise) | first greedy evaluation |\n|---|---|---|\n{firsts}\n\nPaper: one-legged by episode ~{}, two-legged by ~{}, alternating periodic by ~{}.\n\nSummary:\n\n```json\n{}\n```\n",
         t.episode,
         t.config.seed,
         t.env_steps,
         t.config.eval_every,
+        count("episode_one_legged"),
+        count("episode_two_legged"),
+        count("episode_alternating"),
         serde_json::to_string_pretty(&summary)?
     );
     Ok(vec![

@@ -1,7 +1,7 @@
 //! The files of a learning study: `runs.csv` (one row per run, columns in `CsvRow`),
 //! `report.json`, `report.md` (the counts beside the paper's) and the study figures.
 
-use crate::paper::{data_files, Entry};
+use crate::paper::{count, data_files, paper, Entry};
 use crate::{save_figure, Result, Written};
 use benthic_figures::study::{CurvesFigure, TableFigure};
 use benthic_io::{write_csv, write_json, write_text};
@@ -193,6 +193,16 @@ fn group_row(g: &Group) -> String {
 
 const GROUP_HEAD: &str = "| parameter | value | runs | converged | alternating | two-legged irregular | one-legged | no locomotion | mean final running average | best greedy reward (run) |\n|---|---|---|---|---|---|---|---|---|---|\n";
 
+/// The paper's typical first episodes, "~4 / ~200 / ~600".
+fn typical_first() -> String {
+    format!(
+        "~{} / ~{} / ~{}",
+        count("episode_one_legged"),
+        count("episode_two_legged"),
+        count("episode_alternating")
+    )
+}
+
 /// The report as Markdown.
 pub fn markdown(r: &Report) -> String {
     let mut s = format!(
@@ -207,41 +217,52 @@ pub fn markdown(r: &Report) -> String {
     s += "## Beside the paper\n\n| quantity | here | paper |\n|---|---|---|\n";
     if let Some(hp) = &r.hyperparameters {
         s += &format!(
-            "| hyperparameter runs converged | {} | 17 of 27 (63 %) |\n| converged at learning rate 5e-2 | {} | 0 of 9 |\n",
+            "| hyperparameter runs converged | {} | {} |\n| converged at learning rate 5e-2 | {} | {} of {} |\n",
             frac(hp.total.converged, hp.total.runs),
-            frac(hp.at_lr_5e_2.converged, hp.at_lr_5e_2.runs)
+            frac(count("hyperparameter_converged"), count("hyperparameter_runs")),
+            frac(hp.at_lr_5e_2.converged, hp.at_lr_5e_2.runs),
+            count("lr_5e-2_converged"),
+            count("lr_5e-2_runs")
         );
     }
     if let Some(rw) = &r.reward_weights {
         if let Some(b) = &rw.best_weighting {
             s += &format!(
-                "| runs converged, best weighting ({}) | {} | 16 of 20 (80 %) |\n",
+                "| runs converged, best weighting ({}) | {} | {} |\n",
                 b.value,
-                frac(b.converged, b.runs)
+                frac(b.converged, b.runs),
+                frac(count("weights_best_converged"), count("weights_runs"))
             );
         }
         s += &format!(
-            "| runs converged, all weightings | {} | 16 of 20 if the 20 are the whole reward study |\n",
-            frac(rw.total.converged, rw.total.runs)
+            "| runs converged, all weightings | {} | {} of {} if the {} are the whole reward study |\n",
+            frac(rw.total.converged, rw.total.runs),
+            count("weights_best_converged"),
+            count("weights_runs"),
+            count("weights_runs")
         );
     }
     s += &format!(
-        "| greedy policy alternating, all runs | {} | 70 % of ~50 |\n| runs converged, all | {} | - |\n",
+        "| greedy policy alternating, all runs | {} | {:.0} % of ~{} |\n| runs converged, all | {} | - |\n",
         frac(r.overall.alternating, r.overall.runs),
+        100.0 * paper("alternating_fraction"),
+        count("total_runs"),
         frac(r.overall.converged, r.overall.runs)
     );
     s += &format!(
-        "| median first episode: one-legged / two-legged irregular / alternating periodic | {} / {} / {} | ~4 / ~200 / ~600 (typical run) |\n\n",
+        "| median first episode: one-legged / two-legged irregular / alternating periodic | {} / {} / {} | {} (typical run) |\n\n",
         first(&r.overall, GaitKind::OneLegged),
         first(&r.overall, GaitKind::TwoLeggedIrregular),
-        first(&r.overall, GaitKind::AlternatingPeriodic)
+        first(&r.overall, GaitKind::AlternatingPeriodic),
+        typical_first()
     );
     s.truncate(s.len() - 1);
     s += &format!(
-        "| median first greedy evaluation: one-legged / two-legged irregular / alternating periodic | {} / {} / {} | ~4 / ~200 / ~600 (typical run) |\n\n",
+        "| median first greedy evaluation: one-legged / two-legged irregular / alternating periodic | {} / {} / {} | {} (typical run) |\n\n",
         first_in(&r.overall.median_first_seen_greedy, GaitKind::OneLegged),
         first_in(&r.overall.median_first_seen_greedy, GaitKind::TwoLeggedIrregular),
-        first_in(&r.overall.median_first_seen_greedy, GaitKind::AlternatingPeriodic)
+        first_in(&r.overall.median_first_seen_greedy, GaitKind::AlternatingPeriodic),
+        typical_first()
     );
     s += "Counts by the greedy (noise-free) policy's gait at the end of each run; \"alternating\" is the gait alone, \"converged\" adds the curve condition.\n\n";
     if let Some(hp) = &r.hyperparameters {

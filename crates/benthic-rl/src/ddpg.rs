@@ -117,7 +117,8 @@ impl DdpgConfig {
     pub fn validate(&self) -> Result<(), RlError> {
         let bad = |name: &str, v: f64, want: &str| {
             Err(RlError::Config(format!(
-                "invalid {name} = {v}: expected {want}"
+                "invalid {name} = {}: expected {want}",
+                benthic_model::show(v)
             )))
         };
         let pos = |v: f64| v.is_finite() && v > 0.0;

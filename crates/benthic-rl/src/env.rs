@@ -89,7 +89,8 @@ impl Range {
         } else {
             Err(RlError::Config(format!(
                 "invalid {name} range [{}, {}]: expected finite lo < hi (lo > 0 for log scaling)",
-                self.lo, self.hi
+                benthic_model::show(self.lo),
+                benthic_model::show(self.hi)
             )))
         }
     }
@@ -380,7 +381,7 @@ mod tests {
             (0.6, 1.5, 1.2),
         ] {
             let cfg = EnvConfig {
-                lateral_bound: 1e9,
+                lateral_bound: 1e3,
                 max_steps: 40,
                 ..EnvConfig::default()
             };

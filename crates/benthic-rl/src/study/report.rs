@@ -285,19 +285,26 @@ pub struct PaperNumbers {
 
 impl Default for PaperNumbers {
     fn default() -> Self {
+        use benthic_paper::{count, paper};
         PaperNumbers {
-            hyperparameters_converged: (17, 27),
-            converged_at_lr_5e_2: (0, 9),
-            reward_weights_best: (16, 20),
-            alternating_share: 0.70,
+            hyperparameters_converged: (
+                count("hyperparameter_converged"),
+                count("hyperparameter_runs"),
+            ),
+            converged_at_lr_5e_2: (count("lr_5e-2_converged"), count("lr_5e-2_runs")),
+            reward_weights_best: (count("weights_best_converged"), count("weights_runs")),
+            alternating_share: paper("alternating_fraction"),
             typical_first_episode: [
-                ("one-legged".to_string(), 4),
-                ("two-legged".to_string(), 200),
-                ("alternating-periodic".to_string(), 600),
+                ("one-legged".to_string(), count("episode_one_legged")),
+                ("two-legged".to_string(), count("episode_two_legged")),
+                (
+                    "alternating-periodic".to_string(),
+                    count("episode_alternating"),
+                ),
             ]
             .into_iter()
             .collect(),
-            episodes: 5000,
+            episodes: count("episodes_per_run"),
         }
     }
 }
