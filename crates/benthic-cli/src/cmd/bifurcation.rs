@@ -16,9 +16,9 @@ use std::path::PathBuf;
 pub struct Args {
     #[command(flatten)]
     pub map: MapOptions,
-    /// Continuation parameter.
-    #[arg(long, value_enum, default_value_t = ParamArg::Gamma)]
-    pub param: ParamArg,
+    /// Continuation parameter: gamma or alpha0.
+    #[arg(long, default_value_t = Parameter::Gamma)]
+    pub param: Parameter,
     /// Upper end of the gamma range (with --param gamma).
     #[arg(long, default_value_t = 1.2)]
     pub gamma_max: f64,
@@ -42,24 +42,12 @@ pub struct Args {
     pub json: bool,
 }
 
-/// `--param` values.
-#[derive(clap::ValueEnum, Debug, Clone, Copy, PartialEq)]
-pub enum ParamArg {
-    /// Nondimensional torque.
-    Gamma,
-    /// Placement angle.
-    Alpha0,
-}
-
 impl TryFrom<&Args> for BifurcationSettings {
     type Error = benthic_tasks::TaskError;
     fn try_from(a: &Args) -> Result<Self, Self::Error> {
         let s = BifurcationSettings {
             map: a.map.settings(),
-            param: match a.param {
-                ParamArg::Gamma => Parameter::Gamma,
-                ParamArg::Alpha0 => Parameter::Alpha0,
-            },
+            param: a.param,
             gamma_max: a.gamma_max,
             gamma: a.gamma,
             range: a.range.as_deref().map(|r| [r[0], r[1]]),

@@ -2,10 +2,10 @@
 //! supplementary Fig. S2), the Cd <-> kappa conversion, and the critical drag where bistability
 //! vanishes (`--critical`).
 
-use super::SweepArg;
 use crate::output::{print_json, report, Bar};
 use anyhow::Result;
 use benthic_model::drag::{SEAWATER_DENSITY, SKATE_FRONTAL_AREA, SKATE_LEG_LENGTH, SKATE_MASS};
+use benthic_model::stance::SweepModel;
 use benthic_report::drag::{case_row, critical_json, PAPER_CRITICAL_CD};
 use benthic_tasks::drag::{self as task, DragSettings};
 use serde_json::json;
@@ -45,8 +45,8 @@ pub struct Args {
     #[arg(long, default_value_t = 2.25)]
     pub alpha0: f64,
     /// Swept angle under drag: consistent (default) or velocity-only (the paper's).
-    #[arg(long, value_enum, default_value_t = SweepArg::Consistent)]
-    pub sweep: SweepArg,
+    #[arg(long, default_value_t = SweepModel::Consistent)]
+    pub sweep: SweepModel,
     /// Upper end of the gamma range of the diagrams.
     #[arg(long, default_value_t = 1.5)]
     pub gamma_max: f64,
@@ -75,7 +75,7 @@ impl TryFrom<&Args> for DragSettings {
             mass: a.mass,
             leg_length: a.leg_length,
             alpha0: a.alpha0,
-            sweep: a.sweep.model(),
+            sweep: a.sweep,
             gamma_max: a.gamma_max,
             v_max: a.v_max,
         };

@@ -15,7 +15,7 @@ pub mod study;
 pub mod train;
 pub mod two_param;
 
-use benthic_model::map::{ImpactRule, StepMap};
+use benthic_model::map::ImpactRule;
 use benthic_model::stance::SweepModel;
 use benthic_tasks::map::MapSettings;
 
@@ -64,29 +64,11 @@ pub struct MapOptions {
     #[arg(long, default_value_t = 0.0)]
     pub kappa: f64,
     /// Swept angle under drag: consistent (integral of the speed) or velocity-only (the paper's).
-    #[arg(long, value_enum, default_value_t = SweepArg::Consistent)]
-    pub sweep: SweepArg,
+    #[arg(long, default_value_t = SweepModel::Consistent)]
+    pub sweep: SweepModel,
     /// Impact rule: magnitude (paper eq. 2, |cos d|) or signed (the planar engine's cos d).
-    #[arg(long, value_enum, default_value_t = ImpactArg::Magnitude)]
-    pub impact: ImpactArg,
-}
-
-/// `--sweep` values.
-#[derive(clap::ValueEnum, Debug, Clone, Copy)]
-pub enum SweepArg {
-    /// Integral of the speed over the stance.
-    Consistent,
-    /// `s = v + gamma/2` as without drag.
-    VelocityOnly,
-}
-
-/// `--impact` values.
-#[derive(clap::ValueEnum, Debug, Clone, Copy)]
-pub enum ImpactArg {
-    /// `|cos d|`, the paper's eq. (2).
-    Magnitude,
-    /// `cos d`, the engine's rule.
-    Signed,
+    #[arg(long, default_value_t = ImpactRule::Magnitude)]
+    pub impact: ImpactRule,
 }
 
 impl MapOptions {
@@ -95,41 +77,8 @@ impl MapOptions {
         MapSettings {
             alpha0: self.alpha0,
             kappa: self.kappa,
-            sweep: match self.sweep {
-                SweepArg::Consistent => SweepModel::Consistent,
-                SweepArg::VelocityOnly => SweepModel::VelocityOnly,
-            },
-            impact: match self.impact {
-                ImpactArg::Magnitude => ImpactRule::Magnitude,
-                ImpactArg::Signed => ImpactRule::Signed,
-            },
-        }
-    }
-
-    /// The validated map at torque `gamma`.
-    pub fn map(&self, gamma: f64) -> anyhow::Result<StepMap> {
-        Ok(StepMap::new(
-            self.alpha0,
-            gamma,
-            self.kappa,
-            match self.sweep {
-                SweepArg::Consistent => SweepModel::Consistent,
-                SweepArg::VelocityOnly => SweepModel::VelocityOnly,
-            },
-            match self.impact {
-                ImpactArg::Magnitude => ImpactRule::Magnitude,
-                ImpactArg::Signed => ImpactRule::Signed,
-            },
-        )?)
-    }
-}
-
-impl SweepArg {
-    /// The model's swept-angle rule.
-    pub fn model(self) -> SweepModel {
-        match self {
-            SweepArg::Consistent => SweepModel::Consistent,
-            SweepArg::VelocityOnly => SweepModel::VelocityOnly,
+            sweep: self.sweep,
+            impact: self.impact,
         }
     }
 }

@@ -26,9 +26,9 @@ pub struct Args {
     /// Number of stances.
     #[arg(long, default_value_t = 20)]
     pub steps: usize,
-    /// The leg of the first stance.
-    #[arg(long, value_enum, default_value_t = LegArg::Right)]
-    pub first_leg: LegArg,
+    /// The leg of the first stance: left or right.
+    #[arg(long, default_value_t = Leg::Right)]
+    pub first_leg: Leg,
     /// Nondimensional moment of inertia I / (m L^2).
     #[arg(long, default_value_t = 0.5)]
     pub inertia_ratio: f64,
@@ -64,15 +64,6 @@ pub struct Args {
     pub json: bool,
 }
 
-/// `--first-leg` values.
-#[derive(clap::ValueEnum, Debug, Clone, Copy)]
-pub enum LegArg {
-    /// Left leg first.
-    Left,
-    /// Right leg first.
-    Right,
-}
-
 impl TryFrom<&Args> for SimulateSettings {
     type Error = benthic_tasks::TaskError;
     fn try_from(a: &Args) -> Result<Self, Self::Error> {
@@ -81,10 +72,7 @@ impl TryFrom<&Args> for SimulateSettings {
             gamma: a.gamma,
             v0: a.v0,
             steps: a.steps,
-            first_leg: match a.first_leg {
-                LegArg::Left => Leg::Left,
-                LegArg::Right => Leg::Right,
-            },
+            first_leg: a.first_leg,
             inertia_ratio: a.inertia_ratio,
             decouple: !a.no_decouple,
             kappa: a.kappa,

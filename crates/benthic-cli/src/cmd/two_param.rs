@@ -1,9 +1,9 @@
 //! `benthic two-param`: fold and period-doubling curves in the (gamma, alpha0) or (gamma, kappa)
 //! plane, cusps on them, and a regime map (stable fixed points, attractor period) underneath.
 
-use super::SweepArg;
 use crate::output::{print_json, report, Bar};
 use anyhow::Result;
+use benthic_model::stance::SweepModel;
 use benthic_tasks::two_param::{self as task, TwoParamSettings};
 use serde_json::json;
 use std::path::PathBuf;
@@ -25,8 +25,8 @@ pub struct Args {
     #[arg(long, default_value_t = 0.0)]
     pub kappa: f64,
     /// Swept angle under drag.
-    #[arg(long, value_enum, default_value_t = SweepArg::Consistent)]
-    pub sweep: SweepArg,
+    #[arg(long, default_value_t = SweepModel::Consistent)]
+    pub sweep: SweepModel,
     /// Torque range LO HI.
     #[arg(long, num_args = 2, value_names = ["LO", "HI"], default_values_t = [0.0, 1.5])]
     pub gamma_range: Vec<f64>,
@@ -72,7 +72,7 @@ impl TryFrom<&Args> for TwoParamSettings {
             },
             alpha0: a.alpha0,
             kappa: a.kappa,
-            sweep: a.sweep.model(),
+            sweep: a.sweep,
             gamma_range: [a.gamma_range[0], a.gamma_range[1]],
             range: a.range.as_deref().map(|r| [r[0], r[1]]),
             grid: [a.grid[0], a.grid[1]],
