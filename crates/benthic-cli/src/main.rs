@@ -88,6 +88,16 @@ fn main() -> ExitCode {
             return ExitCode::from(2);
         }
     };
+    // A preempted or cancelled SLURM job gets SIGTERM before SIGKILL: the long runs then write
+    // their checkpoint after the current episode and stop (benthic_rl::interrupt).
+    if matches!(
+        cli.command,
+        Command::Train(_) | Command::Study(_) | Command::Reproduce(_)
+    ) {
+        for signal in [signal_hook::consts::SIGTERM, signal_hook::consts::SIGINT] {
+            let _ = signal_hook::flag::register(signal, benthic_rl::interrupt::flag());
+        }
+    }
     let result = match cli.command {
         Command::FixedPoints(a) => cmd::fixed_points::run(&a),
         Command::Iterate(a) => cmd::iterate::run(&a),
@@ -107,6 +117,11 @@ fn main() -> ExitCode {
     match result {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) if output::is_broken_pipe(&e) => ExitCode::SUCCESS,
+        Err(e) if cmd::is_interrupted(&e) => {
+            eprintln!("stopped: {}", format!("{e:#}").replace('\n', " "));
+            // 128 + SIGTERM, as a shell reports a process ended by it.
+            ExitCode::from(143)
+        }
         Err(e) => {
             eprintln!("error: {}", format!("{e:#}").replace('\n', " "));
             if cmd::is_input_error(&e) {

@@ -56,6 +56,11 @@ impl From<serde_json::Error> for ReportError {
 }
 
 impl ReportError {
+    /// Whether a training run stopped on request after writing its checkpoint.
+    pub fn is_interrupted(&self) -> bool {
+        matches!(self, ReportError::Task(e) if e.is_interrupted())
+    }
+
     /// Whether the error is the user's input.
     pub fn is_input(&self) -> bool {
         match self {

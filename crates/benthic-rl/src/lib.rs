@@ -27,6 +27,7 @@
 pub mod ddpg;
 pub mod env;
 pub mod gait;
+pub mod interrupt;
 pub mod mlp;
 pub mod real;
 pub mod study;
@@ -49,4 +50,10 @@ pub enum RlError {
     /// A checkpoint could not be read or written.
     #[error("checkpoint: {0}")]
     Checkpoint(String),
+    /// A stop was requested ([`interrupt`]): the run wrote its checkpoint after this episode.
+    #[error("stopped at episode {episode} on request; the checkpoint is written, resume to go on")]
+    Interrupted {
+        /// Episodes done.
+        episode: usize,
+    },
 }

@@ -532,13 +532,20 @@ impl Trainer {
                 self.evaluate()?;
             }
             on_episode(&rec, self);
+            let stop = crate::interrupt::stop_requested();
             if let Some(p) = checkpoint {
                 let every = self.config.checkpoint_every;
-                if (every > 0 && self.episode.is_multiple_of(every))
+                if stop
+                    || (every > 0 && self.episode.is_multiple_of(every))
                     || self.episode == self.config.episodes
                 {
                     self.save(p)?;
                 }
+            }
+            if stop && self.episode < self.config.episodes {
+                return Err(RlError::Interrupted {
+                    episode: self.episode,
+                });
             }
         }
         Ok(())

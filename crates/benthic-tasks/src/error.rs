@@ -34,6 +34,19 @@ pub enum TaskError {
 }
 
 impl TaskError {
+    /// Whether a training run stopped on request (a signal) after writing its checkpoint.
+    pub fn is_interrupted(&self) -> bool {
+        match self {
+            #[cfg(feature = "learning")]
+            TaskError::Learning(benthic_rl::RlError::Interrupted { .. }) => true,
+            #[cfg(feature = "learning")]
+            TaskError::Study(benthic_rl::study::SweepError::Rl(
+                benthic_rl::RlError::Interrupted { .. },
+            )) => true,
+            _ => false,
+        }
+    }
+
     /// Whether the error is the user's input (as opposed to a failure of the machine or the code).
     pub fn is_input(&self) -> bool {
         match self {

@@ -36,6 +36,16 @@ pub fn input_error(msg: impl Into<String>) -> anyhow::Error {
     anyhow::Error::new(InputError(msg.into()))
 }
 
+/// Whether a long run stopped on a signal after writing its checkpoint.
+pub fn is_interrupted(e: &anyhow::Error) -> bool {
+    e.chain().any(|c| {
+        c.downcast_ref::<benthic_tasks::TaskError>()
+            .is_some_and(|t| t.is_interrupted())
+            || c.downcast_ref::<benthic_report::ReportError>()
+                .is_some_and(|t| t.is_interrupted())
+    })
+}
+
 /// Whether an error is the user's input (exit code 2) rather than a failure (exit code 1).
 pub fn is_input_error(e: &anyhow::Error) -> bool {
     e.chain().any(|c| {
