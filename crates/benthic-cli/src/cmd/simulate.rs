@@ -97,16 +97,24 @@ pub fn run(a: &Args) -> Result<()> {
         return print_json(&v);
     }
     let m = &sim.metrics;
+    // A metric with no samples (too few steps of each leg to define it) reads "-", not NaN.
+    let f = |x: f64, digits: usize| {
+        if x.is_finite() {
+            format!("{x:.digits$}")
+        } else {
+            "-".to_string()
+        }
+    };
     crate::outln!(
-        "{} steps, gamma = {:.6}: mean speed {:.4}, phase {:.1} deg, peak angle {:.4} rad, step length {:.4}, lateral undulation {:.4}, cost of transport {:.4} (nondimensional)",
+        "{} steps, gamma = {:.6}: mean speed {}, phase {} deg, peak angle {} rad, step length {}, lateral undulation {}, cost of transport {} (nondimensional)",
         sim.walker.stances.len(),
         sim.gamma,
-        m.mean_speed.mean,
-        m.phase_deg.mean,
-        m.peak_angle.mean,
-        m.step_length.mean,
-        m.lateral_amplitude,
-        m.cost_of_transport.unwrap_or(f64::NAN)
+        f(m.mean_speed.mean, 4),
+        f(m.phase_deg.mean, 1),
+        f(m.peak_angle.mean, 4),
+        f(m.step_length.mean, 4),
+        f(m.lateral_amplitude, 4),
+        f(m.cost_of_transport.unwrap_or(f64::NAN), 4)
     );
     if let Some(last) = sim.walker.stances.last() {
         crate::outln!(
