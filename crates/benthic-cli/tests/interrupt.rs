@@ -29,7 +29,7 @@ fn sigterm_checkpoints_and_the_resumed_run_equals_an_unstopped_one() {
     let cfg = dir.path().join("long.toml");
     std::fs::write(&cfg, CONFIG).unwrap();
     let stopped = dir.path().join("stopped");
-    let mut child = benthic()
+    let child = benthic()
         .args(["train", "--config"])
         .arg(&cfg)
         .arg("--out")

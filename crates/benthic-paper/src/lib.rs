@@ -23,6 +23,26 @@ pub const PAPER_CRITICAL_CD: f64 = 1.08;
 /// Every number of the paper the project compares with.
 pub const NUMBERS: &[PaperNumber] = &[
     PaperNumber {
+        id: "lr_5e-2_converged",
+        value: 0.0,
+        what: "Methods: all routines with learning rates of 5e-2 did not converge",
+    },
+    PaperNumber {
+        id: "lr_5e-2_runs",
+        value: 9.0,
+        what: "Methods: 9 of the 27 hyperparameter runs at learning rate 5e-2",
+    },
+    PaperNumber {
+        id: "episodes_per_run",
+        value: 5000.0,
+        what: "Methods: the RL routine ran for 5000 episodes",
+    },
+    PaperNumber {
+        id: "total_runs",
+        value: 50.0,
+        what: "Results: about 50 runs in all",
+    },
+    PaperNumber {
         id: "fold_gamma",
         value: 0.2,
         what: "Fig. 3: two branches coexist for gamma <= 0.2 (alpha0 = 2.25)",

@@ -1,6 +1,6 @@
 """Train Stable-Baselines3's DDPG on ``benthic/SkateWalk-v0`` with the paper's settings.
 
-The paper (Methods, "Reinforcement learning framework"; MODEL.md section 5) trained DDPG
+The paper (Methods, "Reinforcement learning framework"; docs/model.md section 5) trained DDPG
 (Lillicrap et al. 2015) in MATLAB: actor and critic with two hidden layers of 400 and 300 ReLU
 units (tanh actor output), discount 0.99, minibatch 64, experience buffer 10^4, target smoothing
 10^-3 every step, Ornstein-Uhlenbeck exploration noise with "variance" (scale) 0.3 and mean

@@ -16,24 +16,12 @@ use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
 use std::f64::consts::PI;
 
-/// Most steps one call iterates (a guard against a typo allocating gigabytes).
-const MAX_STEPS: usize = 100_000_000;
-
 /// The post-impact speed map `v_i = |cos d_i| (v_{i-1} + gamma)`, `d_i = 2 alpha0 - v_{i-1} -
-/// gamma/2 - pi` (paper eq. 2), with optional fluid drag `kappa` (MODEL.md section 4).
+/// gamma/2 - pi` (paper eq. 2), with optional fluid drag `kappa` (docs/model.md section 4).
 #[pyclass(name = "StepMap", module = "benthic._benthic", frozen, eq)]
 #[derive(Clone, PartialEq)]
 pub struct PyStepMap {
     pub inner: StepMap,
-}
-
-fn check_steps(steps: usize) -> PyResult<usize> {
-    if steps > MAX_STEPS {
-        return Err(value_err(format!(
-            "invalid steps = {steps}: expected 0 to {MAX_STEPS}"
-        )));
-    }
-    Ok(steps)
 }
 
 fn stability_name(s: Stability) -> &'static str {
@@ -78,6 +66,24 @@ fn search(map: &StepMap, v_min: f64, v_max: f64, samples: usize) -> PyResult<Vec
             samples,
         },
     ))
+}
+
+impl PyStepMap {
+    /// The iterate task's settings for this map.
+    fn iterate_settings(&self, v0: f64, steps: usize) -> benthic_tasks::iterate::IterateSettings {
+        let m = self.inner;
+        benthic_tasks::iterate::IterateSettings {
+            map: benthic_tasks::map::MapSettings {
+                alpha0: m.alpha0,
+                kappa: m.kappa,
+                sweep: m.sweep,
+                impact: m.impact,
+            },
+            gamma: m.gamma,
+            v0,
+            steps,
+        }
+    }
 }
 
 #[pymethods]
@@ -181,59 +187,30 @@ impl PyStepMap {
         Ok(d)
     }
 
-    /// Post-impact speeds `v_0, v_1, ..., v_steps` (an array of `steps + 1`).
+    /// Post-impact speeds `v_0, v_1, ..., v_steps` (an array of `steps + 1`), through the
+    /// library's iterate task (the same limits and messages as `benthic iterate`).
     fn iterate<'py>(
         &self,
         py: Python<'py>,
         v0: f64,
         steps: usize,
     ) -> PyResult<Bound<'py, PyArray1<f64>>> {
-        finite("v0", v0)?;
-        check_steps(steps)?;
-        let m = self.inner;
-        let out = py.detach(|| m.iterate(v0, steps));
-        Ok(out.into_pyarray(py))
+        let s = self.iterate_settings(v0, steps);
+        let r = py
+            .detach(|| benthic_tasks::iterate::run(&s))
+            .map_err(crate::result::task_err)?;
+        Ok(r.speeds().into_pyarray(py))
     }
 
     /// `steps` steps from `v0` with their energy bookkeeping: a dict of arrays (`index`,
     /// `v_start`, `v_pre`, `v_post`, `delta`, `swept_angle`, `ke_start`, `ke_pre`, `ke_post`,
     /// `impact_loss`, `torque_work`, `drag_loss`, `displacement`, `cost_of_transport`).
     fn run<'py>(&self, py: Python<'py>, v0: f64, steps: usize) -> PyResult<Bound<'py, PyDict>> {
-        finite("v0", v0)?;
-        check_steps(steps)?;
-        let m = self.inner;
-        let recs = py.detach(|| m.run(v0, steps));
-        let d = PyDict::new(py);
-        d.set_item(
-            "index",
-            recs.iter()
-                .map(|r| r.index as i64)
-                .collect::<Vec<_>>()
-                .into_pyarray(py),
-        )?;
-        type Get = fn(&bmap::StepRecord) -> f64;
-        let cols: [(&str, Get); 13] = [
-            ("v_start", |r| r.v_start),
-            ("v_pre", |r| r.v_pre),
-            ("v_post", |r| r.v_post),
-            ("delta", |r| r.delta),
-            ("swept_angle", |r| r.swept_angle),
-            ("ke_start", |r| r.ke_start),
-            ("ke_pre", |r| r.ke_pre),
-            ("ke_post", |r| r.ke_post),
-            ("impact_loss", |r| r.impact_loss),
-            ("torque_work", |r| r.torque_work),
-            ("drag_loss", |r| r.drag_loss),
-            ("displacement", |r| r.displacement),
-            ("cost_of_transport", |r| r.cost_of_transport),
-        ];
-        for (name, get) in cols {
-            d.set_item(
-                name,
-                recs.iter().map(get).collect::<Vec<_>>().into_pyarray(py),
-            )?;
-        }
-        Ok(d)
+        let s = self.iterate_settings(v0, steps);
+        let r = py
+            .detach(|| benthic_tasks::iterate::run(&s))
+            .map_err(crate::result::task_err)?;
+        crate::tasks::records_dict(py, &r.steps)
     }
 
     /// Every fixed point in `[v_min, v_max]` (see `benthic.fixed_points`).

@@ -1,4 +1,4 @@
-//! Fluid drag (paper eqs. 6-7, supplementary Fig. S2, MODEL.md section 4): a body's `kappa`
+//! Fluid drag (paper eqs. 6-7, supplementary Fig. S2, docs/model.md section 4): a body's `kappa`
 //! (`benthic_model::drag`), the stance in closed form with drag (`benthic_model::stance`) and the
 //! critical drag where bistability vanishes (`benthic_analysis::critical`).
 

@@ -1,5 +1,5 @@
 //! The learning environment (`benthic_rl::env`, paper Methods "Reinforcement learning framework",
-//! MODEL.md section 5) and a vector of them stepped in one call.
+//! docs/model.md section 5) and a vector of them stepped in one call.
 
 use crate::convert::{extract_f64, extract_leg, repr, value_err};
 use crate::walker::{footfalls, frame, sample, samples_dict, stance_dict, stances_dict};

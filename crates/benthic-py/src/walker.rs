@@ -1,4 +1,4 @@
-//! The planar stance-and-impact engine (`benthic_model::engine`, MODEL.md sections 2-3): a walker
+//! The planar stance-and-impact engine (`benthic_model::engine`, docs/model.md sections 2-3): a walker
 //! stepped by commands, its stances and its sampled trajectory as NumPy arrays.
 
 use crate::convert::{
@@ -165,7 +165,7 @@ pub fn frame<'py>(
     Ok(a.into_pyarray(py))
 }
 
-/// The planar walker of MODEL.md sections 2-3: a point mass with moment of inertia on massless
+/// The planar walker of docs/model.md sections 2-3: a point mass with moment of inertia on massless
 /// legs, stepped one stance per command (inelastic impact at touchdown, then the torque for
 /// `1/frequency`, drag included). Units are those of `mass`, `leg_length` and time; with
 /// `mass = leg_length = 1` and `frequency = 1` everything is nondimensional.
@@ -227,7 +227,7 @@ impl PyWalker {
     /// The open-loop bipedal gait of the paper: `steps` stances alternating legs from `first`
     /// with constant `torque`, `frequency`, `alpha0`, entered at post-impact speed `speed`
     /// (in `frequency * leg_length`); `decoupled` starts the heading rate so that rotation
-    /// decouples from translation (MODEL.md section 3). Returns the walker after the run.
+    /// decouples from translation (docs/model.md section 3). Returns the walker after the run.
     #[staticmethod]
     #[pyo3(signature = (alpha0, torque, steps, *, frequency = 1.0, speed = 0.0, first = None, decoupled = true, mass = 1.0, inertia = 1.0, leg_length = 1.0, kappa = 0.0, sweep = "consistent"))]
     #[allow(clippy::too_many_arguments)]

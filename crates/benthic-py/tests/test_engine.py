@@ -9,7 +9,7 @@ import benthic
 
 
 def test_alternating_walker_follows_the_signed_step_map():
-    # MODEL.md section 2: under alternating legs and constant controls the engine's post-impact
+    # docs/model.md section 2: under alternating legs and constant controls the engine's post-impact
     # speeds are the step map's (signed impact rule), step by step.
     for alpha0, gamma, v0 in [(2.25, 0.3, 0.0), (2.15, 0.05, 2.4), (1.9, 0.8, 1.3)]:
         w = benthic.Walker.alternating(alpha0, gamma, 25, speed=v0, inertia=0.5)

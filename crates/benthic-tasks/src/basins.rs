@@ -2,7 +2,7 @@
 //! them (the unstable fixed point of eq. 4), and the number of steps to converge.
 
 use crate::map::{MapSettings, GAMMA_MAX};
-use crate::{check_count, check_range, Result};
+use crate::{check_count, check_interval, check_range, Result};
 use benthic_analysis::basins::{
     basin_grid, fast_gait_threshold, smallest_fast_start, steps_to_converge, BasinCell,
     BasinSettings, Threshold,
@@ -56,15 +56,8 @@ impl BasinsSettings {
     pub fn validate(&self) -> Result<StepMap> {
         let map = self.map.map(self.gamma)?;
         let a = self;
-        check_range("gamma-range LO", a.gamma_range[0], 0.0, GAMMA_MAX)?;
-        check_range(
-            "gamma-range HI",
-            a.gamma_range[1],
-            a.gamma_range[0] + 1e-9,
-            GAMMA_MAX,
-        )?;
-        check_range("v0-range LO", a.v0_range[0], 0.0, 1e3)?;
-        check_range("v0-range HI", a.v0_range[1], a.v0_range[0] + 1e-9, 1e3)?;
+        check_interval("gamma-range", a.gamma_range, 0.0, GAMMA_MAX, 1e-9)?;
+        check_interval("v0-range", a.v0_range, 0.0, 1e3, 1e-9)?;
         check_count("max-steps", a.max_steps, 10, 10_000_000)?;
         check_range("tol", a.tol, 1e-14, 1.0)?;
         check_count("grid NG", a.grid[0], 2, 4000)?;

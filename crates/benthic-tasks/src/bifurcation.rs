@@ -81,9 +81,7 @@ impl BifurcationSettings {
             Parameter::Alpha0 => {
                 check_range("gamma", self.gamma, 0.0, GAMMA_MAX)?;
                 let pi = std::f64::consts::PI;
-                let [lo, hi] = self.alpha0_range();
-                check_range("range LO", lo, 1e-6, pi - 1e-6)?;
-                check_range("range HI", hi, lo + 1e-6, pi - 1e-6)?;
+                crate::check_interval("range", self.alpha0_range(), 1e-6, pi - 1e-6, 1e-6)?;
             }
             Parameter::Kappa => return Err(input(
                 "invalid param = kappa: expected gamma or alpha0 (kappa is continued by two-param)",

@@ -77,6 +77,20 @@ pub fn check_range(name: &str, value: f64, lo: f64, hi: f64) -> Result<f64, Task
     }
 }
 
+/// Checks a range `[LO, HI]` of a setting: both finite in `[min, max]`, `HI` at least `width` above
+/// `LO`; the error names `name LO` or `name HI`.
+pub fn check_interval(
+    name: &str,
+    r: [f64; 2],
+    min: f64,
+    max: f64,
+    width: f64,
+) -> Result<[f64; 2], TaskError> {
+    check_range(&format!("{name} LO"), r[0], min, max)?;
+    check_range(&format!("{name} HI"), r[1], r[0] + width, max)?;
+    Ok(r)
+}
+
 /// Checks that a count is in `[lo, hi]`.
 pub fn check_count(name: &str, value: usize, lo: usize, hi: usize) -> Result<usize, TaskError> {
     if (lo..=hi).contains(&value) {

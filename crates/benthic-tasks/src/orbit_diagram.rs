@@ -2,7 +2,7 @@
 //! beside it, and the period-doubling cascade past the paper's period doubling.
 
 use crate::map::{MapSettings, GAMMA_MAX};
-use crate::{check_count, check_range, input, Progress, Result};
+use crate::{check_count, check_interval, check_range, input, Progress, Result};
 use benthic_analysis::continuation::SpecialPoint;
 use benthic_analysis::grid::linspace;
 use benthic_analysis::orbit_diagram::{
@@ -54,13 +54,7 @@ impl OrbitDiagramSettings {
     pub fn validate(&self) -> Result<StepMap> {
         let a = self;
         let map = a.map.map(0.0)?;
-        check_range("gamma-range LO", a.gamma_range[0], 0.0, GAMMA_MAX)?;
-        check_range(
-            "gamma-range HI",
-            a.gamma_range[1],
-            a.gamma_range[0] + 1e-9,
-            GAMMA_MAX,
-        )?;
+        check_interval("gamma-range", a.gamma_range, 0.0, GAMMA_MAX, 1e-9)?;
         check_count("columns", a.columns, 2, 100_000)?;
         check_range("v0", a.v0, 0.0, 1e3)?;
         check_count("transient", a.transient, 0, 10_000_000)?;

@@ -1,7 +1,7 @@
 //! Fold (SN) and period-doubling (PD) curves in the (gamma, alpha0) or (gamma, kappa) plane with
 //! their cusps, and a regime map (stable fixed points, attractor period) underneath.
 
-use crate::{check_count, check_range, input, Progress, Result};
+use crate::{check_count, check_interval, check_range, input, Progress, Result};
 use benthic_analysis::continuation::SpecialKind;
 use benthic_analysis::diagram::{bifurcation_diagram, DiagramSettings};
 use benthic_analysis::grid::linspace;
@@ -89,27 +89,21 @@ impl TwoParamSettings {
         let a = self;
         benthic_model::params::validate_alpha0(a.alpha0)?;
         check_range("kappa", a.kappa, 0.0, crate::map::KAPPA_MAX)?;
-        check_range(
-            "gamma-range LO",
-            a.gamma_range[0],
+        check_interval(
+            "gamma-range",
+            a.gamma_range,
             0.0,
             crate::map::GAMMA_MAX,
-        )?;
-        check_range(
-            "gamma-range HI",
-            a.gamma_range[1],
-            a.gamma_range[0] + 1e-6,
-            crate::map::GAMMA_MAX,
+            1e-6,
         )?;
         let r = a.second_range();
         match a.plane {
             Plane::GammaAlpha0 => {
-                check_range("range LO", r[0], 1e-6, std::f64::consts::PI - 1e-6)?;
-                check_range("range HI", r[1], r[0] + 1e-6, std::f64::consts::PI - 1e-6)?;
+                let pi = std::f64::consts::PI;
+                check_interval("range", r, 1e-6, pi - 1e-6, 1e-6)?;
             }
             Plane::GammaKappa => {
-                check_range("range LO", r[0], 0.0, crate::map::KAPPA_MAX)?;
-                check_range("range HI", r[1], r[0] + 1e-6, crate::map::KAPPA_MAX)?;
+                check_interval("range", r, 0.0, crate::map::KAPPA_MAX, 1e-6)?;
             }
         }
         check_count("grid NX", a.grid[0], 2, 4000)?;

@@ -200,7 +200,7 @@ def bifurcation_diagram(
 ) -> DiagramDict: ...
 
 class Walker:
-    """The planar stance-and-impact engine (MODEL.md sections 2-3)."""
+    """The planar stance-and-impact engine (docs/model.md sections 2-3)."""
 
     def __init__(
         self,

@@ -8,7 +8,7 @@ Importing this module registers
 * its vector entry point :class:`SkateWalkVectorEnv`, many walkers stepped in one call to Rust:
   ``gymnasium.make_vec("benthic/SkateWalk-v0", num_envs=64, vectorization_mode="vector_entry_point")``.
 
-The environment is the paper's (Methods, "Reinforcement learning framework"; MODEL.md section 5):
+The environment is the paper's (Methods, "Reinforcement learning framework"; docs/model.md section 5):
 observation ``(x, y, vx, vy)`` of the centre of mass after each stance (``m = L = 1``, at rest at
 the origin after ``reset``); action ``(T, omega, alpha0, l)`` in ``[-1, 1]^4``, mapped to
 ``T in [0, 1]``, ``omega in [1, 1000]``, ``alpha0 in [0, pi]``, ``l = sign`` (negative: left);
