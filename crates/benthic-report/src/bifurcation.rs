@@ -23,6 +23,47 @@ struct BranchRow {
     stability: Stability,
 }
 
+/// One orbit point of one branch point: a row of `branches.csv`.
+pub struct OrbitPoint {
+    /// Branch index.
+    pub branch: usize,
+    /// The branch's orbit period.
+    pub period: usize,
+    /// Point index along the branch.
+    pub point: usize,
+    /// The continuation parameter's value.
+    pub param: f64,
+    /// Index within the orbit.
+    pub orbit_index: usize,
+    /// Post-impact speed.
+    pub v: f64,
+    /// The orbit's multiplier.
+    pub multiplier: f64,
+    /// Its stability.
+    pub stability: Stability,
+}
+
+/// Every orbit point of every branch point of a diagram, in file order.
+pub fn orbit_points(d: &Diagram) -> impl Iterator<Item = OrbitPoint> + '_ {
+    d.branches.iter().enumerate().flat_map(|(branch, b)| {
+        b.points.iter().enumerate().flat_map(move |(point, p)| {
+            p.orbit
+                .iter()
+                .enumerate()
+                .map(move |(orbit_index, &v)| OrbitPoint {
+                    branch,
+                    period: b.period,
+                    point,
+                    param: p.param,
+                    orbit_index,
+                    v,
+                    multiplier: p.multiplier,
+                    stability: p.stability,
+                })
+        })
+    })
+}
+
 /// The special points as JSON objects (`kind`, the parameter by name, `v`, `multiplier`, ...).
 pub fn special_points_json(d: &Diagram) -> Vec<Value> {
     d.special_points()
@@ -48,23 +89,16 @@ pub fn special_points_json(d: &Diagram) -> Vec<Value> {
 /// Writes `branches.csv`, `special_points.csv`, `diagram.json` and the figure into `out`.
 pub fn write_outputs(d: &Diagram, out: &Path, fig: &DiagramFigure) -> Result<Written> {
     let mut written = Written::default();
-    let mut rows = Vec::new();
-    for (bi, b) in d.branches.iter().enumerate() {
-        for (pi, p) in b.points.iter().enumerate() {
-            for (j, &v) in p.orbit.iter().enumerate() {
-                rows.push(BranchRow {
-                    branch: bi,
-                    period: b.period,
-                    point: pi,
-                    param: p.param,
-                    orbit_index: j,
-                    v,
-                    multiplier: p.multiplier,
-                    stability: p.stability,
-                });
-            }
-        }
-    }
+    let rows = orbit_points(d).map(|o| BranchRow {
+        branch: o.branch,
+        period: o.period,
+        point: o.point,
+        param: o.param,
+        orbit_index: o.orbit_index,
+        v: o.v,
+        multiplier: o.multiplier,
+        stability: o.stability,
+    });
     let f = out.join("branches.csv");
     write_csv(&f, rows)?;
     written.push(f);

@@ -128,27 +128,20 @@ pub fn write_outputs(r: &DragResult, out: &Path) -> Result<Written> {
     let cases = &r.cases;
     let extra = critical_json(&r.critical);
     let mut w = Written::default();
-    let mut rows = Vec::new();
-    for c in cases {
-        for (bi, b) in c.diagram.branches.iter().enumerate() {
-            for (pi, p) in b.points.iter().enumerate() {
-                for (j, &v) in p.orbit.iter().enumerate() {
-                    rows.push(BranchRow {
-                        cd: c.cd,
-                        kappa: c.kappa,
-                        branch: bi,
-                        period: b.period,
-                        point: pi,
-                        gamma: p.param,
-                        orbit_index: j,
-                        v,
-                        multiplier: p.multiplier,
-                        stability: p.stability,
-                    });
-                }
-            }
-        }
-    }
+    let rows = cases.iter().flat_map(|c| {
+        crate::bifurcation::orbit_points(&c.diagram).map(move |o| BranchRow {
+            cd: c.cd,
+            kappa: c.kappa,
+            branch: o.branch,
+            period: o.period,
+            point: o.point,
+            gamma: o.param,
+            orbit_index: o.orbit_index,
+            v: o.v,
+            multiplier: o.multiplier,
+            stability: o.stability,
+        })
+    });
     let f = out.join("branches.csv");
     write_csv(&f, rows)?;
     w.push(f);
