@@ -16,6 +16,28 @@ fn bench(c: &mut Criterion) {
     c.bench_function("loess span 10% (651 points)", |b| {
         b.iter(|| loess::smooth(black_box(&x), black_box(&y), 0.1))
     });
+    // A long record (198k frames, as a 33-minute video at 100 Hz): the kernel path of `smooth`
+    // beside the point-by-point definition on a tenth of it (O(n k), so 1/100 of its full cost).
+    let long_x: Vec<f64> = (0..198_000).map(|i| 0.01 * i as f64).collect();
+    let long_y: Vec<f64> = long_x
+        .iter()
+        .map(|t| (0.7 * t).sin() + 0.1 * (5.3 * t).cos())
+        .collect();
+    let mut group = c.benchmark_group("loess long record");
+    group.sample_size(10);
+    group.bench_function("smooth, span 10% (198k points)", |b| {
+        b.iter(|| loess::smooth(black_box(&long_x), black_box(&long_y), 0.1))
+    });
+    group.bench_function("smooth_pointwise, span 10% (19.8k points)", |b| {
+        b.iter(|| {
+            loess::smooth_pointwise(
+                black_box(&long_x[..19_800]),
+                black_box(&long_y[..19_800]),
+                0.1,
+            )
+        })
+    });
+    group.finish();
     c.bench_function("read + prepare + analyze one file (651 frames)", |b| {
         b.iter(|| {
             let raw =

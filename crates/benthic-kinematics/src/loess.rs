@@ -13,6 +13,13 @@
 //!   farthest neighbour (so it gets weight 0); the smoothed value is the fit at `x_i`;
 //! * near the ends the neighbourhood is one-sided (the first or last `k` points).
 //!
+//! Cost: on a uniformly spaced stretch the fit at `x_i` uses the same offsets and weights for every
+//! interior `i`, so it is one fixed linear filter (the fit's equivalent kernel), applied to the whole
+//! record at once by FFT convolution (`realfft`): O(n log n) instead of O(n k), which matters since
+//! `k` is 10 % of `n` (a 198k-row track took over 20 s). Points whose neighbourhood is not a uniform
+//! run (the ends, and around missing frames) are fitted one by one as before. The two agree to
+//! rounding (a test checks 1e-12 of the data's scale).
+//!
 //! No robustness iterations (that is `'rloess'`). Written here rather than taken from a crate
 //! because the general LOESS crates follow R's `loess` (span rounding `floor(f n)`, no odd-span rule,
 //! interpolation on a kd-tree surface by default), which gives different numbers from MATLAB's
@@ -51,17 +58,134 @@ pub fn is_uniform(x: &[f64]) -> bool {
 /// ```
 pub fn smooth(x: &[f64], y: &[f64], span: f64) -> Vec<f64> {
     let n = x.len().min(y.len());
-    let mut k = span_points(span, n);
+    let k = neighbours(&x[..n], span);
     if k <= 1 || n < 2 {
         return y[..n].to_vec();
     }
-    if is_uniform(&x[..n]) {
+    let h = k / 2;
+    if h < KERNEL_MIN_HALF_WIDTH || n < 2 * h + 1 {
+        return (0..n).map(|i| fit_at(x, y, n, i, k)).collect();
+    }
+    let uniform = uniform_windows(&x[..n], h);
+    let filtered = convolve_centred(&y[..n], &equivalent_kernel(h));
+    (0..n)
+        .map(|i| {
+            if uniform[i] {
+                filtered[i]
+            } else {
+                fit_at(x, y, n, i, k)
+            }
+        })
+        .collect()
+}
+
+/// The same smooth computed by its definition, one local fit per point: O(n k). The reference
+/// the kernel path of [`smooth`] is tested and benchmarked against.
+pub fn smooth_pointwise(x: &[f64], y: &[f64], span: f64) -> Vec<f64> {
+    let n = x.len().min(y.len());
+    let k = neighbours(&x[..n], span);
+    if k <= 1 || n < 2 {
+        return y[..n].to_vec();
+    }
+    (0..n).map(|i| fit_at(x, y, n, i, k)).collect()
+}
+
+/// The neighbourhood size `k` of MATLAB's rules (the span, then the odd rule on uniform data).
+fn neighbours(x: &[f64], span: f64) -> usize {
+    let n = x.len();
+    let mut k = span_points(span, n);
+    if k > 1 && is_uniform(x) {
         k = 2 * (k / 2) + 1;
         if k > n {
             k = if n % 2 == 1 { n } else { n - 1 };
         }
     }
-    (0..n).map(|i| fit_at(x, y, n, i, k)).collect()
+    k
+}
+
+/// Below this half-width the direct fits are cheap, and the tricube leaves too few weighted points
+/// for a well-posed quadratic, so the fallbacks of `fit_at` decide.
+const KERNEL_MIN_HALF_WIDTH: usize = 3;
+
+/// Whether the neighbourhood of each point is the uniform run `i-h..=i+h`.
+///
+/// On such a run the `k` nearest points (`k` is `2h` or `2h + 1`) lie inside it, the farthest at
+/// `h` steps (with an even `k` the tie brings the other side's point at `h` steps in, and either way
+/// points at `h` steps get weight 0), so the fit at `x_i` is the equivalent kernel's.
+fn uniform_windows(x: &[f64], h: usize) -> Vec<bool> {
+    let n = x.len();
+    let steps: Vec<f64> = x.windows(2).map(|w| w[1] - w[0]).collect();
+    // The common step is the median one: missing frames make a few steps longer.
+    let mut sorted = steps.clone();
+    sorted.sort_by(f64::total_cmp);
+    let dx = sorted[sorted.len() / 2];
+    if dx.is_nan() || dx <= 0.0 {
+        return vec![false; n];
+    }
+    let tol = 1e-9 * dx;
+    let good: Vec<bool> = steps.iter().map(|s| (s - dx).abs() <= tol).collect();
+    // prefix[j] = number of good steps among the first j.
+    let mut prefix = vec![0usize; n];
+    for j in 1..n {
+        prefix[j] = prefix[j - 1] + usize::from(good[j - 1]);
+    }
+    (0..n)
+        .map(|i| i >= h && i + h < n && prefix[i + h] - prefix[i - h] == 2 * h)
+        .collect()
+}
+
+/// The weights `c_m`, `m = -h..=h`, with which the tricube-weighted quadratic fit at a point of a
+/// uniform run is `sum_m c_m y_{i+m}`: the first row of `(X^T W X)^-1 X^T W` for `u_m = m / h`.
+fn equivalent_kernel(h: usize) -> Vec<f64> {
+    let hf = h as f64;
+    let pts: Vec<(f64, f64)> = (-(h as isize)..=h as isize)
+        .map(|m| {
+            let u = m as f64 / hf;
+            (u, (1.0 - u.abs().powi(3)).powi(3))
+        })
+        .collect();
+    // By symmetry the odd moments vanish: the intercept is (s4 t0 - s2 t2) / (s0 s4 - s2^2).
+    let moment = |p: i32| pts.iter().map(|&(u, w)| w * u.powi(p)).sum::<f64>();
+    let (s0, s2, s4) = (moment(0), moment(2), moment(4));
+    let det = s0 * s4 - s2 * s2;
+    pts.iter()
+        .map(|&(u, w)| w * (s4 - s2 * u * u) / det)
+        .collect()
+}
+
+/// `out_i = sum_m kernel[m + h] y_{i+m}` for the interior points (the ends are left 0), by FFT.
+fn convolve_centred(y: &[f64], kernel: &[f64]) -> Vec<f64> {
+    use realfft::RealFftPlanner;
+    let n = y.len();
+    let len = (n + kernel.len() - 1).next_power_of_two();
+    let mut planner = RealFftPlanner::<f64>::new();
+    let forward = planner.plan_fft_forward(len);
+    let inverse = planner.plan_fft_inverse(len);
+    let spectrum = |data: &[f64]| {
+        let mut buf = vec![0.0; len];
+        buf[..data.len()].copy_from_slice(data);
+        let mut out = forward.make_output_vec();
+        forward
+            .process(&mut buf, &mut out)
+            .expect("buffers sized by the plan");
+        out
+    };
+    // The kernel is symmetric, so convolution and correlation coincide.
+    let mut prod = spectrum(y);
+    for (a, b) in prod.iter_mut().zip(spectrum(kernel)) {
+        *a *= b;
+    }
+    let mut full = inverse.make_output_vec();
+    inverse
+        .process(&mut prod, &mut full)
+        .expect("buffers sized by the plan");
+    let h = kernel.len() / 2;
+    let scale = 1.0 / len as f64;
+    let mut out = vec![0.0; n];
+    for i in h..n.saturating_sub(h) {
+        out[i] = full[i + h] * scale;
+    }
+    out
 }
 
 /// The local quadratic fit at point `i` over its `k` nearest neighbours.
@@ -257,6 +381,68 @@ mod tests {
         assert!((s[20] - y[20]).abs() > 1e-3);
         for (a, b) in smooth(&x, &y, 5.0)[2..48].iter().zip(&y[2..48]) {
             assert!((a - b).abs() < 1e-12);
+        }
+    }
+
+    fn signal(x: &[f64]) -> Vec<f64> {
+        x.iter()
+            .map(|&t| 3.0 * (0.7 * t).sin() + 0.4 * (5.3 * t).cos() + 0.02 * t * t)
+            .collect()
+    }
+
+    fn assert_close(a: &[f64], b: &[f64]) {
+        let scale = b.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        for (i, (p, q)) in a.iter().zip(b).enumerate() {
+            assert!((p - q).abs() <= 1e-12 * scale, "point {i}: {p} vs {q}");
+        }
+    }
+
+    #[test]
+    fn kernel_path_matches_the_direct_fits_on_uniform_data() {
+        for n in [70usize, 401, 1000] {
+            let x: Vec<f64> = (0..n).map(|i| 0.01 * i as f64).collect();
+            let y = signal(&x);
+            let s = smooth(&x, &y, 0.1);
+            assert!(neighbours(&x, 0.1) / 2 >= KERNEL_MIN_HALF_WIDTH);
+            assert_close(&s, &smooth_pointwise(&x, &y, 0.1));
+        }
+    }
+
+    #[test]
+    fn kernel_path_matches_the_direct_fits_around_missing_frames() {
+        // Frames 300-309 and 612 dropped: x is not uniform, k stays even, and the windows that
+        // straddle a gap are fitted one by one.
+        let x: Vec<f64> = (0..1000usize)
+            .filter(|i| !(300..310).contains(i) && *i != 612)
+            .map(|i| 0.01 * i as f64)
+            .collect();
+        assert!(!is_uniform(&x));
+        let y = signal(&x);
+        assert_close(&smooth(&x, &y, 0.1), &smooth_pointwise(&x, &y, 0.1));
+        // An even k on uniform windows: the tie rule gives the same fit as 2h + 1.
+        assert_eq!(neighbours(&x, 40.0), 40);
+        assert_close(&smooth(&x, &y, 40.0), &smooth_pointwise(&x, &y, 40.0));
+    }
+
+    #[test]
+    fn the_equivalent_kernel_reproduces_quadratics_and_sums_to_one() {
+        for h in [3usize, 10, 57] {
+            let c = equivalent_kernel(h);
+            assert_eq!(c.len(), 2 * h + 1);
+            assert!((c.iter().sum::<f64>() - 1.0).abs() < 1e-14);
+            // First and second moments vanish: a local quadratic is passed through unchanged.
+            let m1: f64 = c
+                .iter()
+                .enumerate()
+                .map(|(j, c)| c * (j as f64 - h as f64))
+                .sum();
+            let m2: f64 = c
+                .iter()
+                .enumerate()
+                .map(|(j, c)| c * (j as f64 - h as f64).powi(2))
+                .sum();
+            assert!(m1.abs() < 1e-12 && m2.abs() < 1e-10, "h = {h}: {m1} {m2}");
+            assert_eq!(c[0], 0.0);
         }
     }
 
