@@ -15,10 +15,13 @@
 //!
 //! Cost: on a uniformly spaced stretch the fit at `x_i` uses the same offsets and weights for every
 //! interior `i`, so it is one fixed linear filter (the fit's equivalent kernel), applied to the whole
-//! record at once by FFT convolution (`realfft`): O(n log n) instead of O(n k), which matters since
-//! `k` is 10 % of `n` (a 198k-row track took over 20 s). Points whose neighbourhood is not a uniform
-//! run (the ends, and around missing frames) are fitted one by one as before. The two agree to
-//! rounding (a test checks 1e-12 of the data's scale).
+//! record at once by FFT convolution (`realfft`): O(n log n) instead of O(n k). Points whose
+//! neighbourhood is not a uniform run (the `k` points at the ends, and those around missing frames)
+//! are fitted one by one, O(k) each, since their weights differ from point to point. With the
+//! paper's span (`k` = 10 % of `n`) the ends therefore still cost O(k^2) = O(n^2 / 100), which is
+//! what remains of the time on long records (BENCHMARKS.md); a span given in points (`span >= 1`)
+//! makes the whole smooth O(n log n). The two paths agree to rounding (tests check 1e-12 of the
+//! data's scale against [`smooth_pointwise`], the definition).
 //!
 //! No robustness iterations (that is `'rloess'`). Written here rather than taken from a crate
 //! because the general LOESS crates follow R's `loess` (span rounding `floor(f n)`, no odd-span rule,
@@ -221,41 +224,56 @@ fn fit_at(x: &[f64], y: &[f64], n: usize, i: usize, k: usize) -> f64 {
     if dmax == 0.0 {
         dmax = 1.0;
     }
-    let mut w: Vec<f64> = (lo..=hi)
-        .map(|j| {
-            let u = ((x[j] - xi).abs() / dmax).min(1.0);
-            (1.0 - u * u * u).powi(3)
-        })
-        .collect();
-    if w.iter().all(|&v| v < f64::EPSILON) {
-        w.iter_mut().for_each(|v| *v = 1.0);
+    // Weighted least squares in the scaled, centred variable u = (x - x_i) / d_max, from the
+    // weighted moments sum w u^p (p <= 4) and sum w u^p y (p <= 2), in one pass without allocation.
+    let inv = 1.0 / dmax;
+    let moments = |unit_weights: bool| {
+        let (mut s, mut t, mut w_max) = ([0.0f64; 5], [0.0f64; 3], 0.0f64);
+        for j in lo..=hi {
+            let u = (x[j] - xi) * inv;
+            let w = if unit_weights {
+                1.0
+            } else {
+                let a = u.abs().min(1.0);
+                let c = 1.0 - a * a * a;
+                c * c * c
+            };
+            w_max = w_max.max(w);
+            let (u2, wy) = (u * u, w * y[j]);
+            s[0] += w;
+            s[1] += w * u;
+            s[2] += w * u2;
+            s[3] += w * u2 * u;
+            s[4] += w * u2 * u2;
+            t[0] += wy;
+            t[1] += wy * u;
+            t[2] += wy * u2;
+        }
+        (s, t, w_max)
+    };
+    let (mut s, mut t, w_max) = moments(false);
+    if w_max < f64::EPSILON {
+        (s, t, _) = moments(true);
     }
-    // Weighted least squares in the scaled, centred variable u = (x - x_i) / d_max.
-    let pts: Vec<(f64, f64, f64)> = (lo..=hi)
-        .zip(&w)
-        .map(|(j, &wj)| ((x[j] - xi) / dmax, y[j], wj))
-        .collect();
     for degree in (0..=2usize).rev() {
-        if let Some(c0) = weighted_poly_intercept(&pts, degree) {
+        if let Some(c0) = weighted_poly_intercept(&s, &t, degree) {
             return c0;
         }
     }
     y[i]
 }
 
-/// Intercept of the weighted least-squares polynomial of `degree` through `(u, y, w)`, or `None`
-/// when the fit is rank-deficient (too few points with weight).
-fn weighted_poly_intercept(pts: &[(f64, f64, f64)], degree: usize) -> Option<f64> {
+/// Intercept of the weighted least-squares polynomial of `degree` whose normal equations have the
+/// moments `s[p] = sum w u^p` and `t[p] = sum w u^p y`, or `None` when the fit is rank-deficient
+/// (too few points with weight).
+fn weighted_poly_intercept(s: &[f64; 5], t: &[f64; 3], degree: usize) -> Option<f64> {
     let m = degree + 1;
     let mut a = [[0.0f64; 3]; 3];
     let mut b = [0.0f64; 3];
-    for &(u, y, w) in pts {
-        let p = [1.0, u, u * u];
-        for r in 0..m {
-            b[r] += w * p[r] * y;
-            for c in 0..m {
-                a[r][c] += w * p[r] * p[c];
-            }
+    for r in 0..m {
+        b[r] = t[r];
+        for c in 0..m {
+            a[r][c] = s[r + c];
         }
     }
     let scale = a[0][0].abs().max(f64::MIN_POSITIVE);
