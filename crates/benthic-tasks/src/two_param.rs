@@ -12,14 +12,16 @@ use benthic_model::map::{ImpactRule, StepMap};
 use benthic_model::stance::SweepModel;
 use serde::{Deserialize, Serialize};
 
-/// The parameter plane.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "kebab-case")]
-pub enum Plane {
-    /// Torque and placement angle.
-    GammaAlpha0,
-    /// Torque and drag.
-    GammaKappa,
+benthic_model::named_enum! {
+    /// The parameter plane.
+    #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+    #[serde(rename_all = "kebab-case")]
+    pub enum Plane: "plane" {
+        /// Torque and placement angle.
+        GammaAlpha0 = "gamma-alpha0",
+        /// Torque and drag.
+        GammaKappa = "gamma-kappa",
+    }
 }
 
 impl Plane {
@@ -259,4 +261,12 @@ pub fn run_with(a: &TwoParamSettings, progress: &dyn Progress) -> Result<TwoPara
         ys,
         cells,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn plane_names_round_trip() {
+        benthic_model::assert_names_round_trip!(super::Plane, "plane");
+    }
 }

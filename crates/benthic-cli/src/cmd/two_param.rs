@@ -16,8 +16,8 @@ use std::path::PathBuf;
 )]
 pub struct Args {
     /// Parameter plane: gamma-alpha0 or gamma-kappa.
-    #[arg(long, value_enum, default_value_t = Plane::GammaAlpha0)]
-    pub plane: Plane,
+    #[arg(long, default_value_t = task::Plane::GammaAlpha0)]
+    pub plane: task::Plane,
     /// Placement angle alpha0 (rad): fixed in gamma-kappa, the seed line in gamma-alpha0.
     #[arg(long, default_value_t = 2.25)]
     pub alpha0: f64,
@@ -53,23 +53,11 @@ pub struct Args {
     pub json: bool,
 }
 
-/// `--plane` values.
-#[derive(clap::ValueEnum, Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Plane {
-    /// Torque and placement angle.
-    GammaAlpha0,
-    /// Torque and drag.
-    GammaKappa,
-}
-
 impl TryFrom<&Args> for TwoParamSettings {
     type Error = benthic_tasks::TaskError;
     fn try_from(a: &Args) -> Result<Self, Self::Error> {
         let s = TwoParamSettings {
-            plane: match a.plane {
-                Plane::GammaAlpha0 => task::Plane::GammaAlpha0,
-                Plane::GammaKappa => task::Plane::GammaKappa,
-            },
+            plane: a.plane,
             alpha0: a.alpha0,
             kappa: a.kappa,
             sweep: a.sweep,
