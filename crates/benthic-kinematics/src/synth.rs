@@ -345,6 +345,230 @@ pub fn write_dlc(t: &SynthTrack, rig: &Rig) -> String {
     s
 }
 
+/// The decimal separator of a locale, as Kinovea's exports follow it.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Decimal {
+    /// `1.5` (the CSV separator is `,`).
+    Point,
+    /// `1,5` (the CSV separator is `;`).
+    Comma,
+}
+
+/// How a Kinovea export is written: the locale, the time unit preference and the line ends
+/// (Kinovea runs on Windows: CRLF).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct KinoveaStyle {
+    /// Decimal separator.
+    pub decimal: Decimal,
+    /// Time in milliseconds (else seconds, Kinovea's default).
+    pub milliseconds: bool,
+    /// CRLF line ends.
+    pub crlf: bool,
+}
+
+/// A C# `float.ToString(nfi)` of .NET Framework (Kinovea's): the "G" format, 7 significant
+/// digits, no trailing zeros.
+fn csharp_float(v: f64, decimal: Decimal) -> String {
+    let v = v as f32 as f64;
+    let s = if v == 0.0 {
+        "0".to_string()
+    } else {
+        let decimals = (6 - v.abs().log10().floor() as i64).max(0) as usize;
+        let s = format!("{v:.decimals$}");
+        if s.contains('.') {
+            s.trim_end_matches('0').trim_end_matches('.').to_string()
+        } else {
+            s
+        }
+    };
+    match decimal {
+        Decimal::Point => s,
+        Decimal::Comma => s.replace('.', ","),
+    }
+}
+
+fn line_end(crlf: bool) -> &'static str {
+    if crlf {
+        "\r\n"
+    } else {
+        "\n"
+    }
+}
+
+/// Kinovea's CSV trajectory export, as `ExporterCSVTrajectory.cs` and `CSVHelper.cs` (Kinovea's
+/// source, Kinovea.ScreenManager/Exporters/Spreadsheet) write it: a quoted `"Time"` header, then
+/// `"<object>/0/X"`, `"<object>/0/Y"` per trajectory; every value quoted; NaN (a frame where the
+/// object was not tracked) an empty unquoted cell; `;` between cells with a decimal comma, else
+/// `,`; the rows are the union of the objects' times. Coordinates in centimetres (calibrated), y
+/// up; no unit in the header (the reader needs `--units cm`).
+pub fn write_kinovea_export(t: &SynthTrack, rig: &Rig, style: KinoveaStyle) -> String {
+    let sep = match style.decimal {
+        Decimal::Point => ",",
+        Decimal::Comma => ";",
+    };
+    let eol = line_end(style.crlf);
+    let mut cells = vec!["\"Time\"".to_string()];
+    for p in PARTS {
+        cells.push(format!("\"{p}/0/X\""));
+        cells.push(format!("\"{p}/0/Y\""));
+    }
+    let mut s = cells.join(sep) + eol;
+    let q = |v: f64| format!("\"{}\"", csharp_float(v, style.decimal));
+    for (k, tm) in t.time.iter().enumerate() {
+        // A time at which no object has a point is not a row of the union.
+        if t.points.iter().all(|p| p[k].is_none()) {
+            continue;
+        }
+        let time = if style.milliseconds {
+            (tm * 1000.0).round()
+        } else {
+            *tm
+        };
+        let mut row = vec![q(time)];
+        for p in &t.points {
+            match p[k] {
+                Some([x, y]) => {
+                    row.push(q(x / rig.px_per_cm));
+                    row.push(q(y / rig.px_per_cm));
+                }
+                None => row.extend([String::new(), String::new()]),
+            }
+        }
+        s.push_str(&row.join(sep));
+        s.push_str(eol);
+    }
+    s
+}
+
+/// Kinovea's text (gnuplot) trajectory export, as `ExporterTXTTrajectory.cs` writes it: two
+/// `#` header lines and a blank one, then per trajectory `# <name>` and its own `t x y` rows
+/// (space-separated, unquoted; only the frames where it was tracked) and a blank line. With
+/// `Decimal::Comma` the time keeps a point and x, y get a comma, as Kinovea 0.8/0.9 wrote in
+/// such locales; some rows end in a space, as in lab archives.
+pub fn write_kinovea_txt(t: &SynthTrack, rig: &Rig, style: KinoveaStyle) -> String {
+    let eol = line_end(style.crlf);
+    let mut s = format!("#Kinovea Trajectory data export{eol}#T X Y{eol}{eol}");
+    for (name, p) in PARTS.iter().zip(&t.points) {
+        let _ = write!(s, "# {name}{eol}");
+        for (k, tm) in t.time.iter().enumerate() {
+            if let Some([x, y]) = p[k] {
+                let time = if style.milliseconds {
+                    (tm * 1000.0).round()
+                } else {
+                    *tm
+                };
+                let trailing = if k % 7 == 3 { " " } else { "" };
+                let _ = write!(
+                    s,
+                    "{} {} {}{trailing}{eol}",
+                    csharp_float(time, Decimal::Point),
+                    csharp_float(x / rig.px_per_cm, style.decimal),
+                    csharp_float(y / rig.px_per_cm, style.decimal)
+                );
+            }
+        }
+        s.push_str(eol);
+    }
+    s
+}
+
+/// A multi-animal DeepLabCut CSV (maDLC), as DeepLabCut writes its pandas frame with `to_csv`:
+/// four header rows `scorer`, `individuals`, `bodyparts`, `coords`, the animals in order, then
+/// the unique body part `tank_corner` under the individual `single`; frames are the index;
+/// image pixels, y down; an animal's missing point is empty (NaN). `resaved`: as the file reads
+/// after pandas re-saved it with one header row (the scorer repeated with `.1`, `.2`, ...
+/// suffixes) and missing points as `0.0,0.0,0.0`.
+pub fn write_dlc_multi(animals: &[(&str, &SynthTrack)], rig: &Rig, resaved: bool) -> String {
+    let scorer = "DLC_dlcrnetms5_synthetic_skatesshuffle1_200000";
+    let columns = 3 * (4 * animals.len() + 1);
+    let mut s = String::from("scorer");
+    for j in 0..columns {
+        if resaved && j > 0 {
+            let _ = write!(s, ",{scorer}.{j}");
+        } else {
+            let _ = write!(s, ",{scorer}");
+        }
+    }
+    s.push_str("\nindividuals");
+    for (name, _) in animals {
+        for _ in 0..12 {
+            let _ = write!(s, ",{name}");
+        }
+    }
+    s.push_str(",single,single,single\nbodyparts");
+    for _ in animals {
+        for p in PARTS {
+            let _ = write!(s, ",{p},{p},{p}");
+        }
+    }
+    s.push_str(",tank_corner,tank_corner,tank_corner\ncoords");
+    for _ in 0..columns / 3 {
+        s.push_str(",x,y,likelihood");
+    }
+    s.push('\n');
+    let frames = animals.iter().map(|a| a.1.time.len()).max().unwrap_or(0);
+    for k in 0..frames {
+        let _ = write!(s, "{k}");
+        for (_, t) in animals {
+            for p in &t.points {
+                match p.get(k).copied().flatten() {
+                    Some(q) => {
+                        let _ = write!(s, ",{:.2},{:.2},0.99", q[0], rig.image_height_px - q[1]);
+                    }
+                    None if resaved => s.push_str(",0.0,0.0,0.0"),
+                    None => s.push_str(",,,"),
+                }
+            }
+        }
+        s.push_str(",12.00,700.00,0.99\n");
+    }
+    s
+}
+
+/// SLEAP's analysis CSV, as sleap-io's `save_csv(labels, path, format="sleap")` writes it
+/// (sleap_io/io/csv.py, `_write_sleap`): `track, frame_idx, instance.score`, then the nodes'
+/// `.score`, `.x`, `.y` columns sorted by name; one row per instance (the tracks of a frame
+/// together); image pixels, y down; a missing point is empty.
+pub fn write_sleap(animals: &[(&str, &SynthTrack)], rig: &Rig) -> String {
+    let mut cols: Vec<(usize, char)> = Vec::new();
+    let mut names: Vec<(String, usize, char)> = Vec::new();
+    for (p, name) in PARTS.iter().enumerate() {
+        for (c, suffix) in [('s', "score"), ('x', "x"), ('y', "y")] {
+            names.push((format!("{name}.{suffix}"), p, c));
+        }
+    }
+    names.sort_by(|a, b| a.0.cmp(&b.0));
+    let mut s = String::from("track,frame_idx,instance.score");
+    for (n, p, c) in &names {
+        let _ = write!(s, ",{n}");
+        cols.push((*p, *c));
+    }
+    s.push('\n');
+    let frames = animals.iter().map(|a| a.1.time.len()).max().unwrap_or(0);
+    for k in 0..frames {
+        for (track, t) in animals {
+            if k >= t.time.len() || t.points.iter().all(|p| p[k].is_none()) {
+                continue;
+            }
+            let _ = write!(s, "{track},{k},0.93");
+            for (p, c) in &cols {
+                match (t.points[*p][k], c) {
+                    (Some(_), 's') => s.push_str(",0.97"),
+                    (Some([x, _]), 'x') => {
+                        let _ = write!(s, ",{x:.2}");
+                    }
+                    (Some([_, y]), _) => {
+                        let _ = write!(s, ",{:.2}", rig.image_height_px - y);
+                    }
+                    (None, _) => s.push(','),
+                }
+            }
+            s.push('\n');
+        }
+    }
+    s
+}
+
 /// Every file of `data/synthetic/`: `(file name, contents)`.
 pub fn dataset() -> Vec<(String, String)> {
     let rig = Rig::default();

@@ -142,11 +142,11 @@ fn a_row_with_more_or_fewer_fields_than_the_header_is_refused() {
     let dlc = "scorer,S,S,S\nbodyparts,a,a,a\ncoords,x,y,likelihood\n0,1,2,0.9,5\n";
     let e = read(dlc, None).unwrap_err();
     assert_eq!(e, "h.csv: row 4, column 5: 5 fields where the header has 4");
-    let kinovea = "Time (ms);a/X;a/Y\n0;1;2\n40;1\n";
+    let kinovea = "Time (ms);a/X (cm);a/Y (cm)\n0;1;2\n40;1\n";
     let e = read(kinovea, None).unwrap_err();
     assert_eq!(
         e,
-        "h.csv: row 3, column a/Y: 2 fields where the header has 3"
+        "h.csv: row 3, column a/Y (cm): 2 fields where the header has 3"
     );
 }
 

@@ -1,13 +1,21 @@
-//! **DeepLabCut** (`*_filtered.csv` or `*.csv` of `analyze_videos`): three header rows `scorer`,
-//! `bodyparts`, `coords` and then per body part `x, y, likelihood` in pixels of the image (y down),
-//! the first column being the frame index. Points with likelihood below the cut-off
-//! ([`ReadOptions::pcutoff`]) are missing. Multi-animal files (an `individuals` row) are refused.
+//! **DeepLabCut** (`*_filtered.csv` or `*.csv` of `analyze_videos`, as DeepLabCut writes its
+//! pandas frame with `to_csv`): three header rows `scorer`, `bodyparts`, `coords` and then per body
+//! part `x, y, likelihood` in pixels of the image (y down), the first column being the frame
+//! index. Points with likelihood below the cut-off ([`ReadOptions::pcutoff`]) are missing, and so
+//! is a likelihood of 0 at any cut-off (`0.0,0.0,0.0`, as files re-saved by pandas have them).
+//! The scorer row is not read beyond its first cell, so pandas' `.1`, `.2` suffixes there do not
+//! matter.
+//!
+//! Multi-animal files (maDLC) have four header rows: `scorer`, `individuals`, `bodyparts`,
+//! `coords`. [`ReadOptions::individual`] picks the animal (needed when there are several; the
+//! error lists them); the unique body parts of the `single` individual are added to its parts
+//! unless it has a part of the same name.
 
 use super::fields::{check_width, list, number, short, split_rows};
 use super::{Format, Meta, RawPart, RawTrack, ReadOptions, TrackReader, Units};
 use crate::KinematicsError;
 
-/// Reader of DeepLabCut's CSV (one animal).
+/// Reader of DeepLabCut's CSV (single- or multi-animal).
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
 pub struct DlcReader;
 
@@ -50,18 +58,59 @@ fn read_dlc(file: &str, text: &str, opts: &ReadOptions) -> Result<RawTrack, Kine
         }
     };
     find("scorer", 0)?;
-    if rows.get(1).is_some_and(|(_, c)| {
+    // Multi-animal files (maDLC) have a fourth header row naming the individual of each column.
+    let multi = rows.get(1).is_some_and(|(_, c)| {
         c.first()
             .is_some_and(|s| s.eq_ignore_ascii_case("individuals"))
-    }) {
-        return Err(KinematicsError::format(
-            file,
-            "multi-animal DeepLabCut file (an 'individuals' row): export one individual per file",
-        ));
-    }
-    let (parts_line, parts_row) = find("bodyparts", 1)?;
-    let (coords_line, coords) = find("coords", 2)?;
+    });
+    let first = usize::from(multi);
+    let (parts_line, parts_row) = find("bodyparts", 1 + first)?;
+    let (coords_line, coords) = find("coords", 2 + first)?;
     check_width(file, parts_line, &parts_row, &coords)?;
+    // The columns of the individual asked for, and the unique body parts (`single`) besides.
+    let chosen: Option<(usize, Vec<String>, String)> = if multi {
+        let (ind_line, ind_row) = rows[1].clone();
+        check_width(file, ind_line, &ind_row, &coords)?;
+        let mut names: Vec<String> = Vec::new();
+        for n in &ind_row[1..] {
+            if !names.contains(n) {
+                names.push(n.clone());
+            }
+        }
+        let animals: Vec<String> = names.iter().filter(|n| *n != "single").cloned().collect();
+        let pick = match &opts.individual {
+            Some(i) if names.contains(i) => i.clone(),
+            None if animals.len() == 1 => animals[0].clone(),
+            asked => {
+                return Err(KinematicsError::cell(
+                    file,
+                    ind_line,
+                    "individuals",
+                    format!(
+                        "{}: give --individual with one of: {}",
+                        match asked {
+                            Some(i) =>
+                                format!("no individual {:?} in this multi-animal file", short(i)),
+                            None => "a multi-animal file".to_string(),
+                        },
+                        list(&names)
+                    ),
+                ))
+            }
+        };
+        Some((ind_line, ind_row, pick))
+    } else {
+        if let Some(i) = &opts.individual {
+            return Err(KinematicsError::format(
+                file,
+                format!(
+                    "--individual {:?} given, but this DeepLabCut file has one animal (no 'individuals' row)",
+                    short(i)
+                ),
+            ));
+        }
+        None
+    };
     struct Col {
         name: String,
         x: usize,
@@ -69,21 +118,28 @@ fn read_dlc(file: &str, text: &str, opts: &ReadOptions) -> Result<RawTrack, Kine
         p: Option<usize>,
     }
     let mut cols: Vec<Col> = Vec::new();
+    let mut unique: Vec<Col> = Vec::new();
     for (j, c) in coords.iter().enumerate().skip(1) {
         let name = parts_row.get(j).cloned().unwrap_or_default();
-        let entry = match cols.iter().position(|k| k.name == name) {
+        let list_of = match &chosen {
+            Some((_, ind, pick)) if ind[j] == *pick => &mut cols,
+            Some((_, ind, _)) if ind[j] == "single" => &mut unique,
+            Some(_) => continue,
+            None => &mut cols,
+        };
+        let entry = match list_of.iter().position(|k| k.name == name) {
             Some(i) => i,
             None => {
-                cols.push(Col {
+                list_of.push(Col {
                     name: name.clone(),
                     x: usize::MAX,
                     y: usize::MAX,
                     p: None,
                 });
-                cols.len() - 1
+                list_of.len() - 1
             }
         };
-        let col = &mut cols[entry];
+        let col = &mut list_of[entry];
         let twice = || {
             KinematicsError::cell(
                 file,
@@ -109,6 +165,12 @@ fn read_dlc(file: &str, text: &str, opts: &ReadOptions) -> Result<RawTrack, Kine
             }
         }
     }
+    // A unique body part keeps its name unless the individual has a part of that name.
+    for u in unique {
+        if !cols.iter().any(|c| c.name == u.name) {
+            cols.push(u);
+        }
+    }
     for c in &cols {
         for (idx, axis) in [(c.x, "x"), (c.y, "y")] {
             if idx == usize::MAX {
@@ -124,7 +186,7 @@ fn read_dlc(file: &str, text: &str, opts: &ReadOptions) -> Result<RawTrack, Kine
     let mut time = Vec::new();
     let mut line_rows = Vec::new();
     let mut points: Vec<Vec<Option<[f64; 2]>>> = vec![Vec::new(); cols.len()];
-    for (row, cells) in &rows[3..] {
+    for (row, cells) in &rows[3 + first..] {
         check_width(file, *row, cells, &coords)?;
         let cell = |j: usize| cells.get(j).map(String::as_str).unwrap_or("");
         let f = number(file, *row, "frame", cell(0), false)?
@@ -151,7 +213,8 @@ fn read_dlc(file: &str, text: &str, opts: &ReadOptions) -> Result<RawTrack, Kine
                 None => Some(1.0),
             };
             points[k].push(match (x, y, p) {
-                (Some(x), Some(y), Some(p)) if p >= opts.pcutoff => Some([x, y]),
+                // Likelihood 0 is DeepLabCut's (and pandas' re-saved `0.0,0.0,0.0`) missing point.
+                (Some(x), Some(y), Some(p)) if p > 0.0 && p >= opts.pcutoff => Some([x, y]),
                 _ => None,
             });
         }

@@ -1,11 +1,14 @@
 //! Cells and lines shared by the readers: rows and separators, numbers, `# key = value` notes,
 //! length units.
 
-use super::{Meta, Units};
+use super::{LengthUnit, Meta, Units};
 use crate::KinematicsError;
 
-/// Splits text into `(line number, cells)` with the detected separator, skipping blank lines.
+/// Splits text into `(line number, cells)` with the detected separator, skipping blank lines and
+/// `#` lines. Quoted cells (Kinovea quotes every cell, numbers too) are read by the `csv` crate,
+/// so a separator or a `""` inside quotes is part of the cell.
 pub(super) fn split_rows(text: &str) -> (char, Vec<(usize, Vec<String>)>) {
+    let text = text.trim_start_matches('\u{feff}');
     let data_lines: Vec<&str> = text
         .lines()
         .filter(|l| !l.trim().is_empty() && !l.trim_start().starts_with('#'))
@@ -21,19 +24,22 @@ pub(super) fn split_rows(text: &str) -> (char, Vec<(usize, Vec<String>)>) {
         .into_iter()
         .max_by_key(|&c| count(c))
         .unwrap_or(',');
-    let rows = text
-        .lines()
-        .enumerate()
-        .filter(|(_, l)| !l.trim().is_empty())
-        .map(|(i, l)| {
-            let cells = l
-                .trim_start_matches('\u{feff}')
-                .split(sep)
-                .map(|c| c.trim().trim_matches('"').trim().to_string())
-                .collect();
-            (i + 1, cells)
-        })
-        .collect();
+    let mut reader = csv::ReaderBuilder::new()
+        .delimiter(sep as u8)
+        .has_headers(false)
+        .flexible(true)
+        .from_reader(text.as_bytes());
+    let mut rows = Vec::new();
+    let mut record = csv::StringRecord::new();
+    // A malformed quote ends the table there; the readers then refuse what is missing.
+    while let Ok(true) = reader.read_record(&mut record) {
+        let line = record.position().map(|p| p.line() as usize).unwrap_or(0);
+        let cells: Vec<String> = record.iter().map(|c| c.trim().to_string()).collect();
+        if cells.iter().all(String::is_empty) || cells[0].starts_with('#') {
+            continue;
+        }
+        rows.push((line, cells));
+    }
     (sep, rows)
 }
 
@@ -193,5 +199,50 @@ pub(super) fn unit_of(s: &str) -> Option<Units> {
         "cm" => Some(Units::Length(1.0)),
         "m" => Some(Units::Length(100.0)),
         _ => None,
+    }
+}
+
+/// The coordinate units: the file's, else the options', else the format's default; an error
+/// when the file and the options disagree or nothing says.
+pub(super) fn resolve_units(
+    file: &str,
+    row: usize,
+    column: &str,
+    in_file: Option<Units>,
+    given: Option<LengthUnit>,
+    default: Option<Units>,
+) -> Result<Units, KinematicsError> {
+    match (in_file, given) {
+        (Some(f), Some(g)) if f != g.units() => Err(KinematicsError::cell(
+            file,
+            row,
+            column,
+            format!(
+                "the file's unit is {}, --units says {}: give the file's or none",
+                unit_name(f),
+                unit_name(g.units())
+            ),
+        )),
+        (Some(f), _) => Ok(f),
+        (None, Some(g)) => Ok(g.units()),
+        (None, None) => default.ok_or_else(|| {
+            KinematicsError::cell(
+                file,
+                row,
+                column,
+                "the file does not say its coordinate unit (Kinovea writes calibrated units, or pixels without a calibration): give --units px|mm|cm|m",
+            )
+        }),
+    }
+}
+
+/// A unit's name for messages.
+pub(super) fn unit_name(u: Units) -> String {
+    match u {
+        Units::Px => "px".into(),
+        Units::Length(0.1) => "mm".into(),
+        Units::Length(1.0) => "cm".into(),
+        Units::Length(100.0) => "m".into(),
+        Units::Length(c) => format!("{c} cm"),
     }
 }

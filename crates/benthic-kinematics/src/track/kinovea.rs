@@ -1,12 +1,31 @@
-//! **Kinovea** (trajectory export, one table): a header row whose first cell starts with `Time`
-//! (unit in parentheses: `(ms)`, the default, or `(s)`), then per trajectory an X and a Y column named
-//! `<name>/X` and `<name>/Y` (also `<name> X`, `<name>.X`, `<name>_X`), optionally with a unit
-//! `(px)`, `(mm)`, `(cm)` or `(m)`. Lines before the header (titles, `#` notes) are skipped. The
-//! separator is `;`, `,` or a tab (detected), and with `;` or tab a decimal comma is accepted, as
-//! Kinovea writes in locales that use one. Kinovea's calibrated axes point up.
+//! **Kinovea** (File > Export to spreadsheet, the CSV trajectory table), as Kinovea's
+//! `ExporterCSVTrajectory.cs` and `CSVHelper.cs` write it:
+//!
+//! ```text
+//! "Time";"pelvis/0/X";"pelvis/0/Y";"mouth/0/X";"mouth/0/Y"
+//! "0";"10,2";"4,5";;
+//! "0,04";"10,4";"4,6";"12,1";"4,4"
+//! ```
+//!
+//! * The header is `"Time"` (localised in some versions: `"Tiempo (ms)"`, `"Temps (ms)"`, ...),
+//!   then `"<object>/<point key>/X"` and `.../Y`; a plain trajectory's key is `0`, and it is named
+//!   by its object (`pelvis`); other keys keep theirs (`line/a`). Older layouts `<name>/X (cm)`,
+//!   `<name> X`, `<name>_X`, `<name>.X` are read too.
+//! * Every cell is quoted, numbers too; a missing value is an empty unquoted cell. Rows are the
+//!   union of every object's times, so an object absent at a time has empty cells there.
+//! * The decimal separator follows the locale; with a decimal comma the separator is `;` (a tab
+//!   is accepted too). The `csv` crate reads the quotes.
+//! * Time is in seconds by default (a preference sets milliseconds) and a bare `"Time"` does not
+//!   say which: a unit in parentheses decides, else [`ReadOptions::time_unit`], else the sampling
+//!   interval ([`super::detect_time_unit`]).
+//! * Coordinates are in calibrated units, or pixels without a calibration, and the header does not
+//!   say which: a unit in parentheses decides, else [`ReadOptions::units`] (`--units`); without
+//!   either the file is refused. Kinovea's axes point up.
+//! * The one-quantity-per-file exports of Kinovea 2023's kinematics dialogs (`"Tiempo (ms)";
+//!   "Ángulo 4"`) are refused with a message naming the trajectory export to use instead.
 
 use super::table::{self, Coordinate, Layout};
-use super::{Format, RawTrack, ReadOptions, TrackReader};
+use super::{Format, RawTrack, ReadOptions, TimeUnit, TrackReader};
 use crate::KinematicsError;
 
 /// Reader of Kinovea's CSV trajectory export.
@@ -16,11 +35,13 @@ pub struct KinoveaReader;
 const LAYOUT: Layout = Layout {
     format: Format::Kinovea,
     header_starts,
-    header_wanted: "a header row starting with 'Time'",
+    header_wanted: "a header row starting with 'Time' (or its translation)",
     time_column,
-    seconds_per_unit,
+    time_unit,
     coordinate: split_header,
     y_down: Some(false),
+    units_default: None,
+    without_coordinates: Some(kinematics_dialog),
 };
 
 impl TrackReader for KinoveaReader {
@@ -28,33 +49,75 @@ impl TrackReader for KinoveaReader {
         &self,
         file: &str,
         text: &str,
-        _options: &ReadOptions,
+        options: &ReadOptions,
     ) -> Result<RawTrack, KinematicsError> {
-        table::read(file, text, &LAYOUT)
+        table::read(file, text, &LAYOUT, options)
     }
 
     fn recognizes(&self, _line: &str, first_cell: &str) -> bool {
-        first_cell.starts_with("time") && !first_cell.starts_with("time_s")
+        is_time_word(first_cell) && !first_cell.starts_with("time_s")
     }
+}
+
+/// "Time" in the languages Kinovea is translated to (lower case), as the first header cell.
+const TIME_WORDS: [&str; 21] = [
+    "time",
+    "tiempo",
+    "temps",
+    "zeit",
+    "tempo",
+    "tijd",
+    "czas",
+    "tid",
+    "aika",
+    "čas",
+    "idő",
+    "timp",
+    "время",
+    "час",
+    "zaman",
+    "χρόνος",
+    "时间",
+    "時間",
+    "시간",
+    "waktu",
+    "زمان",
+];
+
+fn is_time_word(c: &str) -> bool {
+    let l = c.to_lowercase();
+    TIME_WORDS.iter().any(|w| l.starts_with(w))
 }
 
 fn header_starts(c: &str) -> bool {
-    c.starts_with("time") || c == "frame"
+    is_time_word(c) || c == "frame"
 }
 
 fn time_column(h: &str) -> bool {
-    h == "time_s" || h.starts_with("time")
+    h == "time_s" || is_time_word(h)
 }
 
-fn seconds_per_unit(h: &str) -> Result<f64, String> {
+fn time_unit(h: &str) -> Result<Option<TimeUnit>, String> {
     match split_unit(h).as_deref() {
-        Some("s") => Ok(1.0),
-        Some("ms") | None => Ok(1e-3),
-        Some(u) => Err(format!("unknown time unit {u:?}: expected ms or s")),
+        Some("s") => Ok(Some(TimeUnit::S)),
+        Some("ms") => Ok(Some(TimeUnit::Ms)),
+        None => Ok(None),
+        Some(u) => Err(format!(
+            "unknown time unit {:?}: expected ms or s",
+            super::fields::short(u)
+        )),
     }
 }
 
-/// Splits `"name/X (px)"` into `("name", 'x', Some("px"))`.
+fn kinematics_dialog(header: &[String]) -> String {
+    let quantities = super::fields::list(&header[1.min(header.len())..]);
+    format!(
+        "a Kinovea kinematics-dialog export (one quantity per file: {quantities}), not positions: export the trajectories instead (Export to spreadsheet, CSV trajectories: a \"Time\" column, then \"<name>/0/X\", \"<name>/0/Y\")"
+    )
+}
+
+/// Splits `"name/X (px)"` into `("name", 'x', Some("px"))` and `"pelvis/0/X"` into
+/// `("pelvis", 'x', None)` (a trajectory's only point, key `0`, is named by its object).
 fn split_header(h: &str) -> Coordinate {
     let (base, unit) = match (h.find('('), h.rfind(')')) {
         (Some(a), Some(b)) if b > a => (
@@ -71,6 +134,7 @@ fn split_header(h: &str) -> Coordinate {
         return None;
     }
     let name = base[..base.len() - 2].trim();
+    let name = name.strip_suffix("/0").unwrap_or(name).trim();
     if name.is_empty() {
         return None;
     }

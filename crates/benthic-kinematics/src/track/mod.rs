@@ -5,7 +5,10 @@
 //! # Formats
 //! * [`Format::Plain`] ([`plain`]): this crate's own CSV, written by the synthetic generator.
 //! * [`Format::Kinovea`] ([`kinovea`]): Kinovea's CSV trajectory export.
-//! * [`Format::Dlc`] ([`dlc`]): DeepLabCut's CSV of `analyze_videos`.
+//! * [`Format::KinoveaTxt`] ([`kinovea_txt`]): Kinovea's gnuplot text trajectory export.
+//! * [`Format::Dlc`] ([`dlc`]): DeepLabCut's CSV of `analyze_videos` (single- or multi-animal).
+//! * [`Format::Sleap`] ([`sleap`]): SLEAP's analysis CSV.
+//! * [`Format::Arrays`]: points given as arrays ([`RawTrack::from_arrays`], Python).
 //!
 //! [`read_str`] and [`read_file`] take a format or detect it from the first lines ([`detect`]).
 //! A new format is a file here with a unit struct implementing [`TrackReader`] (and, to be
@@ -23,12 +26,16 @@ use serde::{Deserialize, Serialize};
 pub mod dlc;
 mod fields;
 pub mod kinovea;
+pub mod kinovea_txt;
 pub mod plain;
+pub mod sleap;
 mod table;
 
 pub use dlc::DlcReader;
 pub use kinovea::KinoveaReader;
+pub use kinovea_txt::KinoveaTxtReader;
 pub use plain::PlainReader;
+pub use sleap::SleapReader;
 
 /// A reader of one file format.
 pub trait TrackReader: Sync {
@@ -80,12 +87,31 @@ macro_rules! formats {
 }
 
 formats! {
+    /// Kinovea's gnuplot text trajectory export (`# name` blocks of `t x y`).
+    KinoveaTxt = "kinovea-txt" => KinoveaTxtReader;
     /// Kinovea's CSV trajectory export.
     Kinovea = "kinovea" => KinoveaReader;
-    /// DeepLabCut's CSV.
+    /// DeepLabCut's CSV (single- or multi-animal).
     Dlc = "dlc" => DlcReader;
+    /// SLEAP's analysis CSV.
+    Sleap = "sleap" => SleapReader;
     /// The plain CSV of this crate.
     Plain = "plain" => PlainReader;
+    /// Points given as arrays (Python's `benthic.kinematics`), not a file.
+    Arrays = "arrays" => ArraysReader;
+}
+
+/// The reader of [`Format::Arrays`]: arrays are not read from text ([`RawTrack::from_arrays`]).
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct ArraysReader;
+
+impl TrackReader for ArraysReader {
+    fn read(&self, file: &str, _: &str, _: &ReadOptions) -> Result<RawTrack, KinematicsError> {
+        Err(KinematicsError::format(
+            file,
+            "the format \"arrays\" is for points given as arrays (Python), not a file: give another --format",
+        ))
+    }
 }
 
 impl std::fmt::Display for Format {
@@ -122,7 +148,8 @@ impl std::str::FromStr for Format {
     ///     assert_eq!(f.to_string().parse::<Format>(), Ok(f));
     /// }
     /// assert_eq!("DLC".parse::<Format>(), Ok(Format::Dlc));
-    /// assert!("sleap".parse::<Format>().is_err());
+    /// assert_eq!("sleap".parse::<Format>(), Ok(Format::Sleap));
+    /// assert!("lightningpose".parse::<Format>().is_err());
     /// ```
     fn from_str(s: &str) -> Result<Self, UnknownFormat> {
         Format::ALL
@@ -194,17 +221,202 @@ pub struct RawTrack {
     pub meta: Meta,
 }
 
+/// The unit of a time column whose header does not say it (Kinovea writes seconds or
+/// milliseconds, as a preference sets, under a bare `"Time"`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum TimeUnit {
+    /// Seconds.
+    S,
+    /// Milliseconds.
+    Ms,
+}
+
+impl TimeUnit {
+    /// Its symbol: `s` or `ms`.
+    pub fn name(self) -> &'static str {
+        match self {
+            TimeUnit::S => "s",
+            TimeUnit::Ms => "ms",
+        }
+    }
+
+    /// Seconds per unit.
+    pub fn seconds(self) -> f64 {
+        match self {
+            TimeUnit::S => 1.0,
+            TimeUnit::Ms => 1e-3,
+        }
+    }
+}
+
+/// A coordinate unit by name, for files whose header does not say it (Kinovea's exports).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum LengthUnit {
+    /// Pixels (needs `px_per_cm`).
+    Px,
+    /// Millimetres.
+    Mm,
+    /// Centimetres.
+    Cm,
+    /// Metres.
+    M,
+}
+
+impl LengthUnit {
+    /// As [`Units`].
+    pub fn units(self) -> Units {
+        match self {
+            LengthUnit::Px => Units::Px,
+            LengthUnit::Mm => Units::Length(0.1),
+            LengthUnit::Cm => Units::Length(1.0),
+            LengthUnit::M => Units::Length(100.0),
+        }
+    }
+}
+
+impl RawTrack {
+    /// A track from arrays (Python's `benthic.kinematics`): `points` holds frames x parts x 2
+    /// numbers in row-major order (NaN: missing), `names` the parts, `time` seconds per frame
+    /// (`None`: frame numbers, `fps` needed). Frame `k` is "row" `k + 1` in messages.
+    pub fn from_arrays(
+        source: &str,
+        time: Option<&[f64]>,
+        names: &[String],
+        points: &[f64],
+        units: Units,
+        y_down: bool,
+    ) -> Result<RawTrack, KinematicsError> {
+        let parts = names.len();
+        if parts == 0 || !points.len().is_multiple_of(2 * parts) {
+            return Err(KinematicsError::format(
+                source,
+                format!(
+                    "{} numbers of points for {parts} part name(s): expected frames x {parts} x 2",
+                    points.len()
+                ),
+            ));
+        }
+        let n = points.len() / (2 * parts);
+        for (i, name) in names.iter().enumerate() {
+            if name.trim().is_empty() || names[..i].contains(name) {
+                return Err(KinematicsError::format(
+                    source,
+                    format!(
+                        "part name {:?} is empty or given twice",
+                        fields::short(name)
+                    ),
+                ));
+            }
+        }
+        let time_is_frames = time.is_none();
+        let time = match time {
+            Some(t) if t.len() != n => {
+                return Err(KinematicsError::format(
+                    source,
+                    format!("{} times for {n} frames of points", t.len()),
+                ))
+            }
+            Some(t) => t.to_vec(),
+            None => (0..n).map(|k| k as f64).collect(),
+        };
+        let column = if time_is_frames { "frame" } else { "time" };
+        for (k, t) in time.iter().enumerate() {
+            if !t.is_finite() {
+                return Err(KinematicsError::cell(
+                    source,
+                    k + 1,
+                    column,
+                    format!("{t} is not a finite time"),
+                ));
+            }
+        }
+        let raw_parts = names
+            .iter()
+            .enumerate()
+            .map(|(p, name)| RawPart {
+                name: name.clone(),
+                x_column: format!("{name} x"),
+                y_column: format!("{name} y"),
+                points: (0..n)
+                    .map(|k| {
+                        let i = 2 * (k * parts + p);
+                        let (x, y) = (points[i], points[i + 1]);
+                        (!x.is_nan() && !y.is_nan()).then_some([x, y])
+                    })
+                    .collect(),
+            })
+            .collect();
+        Ok(RawTrack {
+            file: source.into(),
+            format: Format::Arrays,
+            header_row: 0,
+            time_column: column.into(),
+            time,
+            time_is_frames,
+            rows: (1..=n).collect(),
+            parts: raw_parts,
+            units,
+            meta: Meta {
+                y_down: Some(y_down),
+                ..Meta::default()
+            },
+        })
+    }
+}
+
 /// Reader settings.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct ReadOptions {
-    /// DeepLabCut likelihood below which a point is missing.
+    /// DeepLabCut likelihood below which a point is missing (a likelihood of 0 always is).
     pub pcutoff: f64,
+    /// The animal of a multi-animal file: DeepLabCut's individual, SLEAP's track (`None`: the
+    /// file's only one).
+    pub individual: Option<String>,
+    /// The unit of a time column whose header does not say (`None`: detected from the frame
+    /// interval, [`detect_time_unit`]); must agree with the header when it says.
+    pub time_unit: Option<TimeUnit>,
+    /// Coordinate units of a file that does not say (Kinovea's exports); must agree with the
+    /// file when it says.
+    pub units: Option<LengthUnit>,
 }
 
 impl Default for ReadOptions {
     fn default() -> Self {
-        ReadOptions { pcutoff: 0.6 }
+        ReadOptions {
+            pcutoff: 0.6,
+            individual: None,
+            time_unit: None,
+            units: None,
+        }
     }
+}
+
+/// The unit of bare times from their sampling interval: a median interval below 0.5 is in
+/// seconds (above 2 frames per second), else in milliseconds (below 2000 frames per second).
+///
+/// ```
+/// use benthic_kinematics::track::{detect_time_unit, TimeUnit};
+/// assert_eq!(detect_time_unit(&[0.0, 0.04, 0.08, 0.12]), Some(TimeUnit::S));
+/// assert_eq!(detect_time_unit(&[0.0, 40.0, 80.0, 120.0]), Some(TimeUnit::Ms));
+/// assert_eq!(detect_time_unit(&[3.0]), None);
+/// ```
+pub fn detect_time_unit(times: &[f64]) -> Option<TimeUnit> {
+    let mut d: Vec<f64> = times
+        .windows(2)
+        .map(|w| w[1] - w[0])
+        .filter(|d| d.is_finite() && *d > 0.0)
+        .collect();
+    if d.is_empty() {
+        return None;
+    }
+    d.sort_by(f64::total_cmp);
+    Some(if d[d.len() / 2] < 0.5 {
+        TimeUnit::S
+    } else {
+        TimeUnit::Ms
+    })
 }
 
 /// Reads a file of the given format (`None`: detect it).
@@ -257,7 +469,7 @@ pub fn detect(file: &str, text: &str) -> Result<Format, KinematicsError> {
     }
     Err(KinematicsError::format(
         file,
-        "cannot tell the format (expected a DeepLabCut 'scorer' row, a Kinovea 'Time' header or a plain 'frame'/'time_s' header); give --format",
+        "cannot tell the format (expected a DeepLabCut 'scorer' row, a Kinovea 'Time' header or '#Kinovea' line, a SLEAP 'track,frame_idx' header or a plain 'frame'/'time_s' header); give --format",
     ))
 }
 
@@ -373,6 +585,10 @@ pub struct Track {
     /// Leg length and frequency the file gave, if any.
     pub meta: Meta,
 }
+
+/// The most points (parts x frames) a reader builds from a file whose frames are the union of
+/// several lists (Kinovea's text blocks, SLEAP's tracks): bounds the memory a hostile file asks.
+pub const MAX_CELLS: usize = 20_000_000;
 
 /// The most frames a regular time grid may hold (frames in the file and filled ones).
 pub const MAX_GRID: usize = 10_000_000;

@@ -15,7 +15,7 @@
 //! `units`, `y_axis`, `leg_length_cm`, `frequency_hz`). Empty cells, `NaN` or `-` are missing points.
 
 use super::table::{self, Coordinate, Layout};
-use super::{Format, RawTrack, ReadOptions, TrackReader};
+use super::{Format, RawTrack, ReadOptions, TimeUnit, TrackReader, Units};
 use crate::KinematicsError;
 
 /// Reader of this crate's plain CSV.
@@ -27,9 +27,11 @@ const LAYOUT: Layout = Layout {
     header_starts: time_column_or_frame,
     header_wanted: "a 'time_s' or 'frame' column",
     time_column,
-    seconds_per_unit,
+    time_unit,
     coordinate,
     y_down: None,
+    units_default: Some(Units::Px),
+    without_coordinates: None,
 };
 
 impl TrackReader for PlainReader {
@@ -37,9 +39,9 @@ impl TrackReader for PlainReader {
         &self,
         file: &str,
         text: &str,
-        _options: &ReadOptions,
+        options: &ReadOptions,
     ) -> Result<RawTrack, KinematicsError> {
-        table::read(file, text, &LAYOUT)
+        table::read(file, text, &LAYOUT, options)
     }
 
     fn recognizes(&self, line: &str, first_cell: &str) -> bool {
@@ -56,8 +58,8 @@ fn time_column(h: &str) -> bool {
 }
 
 /// `time_s` is in seconds.
-fn seconds_per_unit(_h: &str) -> Result<f64, String> {
-    Ok(1.0)
+fn time_unit(_h: &str) -> Result<Option<TimeUnit>, String> {
+    Ok(Some(TimeUnit::S))
 }
 
 /// `<part>_x` (or `_X`) and `<part>_y`.

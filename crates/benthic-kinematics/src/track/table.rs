@@ -1,8 +1,8 @@
 //! The column table shared by the Kinovea and plain readers: notes and lines before one header
 //! row, a time (or frame) column, and an x and a y column per body part.
 
-use super::fields::{check_width, list, number, parse_meta, split_rows, unit_of};
-use super::{Format, RawPart, RawTrack, Units};
+use super::fields::{check_width, list, number, parse_meta, resolve_units, split_rows, unit_of};
+use super::{detect_time_unit, Format, RawPart, RawTrack, ReadOptions, TimeUnit, Units};
 use crate::KinematicsError;
 
 /// A body part's coordinate column from its header: `(part, 'x' or 'y', unit if given)`.
@@ -18,9 +18,14 @@ pub(super) struct Layout {
     pub header_wanted: &'static str,
     /// Whether a header (lower case) is the time column (else `frame`, else the first).
     pub time_column: fn(&str) -> bool,
-    /// Seconds per unit of the time column, from its header (not asked of a frame counter); an
-    /// error message for an unknown unit.
-    pub seconds_per_unit: fn(&str) -> Result<f64, String>,
+    /// The unit of the time column from its header (not asked of a frame counter; `None`: the
+    /// header does not say); an error message for an unknown unit.
+    pub time_unit: fn(&str) -> Result<Option<TimeUnit>, String>,
+    /// Coordinate units when neither the file nor the options say (`None`: an error).
+    pub units_default: Option<Units>,
+    /// The refusal of a header with a time column and no coordinate pair (`None`: a missing
+    /// column).
+    pub without_coordinates: Option<fn(&[String]) -> String>,
     /// A body part's coordinate column from its header (`None`: another column).
     pub coordinate: fn(&str) -> Coordinate,
     /// Whether y grows downward when the file does not say.
@@ -28,7 +33,12 @@ pub(super) struct Layout {
 }
 
 /// Reads a column table in the layout `t` (Kinovea, plain).
-pub(super) fn read(file: &str, text: &str, t: &Layout) -> Result<RawTrack, KinematicsError> {
+pub(super) fn read(
+    file: &str,
+    text: &str,
+    t: &Layout,
+    opts: &ReadOptions,
+) -> Result<RawTrack, KinematicsError> {
     let format = t.format;
     let (meta, units_meta) = parse_meta(file, text)?;
     let (sep, rows) = split_rows(text);
@@ -56,12 +66,26 @@ pub(super) fn read(file: &str, text: &str, t: &Layout) -> Result<RawTrack, Kinem
         .unwrap_or(0);
     let time_header = header[time_col].clone();
     let time_is_frames = time_header.eq_ignore_ascii_case("frame");
-    let time_scale = if time_is_frames {
-        1.0
+    let header_unit = if time_is_frames {
+        None
     } else {
-        (t.seconds_per_unit)(&time_header)
+        (t.time_unit)(&time_header)
             .map_err(|m| KinematicsError::cell(file, header_row, &time_header, m))?
     };
+    if let (Some(h), Some(o)) = (header_unit, opts.time_unit) {
+        if h != o {
+            return Err(KinematicsError::cell(
+                file,
+                header_row,
+                &time_header,
+                format!(
+                    "the header says {}, --time-unit says {}: give the header's or none",
+                    h.name(),
+                    o.name()
+                ),
+            ));
+        }
+    }
     // Pair x and y columns by part name.
     let mut parts: Vec<(String, usize, usize, Option<String>)> = Vec::new();
     let mut xs: Vec<(String, usize, Option<String>)> = Vec::new();
@@ -109,6 +133,14 @@ pub(super) fn read(file: &str, text: &str, t: &Layout) -> Result<RawTrack, Kinem
         });
     }
     if parts.is_empty() {
+        if let Some(refuse) = t.without_coordinates {
+            return Err(KinematicsError::cell(
+                file,
+                header_row,
+                header.get(1).unwrap_or(&time_header),
+                refuse(&header),
+            ));
+        }
         return Err(KinematicsError::MissingColumn {
             file: file.into(),
             row: header_row,
@@ -116,10 +148,10 @@ pub(super) fn read(file: &str, text: &str, t: &Layout) -> Result<RawTrack, Kinem
             found: list(&header),
         });
     }
-    let units = match units_meta {
-        Some(u) => u,
+    let file_units = match units_meta {
+        Some(u) => Some(u),
         None => match parts[0].3.as_deref().map(unit_of) {
-            Some(Some(u)) => u,
+            Some(Some(u)) => Some(u),
             Some(None) => {
                 return Err(KinematicsError::cell(
                     file,
@@ -128,10 +160,17 @@ pub(super) fn read(file: &str, text: &str, t: &Layout) -> Result<RawTrack, Kinem
                     "unknown unit: expected px, mm, cm or m",
                 ))
             }
-            // Plain files without a units line are in pixels; Kinovea without a unit too.
-            None => Units::Px,
+            None => None,
         },
     };
+    let units = resolve_units(
+        file,
+        header_row,
+        &header[parts[0].1],
+        file_units,
+        opts.units,
+        t.units_default,
+    )?;
     let mut time = Vec::new();
     let mut line_rows = Vec::new();
     let mut points: Vec<Vec<Option<[f64; 2]>>> = vec![Vec::new(); parts.len()];
@@ -140,7 +179,7 @@ pub(super) fn read(file: &str, text: &str, t: &Layout) -> Result<RawTrack, Kinem
         let cell = |j: usize| cells.get(j).map(String::as_str).unwrap_or("");
         let t = number(file, *row, &time_header, cell(time_col), decimal_comma)?
             .ok_or_else(|| KinematicsError::cell(file, *row, &time_header, "missing time"))?;
-        time.push(t * time_scale);
+        time.push(t);
         line_rows.push(*row);
         for (p, (_, jx, jy, _)) in parts.iter().enumerate() {
             let x = number(file, *row, &header[*jx], cell(*jx), decimal_comma)?;
@@ -150,6 +189,13 @@ pub(super) fn read(file: &str, text: &str, t: &Layout) -> Result<RawTrack, Kinem
                 _ => None,
             });
         }
+    }
+    if !time_is_frames {
+        let unit = header_unit
+            .or(opts.time_unit)
+            .or_else(|| detect_time_unit(&time))
+            .unwrap_or(TimeUnit::S);
+        time.iter_mut().for_each(|x| *x *= unit.seconds());
     }
     let mut meta = meta;
     if meta.y_down.is_none() {
