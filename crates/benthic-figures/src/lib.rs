@@ -18,6 +18,7 @@
 
 pub mod basins;
 pub mod bifurcation;
+pub mod cobweb;
 pub mod drag;
 #[cfg(feature = "kinematics")]
 pub mod kinematics;

@@ -84,6 +84,7 @@ pub struct RegimeFigure {
     cusps: Vec<(f64, f64)>,
     y_label: String,
     title: String,
+    marker: Option<(f64, f64)>,
 }
 
 impl RegimeFigure {
@@ -151,10 +152,17 @@ impl RegimeFigure {
             curves,
             cusps,
             y_label,
+            marker: None,
             title: format!(
                 "Regimes and bifurcation curves, {fixed} (attractor from v0 = rest unless set)"
             ),
         }
+    }
+
+    /// The same figure with a point marked (the explorer's current parameters).
+    pub fn with_marker(mut self, at: (f64, f64)) -> Self {
+        self.marker = Some(at);
+        self
     }
 }
 
@@ -246,6 +254,11 @@ impl Figure for RegimeFigure {
                     ))
                     .map_err(perr)?;
             }
+        }
+        if let Some(p) = self.marker {
+            chart
+                .draw_series(std::iter::once(Cross::new(p, 9, ACCENT.stroke_width(3))))
+                .map_err(perr)?;
         }
         Ok(())
     }
