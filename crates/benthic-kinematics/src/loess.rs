@@ -270,11 +270,9 @@ fn weighted_poly_intercept(s: &[f64; 5], t: &[f64; 3], degree: usize) -> Option<
     let m = degree + 1;
     let mut a = [[0.0f64; 3]; 3];
     let mut b = [0.0f64; 3];
-    for r in 0..m {
-        b[r] = t[r];
-        for c in 0..m {
-            a[r][c] = s[r + c];
-        }
+    b[..m].copy_from_slice(&t[..m]);
+    for (r, row) in a.iter_mut().enumerate().take(m) {
+        row[..m].copy_from_slice(&s[r..r + m]);
     }
     let scale = a[0][0].abs().max(f64::MIN_POSITIVE);
     // Gaussian elimination with partial pivoting on the m x m normal equations.
