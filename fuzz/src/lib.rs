@@ -2,7 +2,7 @@
 //! or an error whose message is one line; a panic, a hang (libFuzzer's `-timeout`) or a runaway
 //! allocation (`-rss_limit_mb`) is a crash.
 
-use benthic_kinematics::track::{self, Format, PrepareOptions, ReadOptions};
+use benthic_kinematics::track::{self, Format, LengthUnit, PrepareOptions, ReadOptions};
 use std::fmt::Display;
 
 /// Panics (a crash for libFuzzer) if an error message is not one line.
@@ -31,6 +31,14 @@ pub fn text(data: &[u8]) -> std::borrow::Cow<'_, str> {
 pub fn track(data: &[u8], format: Option<Format>) {
     let text = text(data);
     let raw = track::read_str("fuzz.csv", &text, format, &ReadOptions::default());
+    check(&raw, |_| true);
+    // Kinovea's exports need the coordinate unit, multi-animal files an animal: given here.
+    let given = ReadOptions {
+        units: Some(LengthUnit::Cm),
+        individual: Some("track_0".into()),
+        ..ReadOptions::default()
+    };
+    let raw = raw.or_else(|_| track::read_str("fuzz.csv", &text, format, &given));
     check(&raw, |_| true);
     let Ok(raw) = raw else { return };
     let given = PrepareOptions {

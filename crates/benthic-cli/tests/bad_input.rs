@@ -266,6 +266,61 @@ fn every_class_of_bad_input_exits_2_with_one_line() {
             ],
             "/proc/benthic-cannot",
         ),
+        // Tracker files as real trackers write them (issue 16): refusals name file, row, column.
+        (
+            "a Kinovea kinematics-dialog export",
+            vec![
+                "kinematics".into(),
+                file(d, "angle.csv", "\"Tiempo (ms)\";\"Ángulo 4\"\r\n\"0\";\"12,5\"\r\n"),
+                "--out".into(),
+                out("k1"),
+            ],
+            "row 1, column Ángulo 4: a Kinovea kinematics-dialog export",
+        ),
+        (
+            "a Kinovea export without its coordinate unit",
+            vec![
+                "kinematics".into(),
+                file(d, "traj.csv", "\"Time\",\"pelvis/0/X\",\"pelvis/0/Y\"\n\"0\",\"1\",\"2\"\n"),
+                "--out".into(),
+                out("k2"),
+            ],
+            "row 1, column pelvis/0/X: the file does not say its coordinate unit",
+        ),
+        (
+            "duplicate names in Kinovea's text export",
+            vec![
+                "kinematics".into(),
+                file(d, "traj.txt", "#Kinovea Trajectory data export\n#T X Y\n\n# a\n0 1 2\n\n# a\n0 1 2\n"),
+                "--units".into(),
+                "cm".into(),
+                "--out".into(),
+                out("k3"),
+            ],
+            "row 7, column a: trajectory \"a\" appears twice",
+        ),
+        (
+            "a multi-animal DeepLabCut file without --individual",
+            vec![
+                "kinematics".into(),
+                file(d, "ma.csv", "scorer,S,S,S,S,S,S\nindividuals,m1,m1,m1,m2,m2,m2\nbodyparts,a,a,a,a,a,a\ncoords,x,y,likelihood,x,y,likelihood\n0,1,2,0.9,3,4,0.9\n"),
+                "--out".into(),
+                out("k4"),
+            ],
+            "row 2, column individuals: a multi-animal file: give --individual with one of: m1, m2",
+        ),
+        (
+            "a SLEAP track that is not in the file",
+            vec![
+                "kinematics".into(),
+                file(d, "sleap.csv", "track,frame_idx,instance.score,a.x,a.y,a.score\ntrack_0,0,0.9,1,2,0.9\n"),
+                "--track".into(),
+                "track_9".into(),
+                "--out".into(),
+                out("k5"),
+            ],
+            "row 1, column track: no track \"track_9\" in this file: give --track with one of: track_0",
+        ),
     ];
     std::fs::create_dir_all(d.join("empty-study")).unwrap();
     let mut failures = Vec::new();

@@ -143,6 +143,7 @@ fn every_layout_reduces_to_the_plain_numbers() {
             Some(&raw.time),
             &names,
             &flat,
+            None,
             track::Units::Px,
             false,
         )

@@ -1,11 +1,15 @@
 //! The animal kinematics pipeline (paper Methods, Fig. 1C-D, Table 1): tracked pelvis, mouth and
-//! leg tips from Kinovea, DeepLabCut or a plain CSV, smoothed by MATLAB-rule LOESS, reduced to the
+//! leg tips from Kinovea (CSV or text export), DeepLabCut (single- or multi-animal), SLEAP or a
+//! plain CSV (or arrays, [`run_tracks`]), smoothed by MATLAB-rule LOESS, reduced to the
 //! per-individual means and standard deviations of Table 1.
 
 use crate::{input, Result};
 use benthic_kinematics::reduce::Analysis;
-use benthic_kinematics::track::{BodyParts, Format, PrepareOptions, ReadOptions, Track, View};
-use benthic_kinematics::{process_file, AnalysisOptions};
+use benthic_kinematics::track::RawTrack;
+use benthic_kinematics::track::{
+    BodyParts, Format, LengthUnit, PrepareOptions, ReadOptions, TimeUnit, Track, View,
+};
+use benthic_kinematics::{analyze, prepare, process_file, AnalysisOptions};
 use serde::{Deserialize, Serialize};
 use std::path::PathBuf;
 
@@ -45,6 +49,13 @@ pub struct KinematicsSettings {
     pub max_gap: usize,
     /// DeepLabCut likelihood below which a point is missing.
     pub pcutoff: f64,
+    /// The animal of a multi-animal file: DeepLabCut's individual or SLEAP's track (none: the
+    /// file's only one).
+    pub individual: Option<String>,
+    /// Unit of a time column whose header does not say (Kinovea; none: from the frame interval).
+    pub time_unit: Option<TimeUnit>,
+    /// Coordinate units of files whose header does not say (Kinovea's exports).
+    pub units: Option<LengthUnit>,
     /// Direction of the y axis in the file (none: the format's convention).
     pub y_axis: Option<YAxis>,
     /// Camera view (a ventral view is mirrored).
@@ -71,6 +82,9 @@ impl Default for KinematicsSettings {
             steps: 10,
             max_gap: 5,
             pcutoff: 0.6,
+            individual: None,
+            time_unit: None,
+            units: None,
             y_axis: None,
             view: View::Dorsal,
             stance_threshold: 0.3,
@@ -124,6 +138,11 @@ impl KinematicsSettings {
                 crate::show(self.pcutoff)
             )));
         }
+        if let Some(i) = self.individual.as_ref().filter(|i| i.trim().is_empty()) {
+            return Err(input(format!(
+                "invalid individual = {i:?}: expected the name of an individual or track of the file"
+            )));
+        }
         let prepare = PrepareOptions {
             parts: BodyParts {
                 pelvis: self.parts[0].trim().into(),
@@ -152,6 +171,9 @@ impl KinematicsSettings {
             format: self.format,
             read: ReadOptions {
                 pcutoff: self.pcutoff,
+                individual: self.individual.clone(),
+                time_unit: self.time_unit,
+                units: self.units,
             },
             prepare,
             analysis,
@@ -185,15 +207,49 @@ pub fn run(a: &KinematicsSettings) -> Result<KinematicsResult> {
             "no input files: give one or more tracked CSV files (or --synth DIR)",
         ));
     }
-    let mut individuals = Vec::new();
-    let mut warnings = Vec::new();
-    let mut names = std::collections::HashSet::new();
+    let mut done = Vec::new();
     for f in &a.files {
-        let (track, analysis) = process_file(f, o.format, &o.read, &o.prepare, &o.analysis)?;
-        let mut name = f
+        let name = f
             .file_stem()
             .map(|s| s.to_string_lossy().to_string())
             .unwrap_or_else(|| "track".into());
+        done.push((
+            name,
+            process_file(f, o.format, &o.read, &o.prepare, &o.analysis)?,
+        ));
+    }
+    collect(a, done)
+}
+
+/// Reduces tracks given as read ([`RawTrack::from_arrays`]: Python's NumPy arrays and
+/// `movement` datasets), named; `a.files`, `a.format` and the reader settings are not used.
+pub fn run_tracks(
+    a: &KinematicsSettings,
+    tracks: &[(String, RawTrack)],
+) -> Result<KinematicsResult> {
+    let o = a.validate()?;
+    if tracks.is_empty() {
+        return Err(input("no tracks: give one or more"));
+    }
+    let mut done = Vec::new();
+    for (name, raw) in tracks {
+        let track = prepare(raw, &o.prepare)?;
+        let analysis = analyze(&track, &o.analysis)?;
+        done.push((name.clone(), (track, analysis)));
+    }
+    collect(a, done)
+}
+
+/// Names the individuals uniquely and notes what was repaired.
+fn collect(
+    a: &KinematicsSettings,
+    done: Vec<(String, (Track, Analysis))>,
+) -> Result<KinematicsResult> {
+    let mut individuals = Vec::new();
+    let mut warnings = Vec::new();
+    let mut names = std::collections::HashSet::new();
+    for (name, (track, analysis)) in done {
+        let mut name = name;
         while !names.insert(name.clone()) {
             name.push('_');
         }

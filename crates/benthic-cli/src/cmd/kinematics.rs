@@ -5,7 +5,7 @@ use crate::output::{print_json, report};
 use anyhow::Result;
 use benthic_io::{write_text, Written};
 use benthic_kinematics::synth;
-use benthic_kinematics::track::{Format, View};
+use benthic_kinematics::track::{Format, LengthUnit, TimeUnit, View};
 use benthic_report::kinematics::{individual_json, table_markdown};
 use benthic_tasks::kinematics::{self as task, KinematicsSettings, YAxis};
 use std::path::PathBuf;
@@ -14,7 +14,7 @@ use std::path::PathBuf;
 #[derive(clap::Args, Debug, Clone)]
 #[command(
     allow_negative_numbers = true,
-    after_help = "Examples:\n  benthic kinematics data/synthetic/skate1_plain.csv data/synthetic/skate2_plain.csv data/synthetic/skate3_plain.csv --out out/kinematics\n  benthic kinematics data/synthetic/skate1_dlc.csv --px-per-cm 40 --fps 27.5 --json\n  benthic kinematics my_skate.csv --format kinovea --parts hip,snout,lfin,rfin --view ventral\n  benthic kinematics --synth data/synthetic   (regenerate the synthetic dataset)"
+    after_help = "Examples:\n  benthic kinematics data/synthetic/skate1_plain.csv data/synthetic/skate2_plain.csv data/synthetic/skate3_plain.csv --out out/kinematics\n  benthic kinematics data/synthetic/skate1_dlc.csv --px-per-cm 40 --fps 27.5 --json\n  benthic kinematics my_skate.csv --format kinovea --units cm --parts hip,snout,lfin,rfin --view ventral\n  benthic kinematics maDLC.csv --individual skate2 --px-per-cm 40 --fps 30\n  benthic kinematics sleap_analysis.csv --track track_0 --px-per-cm 40 --fps 30\n  benthic kinematics --synth data/synthetic   (regenerate the synthetic dataset)"
 )]
 pub struct Args {
     /// Tracked files, one individual each.
@@ -56,9 +56,18 @@ pub struct Args {
     /// Longest run of missing frames that is interpolated.
     #[arg(long, default_value_t = 5)]
     pub max_gap: usize,
-    /// DeepLabCut likelihood below which a point is missing.
+    /// DeepLabCut likelihood below which a point is missing (a likelihood of 0 always is).
     #[arg(long, default_value_t = 0.6)]
     pub pcutoff: f64,
+    /// The animal of a multi-animal file: DeepLabCut's individual or SLEAP's track (--track).
+    #[arg(long, visible_alias = "track", value_name = "NAME")]
+    pub individual: Option<String>,
+    /// Unit of a time column whose header does not say (Kinovea) [default: from the frame interval].
+    #[arg(long, value_enum)]
+    pub time_unit: Option<TimeUnitArg>,
+    /// Coordinate units of files whose header does not say (Kinovea's exports).
+    #[arg(long, value_enum)]
+    pub units: Option<UnitsArg>,
     /// Direction of the y axis in the file (auto: DeepLabCut down, others up or as the file says).
     #[arg(long, value_enum, default_value_t = YAxisArg::Auto)]
     pub y_axis: YAxisArg,
@@ -83,10 +92,36 @@ pub enum FormatArg {
     Auto,
     /// Kinovea's CSV trajectory export.
     Kinovea,
-    /// DeepLabCut's CSV.
+    /// Kinovea's text (gnuplot) trajectory export.
+    KinoveaTxt,
+    /// DeepLabCut's CSV (single- or multi-animal).
     Dlc,
+    /// SLEAP's analysis CSV.
+    Sleap,
     /// The plain CSV (see the crate docs).
     Plain,
+}
+
+/// `--time-unit` values.
+#[derive(clap::ValueEnum, Debug, Clone, Copy, PartialEq)]
+pub enum TimeUnitArg {
+    /// Seconds.
+    S,
+    /// Milliseconds.
+    Ms,
+}
+
+/// `--units` values.
+#[derive(clap::ValueEnum, Debug, Clone, Copy, PartialEq)]
+pub enum UnitsArg {
+    /// Pixels (give --px-per-cm).
+    Px,
+    /// Millimetres.
+    Mm,
+    /// Centimetres.
+    Cm,
+    /// Metres.
+    M,
 }
 
 /// `--y-axis` values.
@@ -117,7 +152,9 @@ impl TryFrom<&Args> for KinematicsSettings {
             format: match a.format {
                 FormatArg::Auto => None,
                 FormatArg::Kinovea => Some(Format::Kinovea),
+                FormatArg::KinoveaTxt => Some(Format::KinoveaTxt),
                 FormatArg::Dlc => Some(Format::Dlc),
+                FormatArg::Sleap => Some(Format::Sleap),
                 FormatArg::Plain => Some(Format::Plain),
             },
             px_per_cm: a.px_per_cm,
@@ -129,6 +166,17 @@ impl TryFrom<&Args> for KinematicsSettings {
             steps: a.steps,
             max_gap: a.max_gap,
             pcutoff: a.pcutoff,
+            individual: a.individual.clone(),
+            time_unit: a.time_unit.map(|t| match t {
+                TimeUnitArg::S => TimeUnit::S,
+                TimeUnitArg::Ms => TimeUnit::Ms,
+            }),
+            units: a.units.map(|u| match u {
+                UnitsArg::Px => LengthUnit::Px,
+                UnitsArg::Mm => LengthUnit::Mm,
+                UnitsArg::Cm => LengthUnit::Cm,
+                UnitsArg::M => LengthUnit::M,
+            }),
             y_axis: match a.y_axis {
                 YAxisArg::Auto => None,
                 YAxisArg::Up => Some(YAxis::Up),

@@ -213,8 +213,7 @@ fn read_dlc(file: &str, text: &str, opts: &ReadOptions) -> Result<RawTrack, Kine
                 None => Some(1.0),
             };
             points[k].push(match (x, y, p) {
-                // Likelihood 0 is DeepLabCut's (and pandas' re-saved `0.0,0.0,0.0`) missing point.
-                (Some(x), Some(y), Some(p)) if p > 0.0 && p >= opts.pcutoff => Some([x, y]),
+                (Some(x), Some(y), Some(p)) if super::confident(p, opts.pcutoff) => Some([x, y]),
                 _ => None,
             });
         }

@@ -31,9 +31,22 @@ pub(super) fn split_rows(text: &str) -> (char, Vec<(usize, Vec<String>)>) {
         .from_reader(text.as_bytes());
     let mut rows = Vec::new();
     let mut record = csv::StringRecord::new();
+    // (byte offset, newlines before it)
+    let mut counted = (0usize, 0usize);
     // A malformed quote ends the table there; the readers then refuse what is missing.
     while let Ok(true) = reader.read_record(&mut record) {
-        let line = record.position().map(|p| p.line() as usize).unwrap_or(0);
+        // The line from the byte offset (the csv crate's own line count lags after CRLF).
+        let byte = record.position().map(|p| p.byte() as usize).unwrap_or(0);
+        let start = (byte + usize::from(text.as_bytes().get(byte) == Some(&b'\n'))).min(text.len());
+        // Counted from the previous record on: linear in the text.
+        if start > counted.0 {
+            counted.1 += text.as_bytes()[counted.0..start]
+                .iter()
+                .filter(|&&b| b == b'\n')
+                .count();
+            counted.0 = start;
+        }
+        let line = 1 + counted.1;
         let cells: Vec<String> = record.iter().map(|c| c.trim().to_string()).collect();
         if cells.iter().all(String::is_empty) || cells[0].starts_with('#') {
             continue;

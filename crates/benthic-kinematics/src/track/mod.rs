@@ -279,12 +279,14 @@ impl LengthUnit {
 impl RawTrack {
     /// A track from arrays (Python's `benthic.kinematics`): `points` holds frames x parts x 2
     /// numbers in row-major order (NaN: missing), `names` the parts, `time` seconds per frame
-    /// (`None`: frame numbers, `fps` needed). Frame `k` is "row" `k + 1` in messages.
+    /// (`None`: frame numbers, `fps` needed), `confidence` frames x parts scores with the
+    /// DeepLabCut cut-off ([`confident`]) if given. Frame `k` is "row" `k + 1` in messages.
     pub fn from_arrays(
         source: &str,
         time: Option<&[f64]>,
         names: &[String],
         points: &[f64],
+        confidence: Option<(&[f64], f64)>,
         units: Units,
         y_down: bool,
     ) -> Result<RawTrack, KinematicsError> {
@@ -299,6 +301,15 @@ impl RawTrack {
             ));
         }
         let n = points.len() / (2 * parts);
+        if let Some((c, _)) = confidence.filter(|(c, _)| c.len() != n * parts) {
+            return Err(KinematicsError::format(
+                source,
+                format!(
+                    "{} confidence scores for {n} frames x {parts} parts",
+                    c.len()
+                ),
+            ));
+        }
         for (i, name) in names.iter().enumerate() {
             if name.trim().is_empty() || names[..i].contains(name) {
                 return Err(KinematicsError::format(
@@ -343,7 +354,9 @@ impl RawTrack {
                     .map(|k| {
                         let i = 2 * (k * parts + p);
                         let (x, y) = (points[i], points[i + 1]);
-                        (!x.is_nan() && !y.is_nan()).then_some([x, y])
+                        let sure =
+                            confidence.is_none_or(|(c, cut)| confident(c[k * parts + p], cut));
+                        (sure && !x.is_nan() && !y.is_nan()).then_some([x, y])
                     })
                     .collect(),
             })
@@ -391,6 +404,12 @@ impl Default for ReadOptions {
             units: None,
         }
     }
+}
+
+/// Whether a point of this likelihood counts ([`ReadOptions::pcutoff`]): at least the cut-off,
+/// and never 0 (DeepLabCut's missing point; pandas re-saves it as `0.0,0.0,0.0`).
+pub fn confident(likelihood: f64, pcutoff: f64) -> bool {
+    likelihood > 0.0 && likelihood >= pcutoff
 }
 
 /// The unit of bare times from their sampling interval: a median interval below 0.5 is in

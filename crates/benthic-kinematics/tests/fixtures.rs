@@ -1,0 +1,192 @@
+//! The tracker files of `tests/data` (see its README for each exporter's source): read cell for
+//! cell, and every refusal one line naming the file, row and column.
+
+use benthic_kinematics::track::{LengthUnit, TimeUnit, Units};
+use benthic_kinematics::*;
+
+fn path(name: &str) -> std::path::PathBuf {
+    std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("tests/data")
+        .join(name)
+}
+
+fn read(name: &str, o: &ReadOptions) -> Result<track::RawTrack, String> {
+    read_file(&path(name), None, o).map_err(|e| e.to_string())
+}
+
+fn cm() -> ReadOptions {
+    ReadOptions {
+        units: Some(LengthUnit::Cm),
+        ..Default::default()
+    }
+}
+
+fn one_line(e: &str, file: &str, row: usize, column: &str) {
+    assert!(!e.contains('\n'), "{e}");
+    assert!(e.contains(file), "{e}");
+    assert!(e.contains(&format!("row {row}")), "{e}");
+    assert!(e.contains(&format!("column {column}")), "{e}");
+}
+
+#[test]
+fn kinovea_csv_export_in_a_comma_locale() {
+    let r = read("kinovea_export_comma.csv", &cm()).unwrap();
+    assert_eq!(r.format, Format::Kinovea);
+    // Seconds, from the 0.04 s interval.
+    assert_eq!(r.time, vec![0.0, 0.04, 0.08, 0.12]);
+    assert_eq!(r.parts[0].name, "pelvis");
+    assert_eq!(r.parts[1].name, "mouth");
+    assert_eq!(
+        r.parts[0].points,
+        vec![
+            Some([10.25, 4.5]),
+            Some([10.5, 4.625]),
+            Some([10.75, 4.75]),
+            None
+        ]
+    );
+    assert_eq!(r.parts[1].points[0], None);
+    assert_eq!(r.parts[1].points[3], Some([12.625, 4.625]));
+    assert_eq!(r.units, Units::Length(1.0));
+    assert_eq!(r.rows, vec![2, 3, 4, 5]);
+    // The coordinate unit is not written: refused without --units, naming where.
+    let e = read("kinovea_export_comma.csv", &Default::default()).unwrap_err();
+    one_line(&e, "kinovea_export_comma.csv", 1, "pelvis/0/X");
+    assert!(e.contains("--units"), "{e}");
+    // --time-unit ms is taken as given.
+    let o = ReadOptions {
+        time_unit: Some(TimeUnit::Ms),
+        ..cm()
+    };
+    assert_eq!(
+        read("kinovea_export_comma.csv", &o).unwrap().time[1],
+        0.04e-3
+    );
+}
+
+#[test]
+fn kinovea_csv_export_in_a_point_locale() {
+    let o = ReadOptions {
+        units: Some(LengthUnit::Mm),
+        ..Default::default()
+    };
+    let r = read("kinovea_export_point.csv", &o).unwrap();
+    assert_eq!(r.time, vec![0.0, 0.04, 0.08]);
+    assert_eq!(r.parts[1].name, "Line, 2/a");
+    assert_eq!(r.parts[1].points, vec![Some([3.0, 4.0]), None, None]);
+    assert_eq!(r.parts[0].points[2], Some([1.75, 2.5]));
+    assert_eq!(r.units, Units::Length(0.1));
+}
+
+#[test]
+fn kinovea_text_export() {
+    let r = read("kinovea_trajectories.txt", &cm()).unwrap();
+    assert_eq!(r.format, Format::KinoveaTxt);
+    assert_eq!(r.time, vec![0.0, 0.04, 0.08, 0.12]);
+    assert_eq!(r.parts[0].points[3], None);
+    assert_eq!(r.parts[1].points[0], None);
+    assert_eq!(r.parts[1].points[1], Some([12.125, 4.375]));
+    assert_eq!(r.rows, vec![5, 6, 7, 12]);
+    let e = read("kinovea_trajectories_duplicate.txt", &cm()).unwrap_err();
+    one_line(&e, "kinovea_trajectories_duplicate.txt", 8, "pelvis");
+    assert!(e.contains("appears twice (also at row 4)"), "{e}");
+}
+
+#[test]
+fn kinovea_kinematics_dialog_export_is_refused() {
+    let e = read("kinovea_dialog_angle.csv", &cm()).unwrap_err();
+    one_line(&e, "kinovea_dialog_angle.csv", 1, "Ángulo 4");
+    assert!(e.contains("kinematics-dialog export"), "{e}");
+    assert!(e.contains("export the trajectories instead"), "{e}");
+}
+
+#[test]
+fn multi_animal_deeplabcut() {
+    for file in ["madlc.csv", "madlc_resaved.csv"] {
+        let e = read(file, &Default::default()).unwrap_err();
+        one_line(&e, file, 2, "individuals");
+        assert!(e.contains("skate_a, skate_b, single"), "{e}");
+        let o = ReadOptions {
+            individual: Some("skate_b".into()),
+            ..Default::default()
+        };
+        let r = read(file, &o).unwrap();
+        assert_eq!(r.format, Format::Dlc);
+        assert_eq!(r.header_row, 4);
+        let names: Vec<&str> = r.parts.iter().map(|p| p.name.as_str()).collect();
+        assert_eq!(names, ["pelvis", "corner"]);
+        // Empty cells (as written) and likelihood 0 (as re-saved) are missing.
+        assert_eq!(
+            r.parts[0].points,
+            vec![Some([110.0, 120.0]), None, Some([112.0, 122.0])]
+        );
+        let o = ReadOptions {
+            individual: Some("skate_a".into()),
+            pcutoff: 0.0,
+            ..Default::default()
+        };
+        let r = read(file, &o).unwrap();
+        assert_eq!(r.parts[0].points[2], Some([12.0, 22.0]));
+        let o = ReadOptions {
+            individual: Some("skate_c".into()),
+            ..Default::default()
+        };
+        let e = read(file, &o).unwrap_err();
+        assert!(e.contains("no individual \"skate_c\""), "{e}");
+    }
+}
+
+#[test]
+fn sleap_analysis_csv() {
+    let e = read("sleap_analysis.csv", &Default::default()).unwrap_err();
+    one_line(&e, "sleap_analysis.csv", 1, "track");
+    assert!(
+        e.contains("--track") && e.contains("track_0, track_1"),
+        "{e}"
+    );
+    let o = ReadOptions {
+        individual: Some("track_0".into()),
+        ..Default::default()
+    };
+    let r = read("sleap_analysis.csv", &o).unwrap();
+    assert_eq!(r.format, Format::Sleap);
+    assert!(r.time_is_frames);
+    assert_eq!(r.time, vec![0.0, 1.0, 2.0]);
+    assert_eq!(r.rows, vec![2, 4, 5]);
+    let names: Vec<&str> = r.parts.iter().map(|p| p.name.as_str()).collect();
+    assert_eq!(names, ["mouth", "pelvis"]);
+    assert_eq!(
+        r.parts[0].points,
+        vec![Some([30.5, 40.5]), None, Some([32.5, 42.5])]
+    );
+    assert_eq!(r.meta.y_down, Some(true));
+}
+
+#[test]
+fn deeplabcuts_own_multi_animal_output() {
+    let file = "deeplabcut_multi_mouse_el_filtered.csv";
+    let e = read(file, &Default::default()).unwrap_err();
+    one_line(&e, file, 2, "individuals");
+    assert!(
+        e.contains("individual1, individual2, individual3, single"),
+        "{e}"
+    );
+    let o = ReadOptions {
+        individual: Some("individual1".into()),
+        pcutoff: 0.5,
+        ..Default::default()
+    };
+    let r = read(file, &o).unwrap();
+    let names: Vec<&str> = r.parts.iter().map(|p| p.name.as_str()).collect();
+    assert_eq!(
+        names,
+        ["bodypart1", "bodypart2", "bodypart3", "corner1", "corner2"]
+    );
+    assert_eq!(r.time.len(), 13);
+    assert_eq!(r.parts[0].points[10], Some([200.249, 462.708]));
+    // Likelihood 0.342 < 0.5.
+    assert_eq!(r.parts[0].points[12], None);
+    assert_eq!(r.parts[0].points[0], None);
+    assert_eq!(r.parts[3].points[0], Some([135.268, 139.63]));
+    assert_eq!(r.rows[0], 5);
+}
