@@ -152,11 +152,11 @@ async function main() {
   }
   stateToControls(page);
   let slowTimer = 0;
+  let query = '';
   const onChange = () => {
     for (const k of NUMBERS) $(k).nextElementSibling.textContent = $(k).value;
     try {
-      const q = page.set_query(controlsQuery());
-      history.replaceState(null, '', `?${q}`);
+      query = page.set_query(controlsQuery());
       clearError();
       redrawFast(page);
     } catch (e) {
@@ -165,6 +165,8 @@ async function main() {
     }
     clearTimeout(slowTimer);
     slowTimer = setTimeout(() => {
+      // The address follows once the sliders rest (browsers throttle frequent rewrites).
+      history.replaceState(null, '', `?${query}`);
       try { redrawSlow(page); } catch (e) { showError(String(e)); }
     }, 150);
   };

@@ -54,24 +54,13 @@ struct RegimeJob {
 }
 
 /// The explorer's state and the results it keeps between redraws.
+#[derive(Default)]
 pub struct Explorer {
     state: PageState,
     diagram: Option<(BifurcationSettings, Diagram)>,
     walks: Vec<(String, Simulation)>,
     policy: Option<(RolloutResult, f64, Diagram)>,
     regime: Option<RegimeJob>,
-}
-
-impl Default for Explorer {
-    fn default() -> Self {
-        Explorer {
-            state: PageState::default(),
-            diagram: None,
-            walks: Vec::new(),
-            policy: None,
-            regime: None,
-        }
-    }
 }
 
 impl Explorer {
@@ -394,8 +383,11 @@ fn progress(grids: f64) -> f64 {
 /// Draws `fig` on `canvas` at `size` pixels (the canvas is resized to it; CSS scales it).
 fn draw<F: Figure>(canvas: web_sys::HtmlCanvasElement, fig: &F, size: (u32, u32)) -> Result<()> {
     use plotters::prelude::*;
-    canvas.set_width(size.0);
-    canvas.set_height(size.1);
+    // Resizing reallocates the canvas: only when the size changes (not every animation frame).
+    if (canvas.width(), canvas.height()) != size {
+        canvas.set_width(size.0);
+        canvas.set_height(size.1);
+    }
     let backend = plotters_canvas::CanvasBackend::with_canvas_object(canvas)
         .ok_or("the element is not a 2D canvas")?;
     let root = backend.into_drawing_area();
