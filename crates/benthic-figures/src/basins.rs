@@ -10,19 +10,66 @@ use plotters::prelude::*;
 
 fn outcome_color(o: Outcome) -> RGBColor {
     match o {
-        Outcome::Slow => RGBColor(170, 200, 240),
-        Outcome::Fast => RGBColor(250, 200, 120),
-        Outcome::Periodic => RGBColor(150, 120, 200),
-        Outcome::Aperiodic => RGBColor(120, 40, 60),
+        Outcome::Slow => plot::PALE[0],
+        Outcome::Fast => plot::PALE[1],
+        Outcome::Periodic => plot::PALE[3],
+        Outcome::Aperiodic => plot::OI_PURPLE,
     }
 }
 
-/// Grey levels for steps to converge on a log scale.
+/// Where `steps` sits on the log colour scale up to `max`, in `[0, 1]`.
+fn steps_level(steps: f64, max: u32) -> f64 {
+    ((1.0 + steps).ln() / (1.0 + max as f64).ln()).clamp(0.0, 1.0)
+}
+
+/// The colour of a number of steps to converge (log scale, 12 levels).
 fn steps_color(steps: u32, max: u32) -> RGBColor {
-    let x = ((1.0 + steps as f64).ln() / (1.0 + max as f64).ln()).clamp(0.0, 1.0);
-    let level = (x * 12.0).round() / 12.0;
-    let c = (245.0 - 215.0 * level) as u8;
-    RGBColor(c, c, c)
+    plot::ramp((steps_level(steps as f64, max) * 12.0).round() / 12.0)
+}
+
+/// A vertical colour bar of the steps scale in `area`, with ticks at 0, 1, 10, 100, ... and max.
+fn colour_bar<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, max: u32) -> Result<()>
+where
+    DB::ErrorType: 'static,
+{
+    let (_, h) = area.dim_in_pixel();
+    let (top, bottom) = (60i32, h as i32 - 60);
+    let span = (bottom - top).max(1);
+    let n = 48;
+    for i in 0..n {
+        let t0 = i as f64 / n as f64;
+        let y0 = bottom - (t0 * span as f64) as i32;
+        let y1 = bottom - ((i + 1) as f64 / n as f64 * span as f64) as i32;
+        area.draw(&Rectangle::new(
+            [(8, y1), (26, y0)],
+            plot::ramp((t0 * 12.0).round() / 12.0).filled(),
+        ))
+        .map_err(perr)?;
+    }
+    area.draw(&Rectangle::new(
+        [(8, top), (26, bottom)],
+        STABLE.stroke_width(1),
+    ))
+    .map_err(perr)?;
+    let mut ticks = vec![0u32];
+    let mut t = 1u32;
+    while t < max {
+        ticks.push(t);
+        t = t.saturating_mul(10);
+    }
+    ticks.push(max);
+    for t in ticks {
+        let y = bottom - (steps_level(t as f64, max) * span as f64) as i32;
+        area.draw(&Text::new(
+            plot::num(t as f64, 0),
+            (30, y - 7),
+            plot::small_font(),
+        ))
+        .map_err(perr)?;
+    }
+    area.draw(&Text::new("steps", (4, top - 24), plot::small_font()))
+        .map_err(perr)?;
+    Ok(())
 }
 
 /// Fig.: the basins of the two gaits over (gamma, v0), and the steps to converge.
@@ -37,6 +84,39 @@ impl Figure for BasinFigure<'_> {
         DB::ErrorType: 'static,
     {
         let r = self.r;
+        let mut legend = plot::Legend::new();
+        for o in [
+            Outcome::Slow,
+            Outcome::Fast,
+            Outcome::Periodic,
+            Outcome::Aperiodic,
+        ] {
+            if r.cells.iter().any(|c| c.outcome == o) {
+                legend.push(
+                    plot::Mark::Patch(outcome_color(o)),
+                    format!("{o:?} gait").to_lowercase(),
+                );
+            }
+        }
+        if !r.thresholds.is_empty() {
+            legend.push(
+                plot::Mark::Dashed(UNSTABLE),
+                "threshold: unstable fixed point",
+            );
+            legend.push(plot::Mark::Line(STABLE), "stable gaits");
+        }
+        if let Some(t) = &r.threshold {
+            legend.push(
+                plot::Mark::Dot(ACCENT),
+                format!(
+                    "γ = {}: threshold v₀ = {}",
+                    plot::num(t.gamma, 3),
+                    plot::num(t.unstable, 4)
+                ),
+            );
+        }
+        // One legend strip over both panels, so that they line up.
+        let root = plot::legend_strip(root, &legend)?;
         let panels = root.split_evenly((1, 2));
         let maxsteps = r.cells.iter().map(|c| c.steps).max().unwrap_or(1).max(1);
         // Cells are stored gamma-major; the picture has gamma horizontal, v0 vertical.
@@ -52,15 +132,28 @@ impl Figure for BasinFigure<'_> {
         };
         for (k, panel) in panels.iter().enumerate() {
             let title = if k == 0 {
-                format!("Basins, α0 = {}, κ = {}", r.map.alpha0, r.map.kappa)
+                format!(
+                    "Basins, α₀ = {}, κ = {}",
+                    plot::num(r.map.alpha0, 3),
+                    plot::num(r.map.kappa, 3)
+                )
             } else {
-                "Steps to converge (log grey scale)".to_string()
+                "Steps to converge (log scale)".to_string()
             };
+            let panel = if k == 0 {
+                panel.clone()
+            } else {
+                let (w, _) = panel.dim_in_pixel();
+                let (left, bar) = panel.split_horizontally(w.saturating_sub(80));
+                colour_bar(&bar, maxsteps)?;
+                left
+            };
+            let panel = &panel;
             let (g0, g1) = (r.gammas[0], *r.gammas.last().unwrap());
             let (v0, v1) = (r.v0s[0], *r.v0s.last().unwrap());
             let mut chart = ChartBuilder::on(panel)
                 .margin(15)
-                .caption(title, plot::label_font(18))
+                .caption(title, plot::axis_font())
                 .x_label_area_size(50)
                 .y_label_area_size(65)
                 .build_cartesian_2d(g0..g1, v0..v1)
@@ -68,10 +161,12 @@ impl Figure for BasinFigure<'_> {
             chart
                 .configure_mesh()
                 .disable_mesh()
+                .x_label_formatter(&plot::tick)
+                .y_label_formatter(&plot::tick)
                 .x_desc("γ = T / (ω² L² m)")
-                .y_desc("initial speed v0 / (ω L)")
-                .axis_desc_style(plot::label_font(18))
-                .label_style(plot::label_font(14))
+                .y_desc("initial speed v₀ / (ω L)")
+                .axis_desc_style(plot::axis_font())
+                .label_style(plot::text_font())
                 .draw()
                 .map_err(perr)?;
             let colors = if k == 0 {
@@ -87,49 +182,16 @@ impl Figure for BasinFigure<'_> {
                 colors,
             }
             .draw(&mut chart)?;
-            if k == 0 {
-                for o in [
-                    Outcome::Slow,
-                    Outcome::Fast,
-                    Outcome::Periodic,
-                    Outcome::Aperiodic,
-                ] {
-                    if r.cells.iter().any(|c| c.outcome == o) {
-                        let c = outcome_color(o);
-                        chart
-                            .draw_series(std::iter::empty::<Rectangle<(f64, f64)>>())
-                            .map_err(perr)?
-                            .label(format!("{o:?} gait").to_lowercase())
-                            .legend(move |(x, y)| {
-                                Rectangle::new([(x, y - 6), (x + 16, y + 6)], c.filled())
-                            });
-                    }
-                }
-            }
             let th = &r.thresholds;
             if !th.is_empty() {
-                chart
-                    .draw_series(LineSeries::new(
-                        th.iter()
-                            .map(|t| (t.unstable, t.gamma))
-                            .map(|(v, g)| (g, v)),
-                        UNSTABLE.stroke_width(2),
-                    ))
-                    .map_err(perr)?
-                    .label("threshold: unstable fixed point")
-                    .legend(|(x, y)| {
-                        PathElement::new(vec![(x, y), (x + 20, y)], UNSTABLE.stroke_width(2))
-                    });
+                let unstable: Vec<(f64, f64)> = th.iter().map(|t| (t.gamma, t.unstable)).collect();
+                plot::dashed(&mut chart, &unstable, UNSTABLE, plot::LINE)?;
                 chart
                     .draw_series(LineSeries::new(
                         th.iter().map(|t| (t.gamma, t.fast)),
                         STABLE.stroke_width(2),
                     ))
-                    .map_err(perr)?
-                    .label("stable gaits")
-                    .legend(|(x, y)| {
-                        PathElement::new(vec![(x, y), (x + 20, y)], STABLE.stroke_width(2))
-                    });
+                    .map_err(perr)?;
                 chart
                     .draw_series(LineSeries::new(
                         th.iter().map(|t| (t.gamma, t.slow)),
@@ -144,11 +206,8 @@ impl Figure for BasinFigure<'_> {
                         5,
                         ACCENT.filled(),
                     )))
-                    .map_err(perr)?
-                    .label(format!("γ = {}: threshold v0 = {:.4}", t.gamma, t.unstable))
-                    .legend(|(x, y)| Circle::new((x + 8, y), 5, ACCENT.filled()));
+                    .map_err(perr)?;
             }
-            plot::draw_legend(&mut chart, SeriesLabelPosition::UpperRight, 13)?;
         }
         Ok(())
     }

@@ -1,6 +1,6 @@
 //! Fig. 3: the bifurcation diagram, stable branches solid, unstable dashed, special points marked.
 
-use crate::style::{self as plot, perr, ACCENT, STABLE, UNSTABLE};
+use crate::style::{self as plot, perr, ACCENT};
 use crate::{Figure, Result};
 use benthic_analysis::continuation::SpecialKind;
 use benthic_analysis::diagram::Diagram;
@@ -74,13 +74,16 @@ impl DiagramFigure {
         let (x_label, title) = match d.parameter {
             Parameter::Gamma => (
                 "γ = T / (ω² L² m)".to_string(),
-                format!("α0 = {}", d.map.alpha0),
+                format!("α₀ = {}", plot::num(d.map.alpha0, 4)),
             ),
-            Parameter::Alpha0 => ("α0 (rad)".to_string(), format!("γ = {}", d.map.gamma)),
+            Parameter::Alpha0 => (
+                "α₀ (rad)".to_string(),
+                format!("γ = {}", plot::num(d.map.gamma, 4)),
+            ),
             Parameter::Kappa => ("κ = ρ Cd A L / (2m)".to_string(), String::new()),
         };
         let title = if d.map.kappa > 0.0 {
-            format!("{title}, κ = {}", d.map.kappa)
+            format!("{title}, κ = {}", plot::num(d.map.kappa, 4))
         } else {
             title
         };
@@ -96,68 +99,92 @@ impl DiagramFigure {
     }
 }
 
+impl DiagramFigure {
+    /// The top of the speed axis: a tenth above the highest point shown, at most the asked range.
+    fn top(&self) -> f64 {
+        let (x0, x1) = self.x_range;
+        let hi = self
+            .curves
+            .iter()
+            .flat_map(|c| c.1.iter())
+            .chain(self.overlay.iter().flat_map(|o| o.1.iter()))
+            .filter(|p| p.0 >= x0 && p.0 <= x1 && p.1.is_finite())
+            .map(|p| p.1)
+            .fold(0.0f64, f64::max);
+        if hi > 0.0 {
+            (hi * 1.1).min(self.y_range.1 * 1.02)
+        } else {
+            self.y_range.1 * 1.02
+        }
+    }
+
+    /// Where a special point's label goes (pixels from the point): beside it, on the side its
+    /// branches leave empty.
+    fn label_offset(label: &str) -> (i32, i32) {
+        match label {
+            // Branches leave a fold to the left: label to the right.
+            "SN" => (10, -4),
+            // Branches leave the zero-cost fold to the right, up and down: label in the wedge.
+            "SN₀" => (14, -9),
+            // The period-2 branch opens to the right: label above left.
+            _ => (-34, -30),
+        }
+    }
+}
+
 impl Figure for DiagramFigure {
     fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<()>
     where
         DB::ErrorType: 'static,
     {
-        let mut chart = ChartBuilder::on(root)
-            .margin(20)
-            .caption(&self.title, plot::label_font(20))
-            .x_label_area_size(55)
-            .y_label_area_size(70)
-            .build_cartesian_2d(
-                self.x_range.0..self.x_range.1,
-                self.y_range.0..self.y_range.1 * 1.02,
-            )
-            .map_err(perr)?;
-        chart
-            .configure_mesh()
-            .disable_mesh()
-            .x_desc(&self.x_label)
-            .y_desc("fixed-point speed v* / (ω L)")
-            .axis_desc_style(plot::label_font(20))
-            .label_style(plot::label_font(16))
-            .draw()
-            .map_err(perr)?;
-        let mut legend_stable = false;
-        let mut legend_unstable = false;
-        for (stable, pts) in &self.curves {
-            let color = if *stable { STABLE } else { UNSTABLE };
-            let s = chart
-                .draw_series(LineSeries::new(pts.iter().copied(), plot::line(color, 2)))
-                .map_err(perr)?;
-            if *stable && !legend_stable {
-                legend_stable = true;
-                s.label("stable").legend(move |(x, y)| {
-                    PathElement::new(vec![(x, y), (x + 20, y)], STABLE.stroke_width(2))
-                });
-            } else if !*stable && !legend_unstable {
-                legend_unstable = true;
-                s.label("unstable").legend(move |(x, y)| {
-                    PathElement::new(vec![(x, y), (x + 20, y)], UNSTABLE.stroke_width(2))
-                });
-            }
+        let mut legend = plot::Legend::new();
+        plot::branch_legend(&mut legend);
+        if let Some((label, _)) = &self.overlay {
+            legend.push(plot::Mark::Ring(plot::OVERLAY), label.clone());
         }
-        if let Some((label, pts)) = &self.overlay {
+        legend.push(
+            plot::Mark::Dot(ACCENT),
+            "SN fold, SN₀ zero-cost fold, PD period doubling",
+        );
+        let area = if self.title.is_empty() {
+            root.clone()
+        } else {
+            let (t, rest) = root.split_vertically(30);
+            t.draw(&Text::new(
+                self.title.clone(),
+                (plot::Y_AREA as i32, 6),
+                plot::title_font(),
+            ))
+            .map_err(perr)?;
+            rest
+        };
+        let area = plot::legend_strip(&area, &legend)?;
+        let mut chart = ChartBuilder::on(&area)
+            .margin_left(plot::MARGIN)
+            .margin_right(plot::MARGIN)
+            .margin_bottom(plot::MARGIN / 2)
+            .x_label_area_size(plot::X_AREA)
+            .y_label_area_size(plot::Y_AREA)
+            .build_cartesian_2d(self.x_range.0..self.x_range.1, self.y_range.0..self.top())
+            .map_err(perr)?;
+        plot::axes(&mut chart, &self.x_label, "fixed-point speed v* / (ω L)")?;
+        for (stable, pts) in &self.curves {
+            plot::branch(&mut chart, pts, *stable)?;
+        }
+        if let Some((_, pts)) = &self.overlay {
             chart
-                .draw_series(
-                    pts.iter()
-                        .map(|&(x, y)| Circle::new((x, y), 5, BLACK.stroke_width(2))),
-                )
-                .map_err(perr)?
-                .label(label.as_str())
-                .legend(|(x, y)| Circle::new((x + 10, y), 5, BLACK.stroke_width(2)));
+                .draw_series(pts.iter().map(|&(x, y)| {
+                    Circle::new((x, y), plot::MARKER, plot::OVERLAY.stroke_width(plot::LINE))
+                }))
+                .map_err(perr)?;
         }
         chart
             .draw_series(
                 self.marks
                     .iter()
-                    .map(|(_, x, y)| Circle::new((*x, *y), 5, ACCENT.filled())),
+                    .map(|(_, x, y)| Circle::new((*x, *y), plot::MARKER, ACCENT.filled())),
             )
-            .map_err(perr)?
-            .label("SN fold, SN₀ zero-cost fold, PD period doubling")
-            .legend(|(x, y)| Circle::new((x + 10, y), 5, ACCENT.filled()));
+            .map_err(perr)?;
         for (label, x, y) in &self.marks {
             if !label.is_empty() {
                 chart
@@ -165,14 +192,13 @@ impl Figure for DiagramFigure {
                         EmptyElement::at((*x, *y))
                             + Text::new(
                                 label.clone(),
-                                (8, -20),
-                                plot::label_font(16).color(&ACCENT),
+                                Self::label_offset(label),
+                                plot::axis_font().color(&ACCENT),
                             ),
                     ))
                     .map_err(perr)?;
             }
         }
-        plot::draw_legend(&mut chart, SeriesLabelPosition::UpperRight, 15)?;
         Ok(())
     }
 }

@@ -37,7 +37,16 @@ impl PanelFigure {
             .map(|c| {
                 let mut fig = DiagramFigure::new(&c.diagram, r.v_max);
                 fig.x_range = (0.0, r.gamma_max);
-                fig.title = format!("Cd = {:.3}  (κ = {:.4}), {}", c.cd, c.kappa, r.sweep);
+                // A second, unstable period-1 family enters the searched speeds from above at
+                // large gamma (cut at v_max): a fragment with no bearing on the drag's effect.
+                fig.curves
+                    .retain(|(_, pts)| pts.iter().any(|p| p.1 < 0.9 * r.v_max));
+                fig.title = format!(
+                    "Cd = {}, κ = {}, {} sweep",
+                    crate::style::num(c.cd, 3),
+                    crate::style::num(c.kappa, 4),
+                    r.sweep
+                );
                 fig
             })
             .collect::<Vec<_>>();

@@ -1,6 +1,6 @@
 //! Fig. 1C (the pelvis path with footfalls) and Fig. 1D (leg angles and speed) of one individual.
 
-use crate::style::{self as plot, perr, ACCENT, MUTED, STABLE, UNSTABLE};
+use crate::style::{self as plot, perr, ACCENT, MUTED, STABLE};
 use crate::{Figure, Result};
 use benthic_kinematics::reduce::Analysis;
 use benthic_model::engine::Leg;
@@ -70,7 +70,7 @@ impl Figure for PathFigure {
         let yr = (ym - half.max(0.6 * (y1 - y0)))..(ym + half.max(0.6 * (y1 - y0)));
         let mut chart = ChartBuilder::on(root)
             .margin(20)
-            .caption(&self.title, plot::label_font(20))
+            .caption(&self.title, plot::axis_font())
             .x_label_area_size(50)
             .y_label_area_size(60)
             .build_cartesian_2d(xr, yr)
@@ -78,10 +78,12 @@ impl Figure for PathFigure {
         chart
             .configure_mesh()
             .disable_mesh()
+            .x_label_formatter(&plot::tick)
+            .y_label_formatter(&plot::tick)
             .x_desc("distance along the path / L")
             .y_desc("lateral / L")
-            .axis_desc_style(plot::label_font(18))
-            .label_style(plot::label_font(15))
+            .axis_desc_style(plot::axis_font())
+            .label_style(plot::text_font())
             .draw()
             .map_err(perr)?;
         chart
@@ -96,20 +98,20 @@ impl Figure for PathFigure {
             .draw_series(
                 self.left
                     .iter()
-                    .map(|&p| Circle::new(p, 6, ACCENT.stroke_width(2))),
+                    .map(|&p| Circle::new(p, 6, plot::LEFT.stroke_width(2))),
             )
             .map_err(perr)?
             .label("left footfalls")
-            .legend(|(x, y)| Circle::new((x + 10, y), 6, ACCENT.stroke_width(2)));
+            .legend(|(x, y)| Circle::new((x + 10, y), 6, plot::LEFT.stroke_width(2)));
         chart
             .draw_series(
                 self.right
                     .iter()
-                    .map(|&p| Circle::new(p, 6, UNSTABLE.stroke_width(2))),
+                    .map(|&p| Circle::new(p, 6, plot::RIGHT.stroke_width(2))),
             )
             .map_err(perr)?
             .label("right footfalls")
-            .legend(|(x, y)| Circle::new((x + 10, y), 6, UNSTABLE.stroke_width(2)));
+            .legend(|(x, y)| Circle::new((x + 10, y), 6, plot::RIGHT.stroke_width(2)));
         plot::draw_legend(&mut chart, SeriesLabelPosition::UpperLeft, 14)?;
         Ok(())
     }
@@ -176,7 +178,7 @@ impl Figure for AngleFigure {
         let top = a1 + 0.9 * (a1 - a0);
         let mut chart = ChartBuilder::on(root)
             .margin(20)
-            .caption(&self.title, plot::label_font(20))
+            .caption(&self.title, plot::axis_font())
             .x_label_area_size(50)
             .y_label_area_size(65)
             .build_cartesian_2d(t0..t1, (a0 - 0.05 * (a1 - a0))..top)
@@ -184,10 +186,12 @@ impl Figure for AngleFigure {
         chart
             .configure_mesh()
             .disable_mesh()
+            .x_label_formatter(&plot::tick)
+            .y_label_formatter(&plot::tick)
             .x_desc("nondimensional time ω t")
             .y_desc("leg angle α (rad)")
-            .axis_desc_style(plot::label_font(18))
-            .label_style(plot::label_font(15))
+            .axis_desc_style(plot::axis_font())
+            .label_style(plot::text_font())
             .draw()
             .map_err(perr)?;
         let (w0, w1) = self.window;
@@ -204,19 +208,23 @@ impl Figure for AngleFigure {
         chart
             .draw_series(LineSeries::new(
                 self.left.iter().copied(),
-                plot::line(ACCENT, 2),
+                plot::line(plot::LEFT, 2),
             ))
             .map_err(perr)?
             .label("left")
-            .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], ACCENT.stroke_width(2)));
+            .legend(|(x, y)| {
+                PathElement::new(vec![(x, y), (x + 20, y)], plot::LEFT.stroke_width(2))
+            });
         chart
             .draw_series(LineSeries::new(
                 self.right.iter().copied(),
-                plot::line(UNSTABLE, 2),
+                plot::line(plot::RIGHT, 2),
             ))
             .map_err(perr)?
             .label("right")
-            .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], UNSTABLE.stroke_width(2)));
+            .legend(|(x, y)| {
+                PathElement::new(vec![(x, y), (x + 20, y)], plot::RIGHT.stroke_width(2))
+            });
         chart
             .draw_series(DashedLineSeries::new(
                 vec![(t0, self.alpha0), (t1, self.alpha0)],
@@ -225,7 +233,10 @@ impl Figure for AngleFigure {
                 STABLE.stroke_width(2),
             ))
             .map_err(perr)?
-            .label(format!("mean placement angle α0 = {:.2}", self.alpha0))
+            .label(format!(
+                "mean placement angle α₀ = {}",
+                plot::num(self.alpha0, 2)
+            ))
             .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], STABLE.stroke_width(2)));
         plot::draw_legend(&mut chart, SeriesLabelPosition::UpperLeft, 14)?;
         // Inset: speed with v*.
@@ -234,7 +245,7 @@ impl Figure for AngleFigure {
             ((w as f64 * 0.48) as u32, (h as f64 * 0.09) as u32),
             ((w as f64 * 0.48) as u32, (h as f64 * 0.36) as u32),
         );
-        inset.fill(&WHITE).map_err(perr)?;
+        inset.fill(&plot::PAPER).map_err(perr)?;
         let (_, _, s0, s1) = range_of(&self.speed);
         let mut ic = ChartBuilder::on(&inset)
             .margin(6)
@@ -244,10 +255,12 @@ impl Figure for AngleFigure {
             .map_err(perr)?;
         ic.configure_mesh()
             .disable_mesh()
+            .x_label_formatter(&plot::tick)
+            .y_label_formatter(&plot::tick)
             .x_desc("ω t")
             .y_desc("v / (ω L)")
-            .axis_desc_style(plot::label_font(13))
-            .label_style(plot::label_font(12))
+            .axis_desc_style(plot::small_font())
+            .label_style(plot::small_font())
             .draw()
             .map_err(perr)?;
         ic.draw_series(LineSeries::new(
@@ -265,9 +278,9 @@ impl Figure for AngleFigure {
         ic.draw_series(std::iter::once(
             EmptyElement::at((t0 + 0.7 * (t1 - t0), self.v_star))
                 + Text::new(
-                    format!("v* = {:.2}", self.v_star),
+                    format!("v* = {}", plot::num(self.v_star, 2)),
                     (0, 6),
-                    plot::label_font(13).color(&ACCENT),
+                    plot::small_font().color(&ACCENT),
                 ),
         ))
         .map_err(perr)?;
@@ -280,7 +293,7 @@ impl Figure for AngleFigure {
                         inset.dim_in_pixel().1 as i32 - 1,
                     ),
                 ],
-                BLACK.stroke_width(1),
+                STABLE.stroke_width(1),
             ))
             .map_err(perr)?;
         Ok(())

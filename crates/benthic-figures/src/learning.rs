@@ -3,9 +3,8 @@
 //! on the bifurcation diagram (the circles of Fig. 3).
 
 use crate::bifurcation::DiagramFigure;
-use crate::style::{self as plot, perr, ACCENT, MUTED, PALETTE, STABLE};
+use crate::style::{self as plot, perr, MUTED, STABLE};
 use crate::{Figure, Result};
-use benthic_model::engine::Leg;
 use benthic_rl::gait::GaitKind;
 use benthic_rl::train::Trainer;
 use benthic_tasks::train::{PathPanel, StepRow, TrainAnalysis};
@@ -37,63 +36,73 @@ impl Figure for CurveFigure {
             .greedy
             .iter()
             .fold((lo, hi), |(a, b), p| (a.min(p.1), b.max(p.1)));
-        let mut chart = ChartBuilder::on(root)
-            .margin(20)
-            .x_label_area_size(55)
-            .y_label_area_size(70)
+        let mut legend = plot::Legend::new();
+        legend.push(plot::Mark::Line(MUTED), "episode reward");
+        legend.push(
+            plot::Mark::Line(STABLE),
+            format!("running average ({} episodes)", self.window),
+        );
+        if !self.greedy.is_empty() {
+            legend.push(plot::Mark::Dot(plot::OI_BLUE), "greedy policy (no noise)");
+        }
+        // The milestones: dashed verticals in colours no other series uses.
+        let milestone = [
+            plot::OI_VERMILLION,
+            plot::OI_GREEN,
+            plot::OI_PURPLE,
+            plot::OI_ORANGE,
+        ];
+        for (i, (label, e)) in self.firsts.iter().enumerate() {
+            legend.push(
+                plot::Mark::Dashed(milestone[i % milestone.len()]),
+                format!("first {label}: episode {}", plot::num(*e, 0)),
+            );
+        }
+        let area = plot::legend_strip(root, &legend)?;
+        let mut chart = ChartBuilder::on(&area)
+            .margin(plot::MARGIN)
+            .x_label_area_size(plot::X_AREA)
+            .y_label_area_size(plot::Y_AREA)
             .build_cartesian_2d(0.0..n, plot::padded(lo, hi, 0.05))
             .map_err(perr)?;
-        chart
-            .configure_mesh()
-            .disable_mesh()
-            .x_desc("episode")
-            .y_desc("episode reward")
-            .axis_desc_style(plot::label_font(20))
-            .label_style(plot::label_font(16))
-            .draw()
-            .map_err(perr)?;
+        plot::axes_with(
+            &mut chart,
+            "episode",
+            "episode reward",
+            &plot::tick_int,
+            &plot::tick,
+            false,
+        )?;
         chart
             .draw_series(LineSeries::new(
                 self.points.iter().map(|p| (p.0, p.1)),
-                plot::line(MUTED, 1),
+                plot::line(MUTED, plot::THIN),
             ))
-            .map_err(perr)?
-            .label("episode reward")
-            .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], MUTED.stroke_width(1)));
+            .map_err(perr)?;
         chart
             .draw_series(LineSeries::new(
                 self.points.iter().map(|p| (p.0, p.2)),
-                plot::line(STABLE, 2),
+                plot::line(STABLE, plot::LINE),
             ))
-            .map_err(perr)?
-            .label(format!("running average ({} episodes)", self.window))
-            .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], STABLE.stroke_width(2)));
+            .map_err(perr)?;
         if !self.greedy.is_empty() {
             chart
                 .draw_series(
                     self.greedy
                         .iter()
-                        .map(|&p| Circle::new(p, 2, ACCENT.filled())),
+                        .map(|&p| Circle::new(p, plot::MARKER_SMALL, plot::OI_BLUE.filled())),
                 )
-                .map_err(perr)?
-                .label("greedy policy (no noise)")
-                .legend(|(x, y)| Circle::new((x + 10, y), 3, ACCENT.filled()));
+                .map_err(perr)?;
         }
         let yr = plot::padded(lo, hi, 0.05);
-        for (i, (label, e)) in self.firsts.iter().enumerate() {
-            let c = PALETTE[(i + 1) % PALETTE.len()];
-            chart
-                .draw_series(std::iter::once(PathElement::new(
-                    vec![(*e, yr.start), (*e, yr.end)],
-                    c.stroke_width(1),
-                )))
-                .map_err(perr)?
-                .label(format!("first {label}: episode {e}"))
-                .legend(move |(x, y)| {
-                    PathElement::new(vec![(x, y), (x + 20, y)], c.stroke_width(2))
-                });
+        for (i, (_, e)) in self.firsts.iter().enumerate() {
+            plot::dashed(
+                &mut chart,
+                &[(*e, yr.start), (*e, yr.end)],
+                milestone[i % milestone.len()],
+                plot::LINE,
+            )?;
         }
-        plot::draw_legend(&mut chart, SeriesLabelPosition::LowerRight, 15)?;
         Ok(())
     }
 }
@@ -111,55 +120,51 @@ impl Figure for PathsFigure {
     where
         DB::ErrorType: 'static,
     {
-        let areas = root.split_evenly((1, self.panels.len().max(1)));
-        let ymax = self
-            .panels
-            .iter()
-            .flat_map(|p| p.1.iter().map(|q| q.1).chain(p.2.iter().map(|f| f.1)))
-            .fold(1.0f64, f64::max);
-        let ymin = self
-            .panels
-            .iter()
-            .flat_map(|p| p.1.iter().map(|q| q.1).chain(p.2.iter().map(|f| f.1)))
-            .fold(-0.5f64, f64::min);
-        let xmax = self
-            .panels
-            .iter()
-            .flat_map(|p| {
-                p.1.iter()
-                    .map(|q| q.0.abs())
-                    .chain(p.2.iter().map(|f| f.0.abs()))
-            })
-            .fold(1.5f64, f64::max);
+        let mut legend = plot::Legend::new();
+        legend.push(plot::Mark::Line(STABLE), "centre of mass");
+        legend.push(plot::Mark::Ring(plot::LEFT), "left footfall");
+        legend.push(plot::Mark::Ring(plot::RIGHT), "right footfall");
+        let rest = plot::legend_strip(root, &legend)?;
+        let areas = rest.split_evenly((1, self.panels.len().max(1)));
         for (area, (title, path, feet)) in areas.iter().zip(&self.panels) {
+            // Each panel its own tight range, at equal scales (an episode may barely move).
+            let xr = plot::range_of(
+                path.iter()
+                    .map(|q| q.0)
+                    .chain(feet.iter().map(|f| f.0))
+                    .chain([-1.0, 1.0]),
+                0.1,
+            );
+            let yr = plot::range_of(
+                path.iter()
+                    .map(|q| q.1)
+                    .chain(feet.iter().map(|f| f.1))
+                    .chain([0.0, 1.0]),
+                0.05,
+            );
+            let (w, h) = area.dim_in_pixel();
+            let inner = (
+                w.saturating_sub(plot::Y_AREA_SMALL + 20),
+                h.saturating_sub(plot::X_AREA_SMALL + 40),
+            );
+            let (xr, yr) = plot::equal_ranges(xr, yr, inner);
             let mut chart = ChartBuilder::on(area)
                 .margin(10)
-                .caption(title, plot::label_font(15))
-                .x_label_area_size(35)
-                .y_label_area_size(45)
-                .build_cartesian_2d(-xmax..xmax, ymin..ymax)
+                .caption(
+                    title.replace("reward -", "reward \u{2212}"),
+                    plot::small_font(),
+                )
+                .x_label_area_size(plot::X_AREA_SMALL)
+                .y_label_area_size(plot::Y_AREA_SMALL)
+                .build_cartesian_2d(xr, yr)
                 .map_err(perr)?;
-            chart
-                .configure_mesh()
-                .disable_mesh()
-                .x_desc("x / L")
-                .y_desc("y / L")
-                .x_labels(3)
-                .axis_desc_style(plot::label_font(15))
-                .label_style(plot::label_font(13))
-                .draw()
-                .map_err(perr)?;
+            plot::axes_with(&mut chart, "x / L", "y / L", &plot::tick, &plot::tick, true)?;
             chart
                 .draw_series(LineSeries::new(path.iter().copied(), plot::line(STABLE, 2)))
                 .map_err(perr)?;
             chart
                 .draw_series(feet.iter().map(|&(x, y, leg)| {
-                    let c = if leg == Leg::Left {
-                        ACCENT
-                    } else {
-                        plot::UNSTABLE
-                    };
-                    Circle::new((x, y), 4, c.stroke_width(2))
+                    Circle::new((x, y), 4, plot::leg_colour(leg).stroke_width(2))
                 }))
                 .map_err(perr)?;
         }
@@ -182,42 +187,53 @@ impl Figure for ControlsFigure {
         top.draw(&Text::new(
             self.title.clone(),
             (20, 5),
-            plot::label_font(16),
+            plot::text_font(),
         ))
         .map_err(perr)?;
         let areas = rest.split_evenly((4, 1));
         let n = self.rows.len().max(2) as f64 + 0.5;
+        // The environment's units: m, L and its time unit τ (the paper's Tmax = 1).
         let series: [(&str, StepField); 4] = [
-            ("T", |r| r.torque),
-            ("ω", |r| r.omega),
-            ("α0 (rad)", |r| r.alpha0),
-            ("leg l", |r| r.leg as f64),
+            ("T (m L² / τ²)", |r| r.torque),
+            ("ω (1 / τ)", |r| r.omega),
+            ("α₀ (rad)", |r| r.alpha0),
+            ("leg (−1 L, +1 R)", |r| r.leg as f64),
         ];
-        for (area, (name, f)) in areas.iter().zip(series.iter()) {
+        let last = series.len() - 1;
+        for (k, (area, (name, f))) in areas.iter().zip(series.iter()).enumerate() {
             let vals: Vec<f64> = self.rows.iter().map(f).collect();
             let (lo, hi) = vals
                 .iter()
                 .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &v| {
                     (a.min(v), b.max(v))
                 });
-            let range = if *name == "leg l" {
+            let range = if k == last {
                 -1.4..1.4
             } else {
                 plot::padded(lo.min(0.0), hi, 0.1)
             };
+            // Only the bottom panel carries the step axis's label; the others have its ticks.
+            let (x_area, x_desc) = if k == last {
+                (plot::X_AREA + 30, "step")
+            } else {
+                (plot::X_AREA_SMALL - 12, "")
+            };
             let mut chart = ChartBuilder::on(area)
                 .margin(6)
-                .x_label_area_size(30)
-                .y_label_area_size(70)
+                .margin_right(plot::MARGIN)
+                .x_label_area_size(x_area)
+                .y_label_area_size(plot::Y_AREA + 20)
                 .build_cartesian_2d(0.5..n, range)
                 .map_err(perr)?;
             chart
                 .configure_mesh()
                 .disable_mesh()
+                .x_label_formatter(&plot::tick_int)
+                .y_label_formatter(&plot::tick)
                 .y_desc(*name)
-                .x_desc("step")
-                .axis_desc_style(plot::label_font(15))
-                .label_style(plot::label_font(13))
+                .x_desc(x_desc)
+                .axis_desc_style(plot::text_font())
+                .label_style(plot::small_font())
                 .y_labels(4)
                 .draw()
                 .map_err(perr)?;
@@ -298,12 +314,40 @@ pub fn learned_on_diagram(a: &TrainAnalysis) -> Option<DiagramFigure> {
     let mut fig = DiagramFigure::new(d, *vmax);
     fig.x_range = (0.0, *gmax);
     fig.title = format!(
-        "α0 = {:.3} (median of the learned episode's second half)",
-        a.median_alpha0
+        "Learned steps on the diagram at the policy's own α₀ = {} (median, second half)",
+        plot::num(a.median_alpha0, 3)
     );
     fig.overlay = Some((
-        format!("learned policy, episode {} (steps)", a.evaluated_at),
+        format!(
+            "learned policy, episode {}: one circle a step",
+            a.evaluated_at
+        ),
         a.greedy.iter().map(|r| (r.gamma, r.v)).collect(),
     ));
     Some(fig)
+}
+
+/// The paper's view (Fig. 3): the learned steps over the diagram at `d`'s placement angle
+/// (the paper's α₀ = 2.25), whatever angle the policy itself chose, which the title states.
+pub fn learned_on_paper_diagram(
+    a: &TrainAnalysis,
+    d: &benthic_analysis::diagram::Diagram,
+    gamma_max: f64,
+    v_max: f64,
+) -> DiagramFigure {
+    let mut fig = DiagramFigure::new(d, v_max);
+    fig.x_range = (0.0, gamma_max);
+    fig.title = format!(
+        "Learned steps over the α₀ = {} diagram (the policy's own α₀ = {})",
+        plot::num(d.map.alpha0, 3),
+        plot::num(a.median_alpha0, 3)
+    );
+    fig.overlay = Some((
+        format!(
+            "learned policy, episode {}: one circle a step",
+            a.evaluated_at
+        ),
+        a.greedy.iter().map(|r| (r.gamma, r.v)).collect(),
+    ));
+    fig
 }

@@ -2,8 +2,8 @@
 //!
 //! A figure is a value built from a result (`BifurcationFigure::new(&diagram, 3.0)`) that can draw
 //! itself on any plotters backend. It is rendered to an SVG string ([`to_svg`], text as text), to
-//! PNG bytes ([`to_png`], text rasterised with the DejaVu fonts embedded in the crate, so no system
-//! fonts are needed), to an RGB buffer ([`to_rgb`], for Python's `render()`), or saved as both SVG
+//! PNG bytes ([`to_png`]: that SVG rasterised by resvg at twice the size, anti-aliased, with the
+//! DejaVu fonts embedded in the crate, so no system fonts are needed), to an RGB buffer ([`to_rgb`], for Python's `render()`), or saved as both SVG
 //! and PNG with [`save`]. Colours, fonts and sizes come from [`style`] alone. Nothing here touches
 //! the file system except [`save`] (feature `files`), so the crate builds for the browser.
 //!
@@ -85,23 +85,65 @@ pub fn to_svg<F: Figure>(fig: &F) -> Result<String> {
     Ok(svg)
 }
 
-/// The figure as a packed RGB buffer of `size.0 * size.1 * 3` bytes.
+/// The figure as a packed RGB buffer of exactly its size (`size.0 * size.1 * 3` bytes): what
+/// Python's `render()` and Gymnasium's `rgb_array` frames promise.
 pub fn to_rgb<F: Figure>(fig: &F) -> Result<(Vec<u8>, (u32, u32))> {
-    style::register_fonts();
-    let size = fig.size();
-    let mut buf = vec![0u8; (size.0 * size.1 * 3) as usize];
-    {
-        let root = BitMapBackend::with_buffer(&mut buf, size).into_drawing_area();
-        root.fill(&WHITE).map_err(style::perr)?;
-        fig.draw(&root)?;
-        root.present().map_err(style::perr)?;
-    }
-    Ok((buf, size))
+    to_rgb_scaled(fig, 1.0)
 }
 
-/// The figure as PNG bytes.
+/// The figure as a packed RGB buffer at `scale` times its size: the SVG rasterised by resvg,
+/// anti-aliased, with text laid out from the embedded DejaVu fonts. (Plotters' own bitmap text
+/// truncates each glyph's offset toward zero, which lifts a '.' by a pixel off the baseline at
+/// small sizes: "6·47". resvg places glyphs on the baseline.)
+pub fn to_rgb_scaled<F: Figure>(fig: &F, scale: f32) -> Result<(Vec<u8>, (u32, u32))> {
+    use resvg::{tiny_skia, usvg};
+    let svg = to_svg(fig)?;
+    let opt = raster_options();
+    let tree = usvg::Tree::from_str(&svg, opt).map_err(|e| FigureError::Draw(e.to_string()))?;
+    let (w, h) = fig.size();
+    let size = (
+        (w as f32 * scale).round() as u32,
+        (h as f32 * scale).round() as u32,
+    );
+    let mut pixmap = tiny_skia::Pixmap::new(size.0, size.1).ok_or(FigureError::Data {
+        what: "figure",
+        why: format!("cannot make a {} x {} image", size.0, size.1),
+    })?;
+    pixmap.fill(tiny_skia::Color::WHITE);
+    resvg::render(
+        &tree,
+        tiny_skia::Transform::from_scale(scale, scale),
+        &mut pixmap.as_mut(),
+    );
+    // Opaque on white: dropping alpha leaves the colours.
+    let rgb = pixmap
+        .data()
+        .chunks_exact(4)
+        .flat_map(|p| [p[0], p[1], p[2]])
+        .collect();
+    Ok((rgb, size))
+}
+
+/// The rasteriser's options with the embedded fonts, built once.
+fn raster_options() -> &'static resvg::usvg::Options<'static> {
+    static OPT: std::sync::OnceLock<resvg::usvg::Options<'static>> = std::sync::OnceLock::new();
+    OPT.get_or_init(|| {
+        let mut opt = resvg::usvg::Options {
+            font_family: style::FONT_NAME.to_string(),
+            ..Default::default()
+        };
+        let db = opt.fontdb_mut();
+        for f in style::font_data() {
+            db.load_font_data(f.to_vec());
+        }
+        db.set_sans_serif_family(style::FONT_NAME);
+        opt
+    })
+}
+
+/// The figure as PNG bytes at [`style::PNG_SCALE`] times its size.
 pub fn to_png<F: Figure>(fig: &F) -> Result<Vec<u8>> {
-    let (buf, size) = to_rgb(fig)?;
+    let (buf, size) = to_rgb_scaled(fig, style::PNG_SCALE)?;
     encode_png(&buf, size)
 }
 

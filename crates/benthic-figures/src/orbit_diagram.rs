@@ -30,21 +30,25 @@ impl Figure for OrbitFigure<'_> {
             .margin(15)
             .caption(
                 format!(
-                    "Orbit diagram, α0 = {}, κ = {} (from v0, after the transient)",
-                    self.r.map.alpha0, self.r.map.kappa
+                    "Orbit diagram, α₀ = {}, κ = {} (from v₀, after the transient)",
+                    plot::num(self.r.map.alpha0, 3),
+                    plot::num(self.r.map.kappa, 3)
                 ),
-                plot::label_font(18),
+                plot::axis_font(),
             )
-            .x_label_area_size(35)
+            .x_label_area_size(40)
             .y_label_area_size(70)
-            .build_cartesian_2d(g0..g1, 0.0..vmax.max(0.1))
+            .build_cartesian_2d(g0..g1, 0.0..(1.32 * vmax).max(0.1))
             .map_err(perr)?;
         chart
             .configure_mesh()
             .disable_mesh()
+            .x_label_formatter(&plot::tick)
+            .y_label_formatter(&plot::tick)
+            .x_desc("γ = T / (ω² L² m)")
             .y_desc("attractor speed v / (ω L)")
-            .axis_desc_style(plot::label_font(18))
-            .label_style(plot::label_font(14))
+            .axis_desc_style(plot::axis_font())
+            .label_style(plot::text_font())
             .draw()
             .map_err(perr)?;
         // At most ~800 columns and 80 distinct pixel rows per column keep the SVG small.
@@ -71,16 +75,17 @@ impl Figure for OrbitFigure<'_> {
         for (i, (g, label)) in marks.iter().enumerate() {
             chart
                 .draw_series(LineSeries::new(
-                    vec![(*g, 0.0), (*g, vmax)],
-                    ACCENT.stroke_width(1),
+                    vec![(*g, 0.0), (*g, 1.3 * vmax)],
+                    ACCENT.mix(0.5).stroke_width(1),
                 ))
                 .map_err(perr)?;
             if i < 3 {
                 chart
                     .draw_series(std::iter::once(Text::new(
                         label.clone(),
-                        (*g, vmax * (0.97 - 0.06 * i as f64)),
-                        plot::label_font(13).color(&ACCENT),
+                        // In the band above the attractors, never over them.
+                        (*g, vmax * (1.28 - 0.07 * i as f64)),
+                        plot::small_font().color(&ACCENT),
                     )))
                     .map_err(perr)?;
             }
@@ -88,15 +93,15 @@ impl Figure for OrbitFigure<'_> {
         if let Some(on) = self.r.summary.chaos_onset {
             chart
                 .draw_series(LineSeries::new(
-                    vec![(on, 0.0), (on, vmax)],
-                    UNSTABLE.stroke_width(1),
+                    vec![(on, 0.0), (on, 1.12 * vmax)],
+                    UNSTABLE.mix(0.6).stroke_width(1),
                 ))
                 .map_err(perr)?;
             chart
                 .draw_series(std::iter::once(Text::new(
-                    format!("chaos γ≈{on:.3}"),
-                    (on, vmax * 0.55),
-                    plot::label_font(13).color(&UNSTABLE),
+                    format!("chaos γ ≈ {}", plot::num(on, 3)),
+                    (on, vmax * 1.08),
+                    plot::small_font().color(&UNSTABLE),
                 )))
                 .map_err(perr)?;
         }
@@ -105,8 +110,8 @@ impl Figure for OrbitFigure<'_> {
                 chart
                     .draw_series(std::iter::once(Text::new(
                         format!("P{p}"),
-                        (w.gamma_start, vmax * 0.05),
-                        plot::label_font(13).color(&UNSTABLE),
+                        (w.gamma_start, vmax * 1.02),
+                        plot::small_font().color(&UNSTABLE),
                     )))
                     .map_err(perr)?;
             }
@@ -130,10 +135,12 @@ impl Figure for OrbitFigure<'_> {
             .map_err(perr)?;
         lc.configure_mesh()
             .disable_mesh()
+            .x_label_formatter(&plot::tick)
+            .y_label_formatter(&plot::tick)
             .x_desc("γ = T / (ω² L² m)")
             .y_desc("Lyapunov exponent λ")
-            .axis_desc_style(plot::label_font(18))
-            .label_style(plot::label_font(14))
+            .axis_desc_style(plot::axis_font())
+            .label_style(plot::text_font())
             .draw()
             .map_err(perr)?;
         lc.draw_series(LineSeries::new(

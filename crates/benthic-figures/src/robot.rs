@@ -2,10 +2,10 @@
 //! seen from below (6B).
 
 use crate::bifurcation::DiagramFigure;
-use crate::style::{self as plot, perr, ACCENT, MUTED, STABLE, UNSTABLE};
+use crate::style::{self as plot, perr, ACCENT, MUTED, STABLE};
 use crate::{Figure, Result};
 use benthic_robot::rig::Trial;
-use benthic_tasks::robot::RobotResult;
+use benthic_tasks::robot::{RobotResult, TrialPoint};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
@@ -17,14 +17,14 @@ fn skate_band() -> (f64, f64) {
     )
 }
 
-/// A trajectory for an inset: centre of mass and footsteps in leg lengths.
-struct Inset {
+/// A trajectory panel: centre of mass and footsteps in leg lengths (along the rod, across it).
+struct Track {
     label: String,
     path: Vec<(f64, f64)>,
-    feet: Vec<(f64, f64)>,
+    feet: Vec<(f64, f64, benthic_model::engine::Leg)>,
 }
 
-fn inset_of(t: &Trial, len: f64, label: String) -> Inset {
+fn track_of(t: &Trial, len: f64, label: String) -> Track {
     let p0 = t.frames.first().map(|f| (f.x, f.y)).unwrap_or((0.0, 0.0));
     let path = t
         .frames
@@ -36,18 +36,40 @@ fn inset_of(t: &Trial, len: f64, label: String) -> Inset {
         .walker
         .stances
         .iter()
-        .map(|s| ((s.foot.y - p0.1) / len, (s.foot.x - p0.0) / len))
+        .zip(&t.stances)
+        .map(|(s, r)| ((s.foot.y - p0.1) / len, (s.foot.x - p0.0) / len, r.leg))
         .collect();
-    Inset { label, path, feet }
+    Track { label, path, feet }
 }
 
-/// Fig. 6C: measured speeds with error bars over the model's diagram at the rig's alpha0.
+/// Fig. 6C: every trial's measured speed at the gamma the rig applied, over the model's diagram
+/// at the rig's alpha0, with trajectories of three trials below at one scale.
 pub struct Fig6c {
     base: DiagramFigure,
-    rest: Vec<(f64, f64, f64)>,
-    flying: Vec<(f64, f64, f64)>,
-    insets: Vec<Inset>,
+    points: Vec<TrialPoint>,
+    tracks: Vec<Track>,
     title: String,
+    note: String,
+    /// Top of the speed axis: the fastest trial or the skate's band, with room for the note.
+    v_top: f64,
+}
+
+/// The smallest target gamma at which most trials from rest end on the fast gait.
+pub fn jump_from_rest(points: &[TrialPoint]) -> Option<f64> {
+    let mut gammas: Vec<f64> = points
+        .iter()
+        .filter(|p| p.from_rest)
+        .map(|p| p.gamma)
+        .collect();
+    gammas.sort_by(f64::total_cmp);
+    gammas.dedup();
+    gammas.into_iter().find(|&g| {
+        let at: Vec<&TrialPoint> = points
+            .iter()
+            .filter(|p| p.from_rest && p.gamma == g)
+            .collect();
+        2 * at.iter().filter(|p| p.fast).count() > at.len()
+    })
 }
 
 impl Fig6c {
@@ -55,57 +77,73 @@ impl Fig6c {
     pub fn new(r: &RobotResult) -> Result<Self> {
         let e = &r.experiment;
         let c = &e.rig.config;
-        let gmax = r.gamma_max;
         let mut base = DiagramFigure::new(&r.model, 3.0);
-        base.x_range = (0.0, gmax);
-        let pick = |kind: &str| -> Vec<(f64, f64, f64)> {
-            e.summaries
-                .iter()
-                .filter(|s| s.start == kind && s.n > 0)
-                .map(|s| (s.gamma, s.mean, s.sd))
-                .collect()
-        };
-        // Insets: a slow start from rest, a fast one from rest, a flying start.
+        base.x_range = (0.0, r.gamma_max);
         let len = c.body.leg_length;
         let g = &c.protocol.gammas;
-        let lo = g.iter().copied().fold(f64::INFINITY, f64::min);
-        let hi = g.iter().copied().fold(0.0, f64::max);
-        let mid = g
-            .iter()
-            .copied()
-            .min_by(|a, b| (a - 0.1).abs().total_cmp(&(b - 0.1).abs()))
-            .unwrap_or(lo);
-        let mut insets = Vec::new();
         let near = |x: f64| {
             g.iter()
                 .copied()
                 .min_by(|a, b| (a - x).abs().total_cmp(&(b - x).abs()))
-                .unwrap_or(lo)
+                .unwrap_or(x)
         };
-        for (gamma, kind) in [(near(0.123), "rest"), (hi, "rest"), (mid, "flying")] {
+        let jump = jump_from_rest(&r.points);
+        // Three trajectories: slow from rest, fast from rest (at the jump), a flying start.
+        let mut picks = vec![(near(0.123), "rest")];
+        if let Some(j) = jump {
+            picks.push((j, "rest"));
+        }
+        picks.push((near(0.1), "flying"));
+        let mut tracks = Vec::new();
+        for (gamma, kind) in picks {
             if let Some((_, t)) = e
                 .trials
                 .iter()
                 .find(|(gg, t)| *gg == gamma && t.start.kind() == kind)
             {
-                insets.push(inset_of(
+                let start = if kind == "rest" {
+                    "from rest"
+                } else {
+                    "flying start"
+                };
+                tracks.push(track_of(
                     t,
                     len,
-                    format!("γ = {gamma}, {kind}: x/L against y/L"),
+                    format!(
+                        "target γ = {}, applied {}, {start}",
+                        plot::num(gamma, 3),
+                        plot::num(t.mean_gamma(), 3)
+                    ),
                 ));
             }
         }
+        let note = match jump {
+            Some(j) => format!(
+                "from rest the rig reaches the fast gait from target γ = {} (paper: above 0.13)",
+                plot::num(j, 3)
+            ),
+            None => {
+                "from rest the rig never reaches the fast gait here (paper: above γ = 0.13)".into()
+            }
+        };
+        let v_top = r
+            .points
+            .iter()
+            .map(|p| p.speed)
+            .fold(skate_band().1, f64::max)
+            * 1.2;
         Ok(Fig6c {
+            v_top,
             base,
-            rest: pick("rest"),
-            flying: pick("flying"),
-            insets,
+            points: r.points.clone(),
+            tracks,
             title: format!(
-                "simulated robot, α0 = {}, {} trials per bar, back-EMF {}",
-                c.body.alpha_touchdown,
+                "Simulated robot, α₀ = {}, {} trials per γ and start, back-EMF {}",
+                plot::num(c.body.alpha_touchdown, 3),
                 c.protocol.trials,
                 if c.motor.back_emf { "on" } else { "off" }
             ),
+            note,
         })
     }
 }
@@ -115,141 +153,170 @@ impl Figure for Fig6c {
     where
         DB::ErrorType: 'static,
     {
-        let (x0, x1) = self.base.x_range;
-        let mut chart = ChartBuilder::on(root)
-            .margin(20)
-            .caption(&self.title, plot::label_font(20))
-            .x_label_area_size(55)
-            .y_label_area_size(70)
-            .build_cartesian_2d(x0..x1, 0.0..3.0f64)
-            .map_err(perr)?;
-        chart
-            .configure_mesh()
-            .disable_mesh()
-            .x_desc(&self.base.x_label)
-            .y_desc("speed v / (ω L)")
-            .axis_desc_style(plot::label_font(20))
-            .label_style(plot::label_font(16))
-            .draw()
-            .map_err(perr)?;
-        let band = RGBColor(120, 170, 230);
-        chart
-            .draw_series(std::iter::once(Rectangle::new(
-                [(x0, skate_band().0), (x1, skate_band().1)],
-                band.mix(0.3).filled(),
-            )))
-            .map_err(perr)?
-            .label("little skate v* ∈ [1.1, 1.26]")
-            .legend(move |(x, y)| {
-                Rectangle::new([(x, y - 5), (x + 20, y + 5)], band.mix(0.3).filled())
-            });
-        let mut ls = false;
-        let mut lu = false;
-        for (stable, pts) in &self.base.curves {
-            let color = if *stable { STABLE } else { UNSTABLE };
-            let s = chart
-                .draw_series(LineSeries::new(pts.iter().copied(), plot::line(color, 2)))
-                .map_err(perr)?;
-            if *stable && !ls {
-                ls = true;
-                s.label("model: stable").legend(|(x, y)| {
-                    PathElement::new(vec![(x, y), (x + 20, y)], STABLE.stroke_width(2))
-                });
-            } else if !*stable && !lu {
-                lu = true;
-                s.label("model: unstable").legend(|(x, y)| {
-                    PathElement::new(vec![(x, y), (x + 20, y)], UNSTABLE.stroke_width(2))
-                });
-            }
-        }
-        let dx = 0.004 * (x1 - x0);
-        chart
-            .draw_series(self.rest.iter().map(|&(g, m, s)| {
-                ErrorBar::new_vertical(g - dx, m - s, m, m + s, STABLE.filled(), 8)
-            }))
-            .map_err(perr)?;
-        chart
-            .draw_series(
-                self.rest
-                    .iter()
-                    .map(|&(g, m, _)| Circle::new((g - dx, m), 5, STABLE.filled())),
-            )
-            .map_err(perr)?
-            .label("rig, from rest (mean ± sd)")
-            .legend(|(x, y)| Circle::new((x + 10, y), 5, STABLE.filled()));
-        chart
-            .draw_series(self.flying.iter().map(|&(g, m, s)| {
-                ErrorBar::new_vertical(g + dx, m - s, m, m + s, ACCENT.stroke_width(2), 8)
-            }))
-            .map_err(perr)?;
-        chart
-            .draw_series(
-                self.flying
-                    .iter()
-                    .map(|&(g, m, _)| TriangleMarker::new((g + dx, m), 7, ACCENT.filled())),
-            )
-            .map_err(perr)?
-            .label("rig, flying start 2.4 ± 0.4")
-            .legend(|(x, y)| TriangleMarker::new((x + 10, y), 7, ACCENT.filled()));
-        plot::draw_legend(&mut chart, SeriesLabelPosition::LowerRight, 15)?;
-        // Insets along the top of the plot, where the diagram is empty.
-        let (w, h) = root.dim_in_pixel();
-        let n = self.insets.len().max(1) as u32;
-        let iw = ((w - 200) / n).min(300);
-        let ih = (h as f64 * 0.26) as u32;
-        for (k, inset) in self.insets.iter().enumerate() {
-            let area = root
-                .clone()
-                .shrink((100 + k as u32 * (iw + 10), 50), (iw, ih));
-            area.fill(&WHITE).map_err(perr)?;
-            let xs = inset.path.iter().chain(&inset.feet).map(|p| p.0);
-            let ys = inset.path.iter().chain(&inset.feet).map(|p| p.1);
-            let (xa, xb) = xs.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), x| {
-                (a.min(x), b.max(x))
-            });
-            let (ya, yb) = ys.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), y| {
-                (a.min(y), b.max(y))
-            });
-            if !xa.is_finite() {
-                continue;
-            }
-            let yr = (yb - ya).max(2.0);
-            let yc = 0.5 * (ya + yb);
-            let mut ch = ChartBuilder::on(&area)
-                .margin(4)
-                .caption(&inset.label, plot::label_font(13))
-                .x_label_area_size(22)
-                .y_label_area_size(30)
-                .build_cartesian_2d(
-                    plot::padded(xa, xb.max(xa + 1.0), 0.05),
-                    (yc - 0.6 * yr)..(yc + 0.6 * yr),
-                )
-                .map_err(perr)?;
-            ch.configure_mesh()
-                .disable_mesh()
-                .x_labels(4)
-                .y_labels(3)
-                .label_style(plot::label_font(11))
-                .draw()
-                .map_err(perr)?;
-            ch.draw_series(LineSeries::new(
-                inset.path.iter().copied(),
-                plot::line(STABLE, 1),
+        let (_, h) = root.dim_in_pixel();
+        let (title, rest) = root.split_vertically(30);
+        title
+            .draw(&Text::new(
+                self.title.clone(),
+                (plot::Y_AREA as i32, 6),
+                plot::title_font(),
             ))
             .map_err(perr)?;
-            ch.draw_series(
-                inset
-                    .feet
+        let (top, bottom) = rest.split_vertically((h - 30) * 64 / 100);
+        let mut legend = plot::Legend::new();
+        legend.push(
+            plot::Mark::Patch(plot::BAND),
+            "little skate v* ∈ [1.1, 1.26]",
+        );
+        plot::branch_legend(&mut legend);
+        legend.push(plot::Mark::Dot(STABLE), "from rest");
+        legend.push(plot::Mark::Triangle(ACCENT), "flying start 2.4 ± 0.4");
+        legend.push(plot::Mark::Ring(MUTED), "open: speed not settled");
+        legend.push(plot::Mark::Line(MUTED), "line: back to the target γ");
+        let area = plot::legend_strip(&top, &legend)?;
+        let (x0, x1) = self.base.x_range;
+        let mut chart = ChartBuilder::on(&area)
+            .margin_right(plot::MARGIN)
+            .margin_left(plot::MARGIN)
+            .x_label_area_size(plot::X_AREA)
+            .y_label_area_size(plot::Y_AREA)
+            .build_cartesian_2d(x0..x1, 0.0..self.v_top)
+            .map_err(perr)?;
+        plot::axes(&mut chart, "γ = T / (ω² L² m), applied", "speed v / (ω L)")?;
+        let (b0, b1) = skate_band();
+        chart
+            .draw_series(std::iter::once(Rectangle::new(
+                [(x0, b0), (x1, b1)],
+                plot::BAND.filled(),
+            )))
+            .map_err(perr)?;
+        for (stable, pts) in &self.base.curves {
+            plot::branch(&mut chart, pts, *stable)?;
+        }
+        // Each trial at the torque it got, with a line back to the torque asked for.
+        for p in &self.points {
+            chart
+                .draw_series(std::iter::once(PathElement::new(
+                    vec![(p.gamma, p.speed), (p.applied_gamma, p.speed)],
+                    MUTED.mix(0.6).stroke_width(plot::THIN),
+                )))
+                .map_err(perr)?;
+            chart
+                .draw_series(std::iter::once(PathElement::new(
+                    vec![(p.gamma, p.speed - 0.04), (p.gamma, p.speed + 0.04)],
+                    MUTED.stroke_width(plot::THIN),
+                )))
+                .map_err(perr)?;
+        }
+        for p in &self.points {
+            let at = (p.applied_gamma, p.speed);
+            let (col, r) = if p.from_rest {
+                (STABLE, plot::MARKER)
+            } else {
+                (ACCENT, plot::MARKER + 1)
+            };
+            let style = if p.converged {
+                col.filled()
+            } else {
+                col.stroke_width(plot::LINE)
+            };
+            if p.from_rest {
+                chart
+                    .draw_series(std::iter::once(Circle::new(at, r, style)))
+                    .map_err(perr)?;
+            } else if p.converged {
+                chart
+                    .draw_series(std::iter::once(TriangleMarker::new(at, r, style)))
+                    .map_err(perr)?;
+            } else {
+                // An open triangle (plotters fills its triangle markers).
+                let (h, w) = (r, (f64::from(r) * 0.87) as i32);
+                chart
+                    .draw_series(std::iter::once(
+                        EmptyElement::at(at)
+                            + PathElement::new(
+                                vec![(0, -h), (w, h / 2), (-w, h / 2), (0, -h)],
+                                style,
+                            ),
+                    ))
+                    .map_err(perr)?;
+            }
+        }
+        chart
+            .draw_series(std::iter::once(Text::new(
+                self.note.clone(),
+                (x0 + 0.02 * (x1 - x0), 0.97 * self.v_top),
+                plot::text_font(),
+            )))
+            .map_err(perr)?;
+        // The trajectories, one scale for all.
+        self.draw_tracks(&bottom)
+    }
+}
+
+impl Fig6c {
+    fn draw_tracks<DB: DrawingBackend>(&self, area: &DrawingArea<DB, Shift>) -> Result<()>
+    where
+        DB::ErrorType: 'static,
+    {
+        let n = self.tracks.len().max(1);
+        let panels = area.split_evenly((1, n));
+        let all = || {
+            self.tracks.iter().flat_map(|t| {
+                t.path
                     .iter()
-                    .map(|&p| Circle::new(p, 3, MUTED.stroke_width(1))),
-            )
+                    .copied()
+                    .chain(t.feet.iter().map(|f| (f.0, f.1)))
+            })
+        };
+        // One scale: the longest walk sets it; each panel starts at its own origin.
+        let xr = plot::range_of(all().map(|p| p.0).chain([0.0]), 0.04);
+        let yr = plot::range_of(all().map(|p| p.1), 0.15);
+        let (pw, ph) = panels
+            .first()
+            .map(|p| p.dim_in_pixel())
+            .unwrap_or((300, 200));
+        let inner = (
+            pw.saturating_sub(plot::Y_AREA_SMALL + 2 * plot::MARGIN),
+            ph.saturating_sub(plot::X_AREA_SMALL + 30 + plot::MARGIN),
+        );
+        let (xr, yr) = plot::equal_ranges(xr, yr, inner);
+        for (t, p) in self.tracks.iter().zip(panels.iter()) {
+            let mut ch = ChartBuilder::on(p)
+                .margin(plot::MARGIN)
+                .caption(&t.label, plot::small_font())
+                .x_label_area_size(plot::X_AREA_SMALL)
+                .y_label_area_size(plot::Y_AREA_SMALL)
+                .build_cartesian_2d(xr.clone(), yr.clone())
+                .map_err(perr)?;
+            plot::axes_with(
+                &mut ch,
+                "along the rod x / L",
+                "across y / L",
+                &plot::tick,
+                &plot::tick,
+                true,
+            )?;
+            ch.draw_series(LineSeries::new(
+                t.path.iter().copied(),
+                plot::line(STABLE, plot::LINE),
+            ))
+            .map_err(perr)?;
+            ch.draw_series(t.feet.iter().map(|&(x, y, leg)| {
+                Circle::new(
+                    (x, y),
+                    plot::MARKER_SMALL,
+                    plot::leg_colour(leg).stroke_width(plot::LINE),
+                )
+            }))
             .map_err(perr)?;
         }
         Ok(())
     }
 }
 
-/// Fig. 6B: bottom view of two trials from rest, snapshots of body, legs and contacts.
+/// Fig. 6B: bottom view of two trials from rest, snapshots of body, legs and contacts: one that
+/// stays on the slow gait and one that reaches the fast gait.
 pub struct Fig6b {
     panels: Vec<(String, Trial)>,
     leg_length: f64,
@@ -262,7 +329,23 @@ impl Fig6b {
             panels: r
                 .snapshots
                 .iter()
-                .map(|(g, t)| (format!("γ = {g}, from rest"), t.clone()))
+                .map(|(g, t)| {
+                    let v = t.measured_speed.unwrap_or(f64::NAN);
+                    let gait = if v > r.fast_threshold {
+                        "reaches the fast gait"
+                    } else {
+                        "stays on the slow gait"
+                    };
+                    (
+                        format!(
+                            "target γ = {}, applied {}, from rest: {gait}, v = {}",
+                            plot::num(*g, 3),
+                            plot::num(t.mean_gamma(), 3),
+                            plot::num(v, 2)
+                        ),
+                        t.clone(),
+                    )
+                })
                 .collect(),
             leg_length: r.experiment.rig.config.body.leg_length,
         }
@@ -274,55 +357,80 @@ impl Figure for Fig6b {
     where
         DB::ErrorType: 'static,
     {
-        let areas = root.split_evenly((self.panels.len(), 1));
+        let mut legend = plot::Legend::new();
+        legend.push(plot::Mark::Line(STABLE), "centre of mass");
+        legend.push(
+            plot::Mark::Line(plot::LEFT),
+            "left leg (stance thick, contact filled; swing thin)",
+        );
+        legend.push(plot::Mark::Line(plot::RIGHT), "right leg");
+        legend.push(plot::Mark::Patch(plot::LIGHT), "body plate 10 × 6 cm");
+        let rest = plot::legend_strip(root, &legend)?;
+        let areas = rest.split_evenly((self.panels.len(), 1));
         let len_cm = self.leg_length * 100.0;
-        for ((label, t), area) in self.panels.iter().zip(areas.iter()) {
+        // One scale for both panels: the longer walk sets it.
+        let paths: Vec<Vec<(f64, f64)>> = self
+            .panels
+            .iter()
+            .map(|(_, t)| {
+                let p0 = t.frames.first().map(|f| (f.x, f.y)).unwrap_or((0.0, 0.0));
+                t.frames
+                    .iter()
+                    .filter(|f| f.in_view)
+                    .map(|f| ((f.y - p0.1) * 100.0, (f.x - p0.0) * 100.0))
+                    .collect()
+            })
+            .collect();
+        let xmax = paths.iter().flatten().map(|p| p.0).fold(10.0, f64::max) + len_cm + 6.0;
+        let xmin = -len_cm - 6.0;
+        for (((label, t), area), path) in self.panels.iter().zip(areas.iter()).zip(&paths) {
             let p0 = t.frames.first().map(|f| (f.x, f.y)).unwrap_or((0.0, 0.0));
             let cm = |x: f64, y: f64| ((y - p0.1) * 100.0, (x - p0.0) * 100.0);
-            // The true centre of mass: a thick polyline through noisy points draws miter spikes.
-            let path: Vec<(f64, f64)> = t
-                .frames
-                .iter()
-                .filter(|f| f.in_view)
-                .map(|f| cm(f.x, f.y))
-                .collect();
-            let xmax = path.iter().map(|p| p.0).fold(10.0, f64::max) + len_cm + 6.0;
-            let xmin = -len_cm - 6.0;
             let (w, h) = area.dim_in_pixel();
-            // Equal scales: the lateral range follows the panel's aspect.
-            let span_y = (xmax - xmin) * (h as f64 - 80.0) / (w as f64 - 100.0);
+            let inner = (
+                w.saturating_sub(plot::Y_AREA + 2 * plot::MARGIN),
+                h.saturating_sub(plot::X_AREA + 34 + plot::MARGIN),
+            );
+            let (xr, yr) = plot::equal_ranges(xmin..xmax, -(len_cm + 4.0)..(len_cm + 4.0), inner);
             let mut ch = ChartBuilder::on(area)
-                .margin(12)
-                .caption(format!("{label}: bottom view (cm)"), plot::label_font(18))
-                .x_label_area_size(35)
-                .y_label_area_size(50)
-                .build_cartesian_2d(xmin..xmax, (-0.5 * span_y)..(0.5 * span_y))
+                .margin(plot::MARGIN)
+                .caption(label, plot::text_font())
+                .x_label_area_size(plot::X_AREA)
+                .y_label_area_size(plot::Y_AREA)
+                .build_cartesian_2d(xr.clone(), yr.clone())
                 .map_err(perr)?;
-            ch.configure_mesh()
-                .disable_mesh()
-                .x_desc("along the rod (cm)")
-                .label_style(plot::label_font(13))
-                .axis_desc_style(plot::label_font(14))
-                .draw()
-                .map_err(perr)?;
-            ch.draw_series(LineSeries::new(path.iter().copied(), plot::line(STABLE, 2)))
-                .map_err(perr)?;
+            plot::axes(&mut ch, "along the rod (cm)", "across (cm)")?;
             // Snapshots every few stances: body, stance leg to its contact, swing leg forward.
             // An odd stride so that both legs appear.
             let n = t.walker.stances.len();
-            let every = (n / 5).max(1) | 1;
-            for (k, st) in t.walker.stances.iter().enumerate().step_by(every) {
-                let rec = &t.stances[k];
-                let mid = t.walker.state_during(st, 0.5);
-                let c = cm(mid.position.x, mid.position.y);
-                let foot = cm(st.foot.x, st.foot.y);
-                let color = plot::PALETTE[1 + (k / every) % 5];
+            let every = (n / 6).max(1) | 1;
+            // Bodies first (under everything), then the path, then legs and contacts.
+            let snaps: Vec<usize> = (0..n).step_by(every).collect();
+            let centre = |k: usize| {
+                let mid = t.walker.state_during(&t.walker.stances[k], 0.5);
+                cm(mid.position.x, mid.position.y)
+            };
+            for &k in &snaps {
                 // Body: a 10 cm x 6 cm plate (heading locked along the rod).
+                let c = centre(k);
                 ch.draw_series(std::iter::once(Rectangle::new(
                     [(c.0 - 5.0, c.1 - 3.0), (c.0 + 5.0, c.1 + 3.0)],
-                    color.mix(0.15).filled(),
+                    plot::LIGHT.mix(0.6).filled(),
                 )))
                 .map_err(perr)?;
+            }
+            ch.draw_series(LineSeries::new(
+                path.iter().copied(),
+                plot::line(STABLE, plot::LINE),
+            ))
+            .map_err(perr)?;
+            for &k in &snaps {
+                let st = &t.walker.stances[k];
+                let rec = &t.stances[k];
+                let c = centre(k);
+                let foot = cm(st.foot.x, st.foot.y);
+                let color = plot::leg_colour(rec.leg);
+                let swing_colour = plot::leg_colour(rec.leg.other());
                 ch.draw_series(std::iter::once(PathElement::new(
                     vec![c, foot],
                     color.stroke_width(3),
@@ -333,25 +441,34 @@ impl Figure for Fig6b {
                 let swing = (c.0 - len_cm * a.cos(), c.1 + other * len_cm * a.sin());
                 ch.draw_series(std::iter::once(PathElement::new(
                     vec![c, swing],
-                    color.mix(0.6).stroke_width(1),
+                    swing_colour.stroke_width(plot::THIN),
                 )))
                 .map_err(perr)?;
-                ch.draw_series(std::iter::once(Circle::new(foot, 5, color.filled())))
-                    .map_err(perr)?;
-                ch.draw_series(std::iter::once(Circle::new(c, 3, BLACK.filled())))
-                    .map_err(perr)?;
+                ch.draw_series(std::iter::once(Circle::new(
+                    foot,
+                    plot::MARKER,
+                    color.filled(),
+                )))
+                .map_err(perr)?;
+                ch.draw_series(std::iter::once(Circle::new(
+                    c,
+                    plot::MARKER_SMALL,
+                    STABLE.filled(),
+                )))
+                .map_err(perr)?;
             }
-            // Scale bar 5 cm.
-            let sy = -0.42 * span_y;
+            // Scale bar 5 cm, bottom right.
+            let sy = yr.start + 0.12 * (yr.end - yr.start);
+            let sx = xr.end - 0.04 * (xr.end - xr.start);
             ch.draw_series(std::iter::once(PathElement::new(
-                vec![(xmax - 9.0, sy), (xmax - 4.0, sy)],
-                BLACK.stroke_width(3),
+                vec![(sx - 5.0, sy), (sx, sy)],
+                STABLE.stroke_width(3),
             )))
             .map_err(perr)?;
             ch.draw_series(std::iter::once(Text::new(
                 "5 cm",
-                (xmax - 9.0, sy + 0.06 * span_y),
-                plot::label_font(13),
+                (sx - 5.0, sy + 0.1 * (yr.end - yr.start)),
+                plot::text_font(),
             )))
             .map_err(perr)?;
         }

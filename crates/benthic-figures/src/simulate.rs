@@ -1,7 +1,7 @@
 //! Figures of a simulated walk: the path with footfalls (Fig. 1C), leg angles and speed (Fig. 1D),
 //! energy, snapshots (Fig. 2B) and the animated walk.
 
-use crate::style::{self as plot, perr, ACCENT, MUTED, PALETTE, STABLE, UNSTABLE};
+use crate::style::{self as plot, perr, ACCENT, MUTED, STABLE};
 use crate::walker::WalkerScene;
 use crate::{Figure, FigureError, Result};
 use benthic_model::engine::Leg;
@@ -72,65 +72,105 @@ impl TrajectoryFigure {
     }
 }
 
+impl TrajectoryFigure {
+    /// The height of a panel of `width` pixels that shows `path`'s range at equal scales
+    /// (between 240 and 640 pixels).
+    fn panel_height(&self, i: usize, width: u32) -> u32 {
+        let pts = self.paths[i].1.iter().copied();
+        let feet = self.feet.get(i).into_iter().flatten().map(|f| (f.0, f.1));
+        let all: Vec<(f64, f64)> = pts.chain(feet).collect();
+        let fwd = plot::range_of(all.iter().map(|p| p.1), 0.03);
+        let lat = plot::range_of(all.iter().map(|p| p.0), 0.15);
+        let inner_w = f64::from(width - plot::Y_AREA - 2 * plot::MARGIN);
+        let inner_h = inner_w * (lat.end - lat.start) / (fwd.end - fwd.start).max(1e-9);
+        let cap = if self.paths[i].0.is_empty() { 0 } else { 26 };
+        (inner_h as u32 + plot::X_AREA + plot::MARGIN * 2 + cap).clamp(240, 640)
+    }
+}
+
 impl Figure for TrajectoryFigure {
+    /// 1200 pixels wide, as tall as the paths need at equal scales.
+    fn size(&self) -> (u32, u32) {
+        let w = 1200;
+        let panels: u32 = (0..self.paths.len()).map(|i| self.panel_height(i, w)).sum();
+        let title = if self.title.is_empty() { 0 } else { 30 };
+        (w, panels + title + plot::LEGEND_ROW + 6)
+    }
+
+    /// Drawn as the paper's Fig. 1C: forward along the horizontal axis, lateral up, at equal
+    /// scales; several paths get a panel each (one above the other), each with its own tight range.
     fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<()>
     where
         DB::ErrorType: 'static,
     {
-        let xs: Vec<f64> = self
-            .paths
-            .iter()
-            .flat_map(|p| p.1.iter().map(|q| q.0))
-            .chain(self.feet.iter().flatten().map(|f| f.0))
-            .collect();
-        let ys: Vec<f64> = self
-            .paths
-            .iter()
-            .flat_map(|p| p.1.iter().map(|q| q.1))
-            .chain(self.feet.iter().flatten().map(|f| f.1))
-            .collect();
-        let (xr, yr) = equal_aspect(&xs, &ys, root.dim_in_pixel(), 0.3);
-        let mut chart = ChartBuilder::on(root)
-            .margin(15)
-            .caption(&self.title, plot::label_font(20))
-            .x_label_area_size(50)
-            .y_label_area_size(60)
-            .build_cartesian_2d(xr.0..xr.1, yr.0..yr.1)
+        let mut legend = plot::Legend::new();
+        legend.push(plot::Mark::Line(STABLE), "centre of mass");
+        legend.push(plot::Mark::Ring(plot::LEFT), "left footfall");
+        legend.push(plot::Mark::Ring(plot::RIGHT), "right footfall");
+        let area = if self.title.is_empty() {
+            root.clone()
+        } else {
+            let (t, rest) = root.split_vertically(30);
+            t.draw(&Text::new(
+                self.title.clone(),
+                (plot::Y_AREA as i32, 6),
+                plot::title_font(),
+            ))
             .map_err(perr)?;
-        chart
-            .configure_mesh()
-            .disable_mesh()
-            .x_desc("lateral position x / L")
-            .y_desc("forward position y / L")
-            .axis_desc_style(plot::label_font(18))
-            .label_style(plot::label_font(15))
-            .draw()
-            .map_err(perr)?;
-        for (i, (label, pts)) in self.paths.iter().enumerate() {
-            let color = if self.paths.len() == 1 {
-                STABLE
+            rest
+        };
+        let area = plot::legend_strip(&area, &legend)?;
+        // Panels as tall as each path needs, in proportion.
+        let (aw, ah) = area.dim_in_pixel();
+        let wants: Vec<u32> = (0..self.paths.len())
+            .map(|i| self.panel_height(i, aw))
+            .collect();
+        let total = wants.iter().sum::<u32>().max(1);
+        let mut panels = Vec::new();
+        let mut rest = area.clone();
+        for (k, want) in wants.iter().enumerate() {
+            if k + 1 == wants.len() {
+                panels.push(rest.clone());
             } else {
-                PALETTE[i % PALETTE.len()]
-            };
-            let s = chart
-                .draw_series(LineSeries::new(pts.iter().copied(), color.stroke_width(2)))
-                .map_err(perr)?;
-            if !label.is_empty() {
-                s.label(label.as_str()).legend(move |(x, y)| {
-                    PathElement::new(vec![(x, y), (x + 20, y)], color.stroke_width(2))
-                });
-            }
-            if let Some(feet) = self.feet.get(i) {
-                chart
-                    .draw_series(feet.iter().map(|&(x, y, leg)| {
-                        let c = if leg == Leg::Left { UNSTABLE } else { ACCENT };
-                        Circle::new((x, y), 5, c.stroke_width(2))
-                    }))
-                    .map_err(perr)?;
+                let (a, b) = rest.split_vertically(ah * want / total);
+                panels.push(a);
+                rest = b;
             }
         }
-        if self.paths.iter().any(|p| !p.0.is_empty()) {
-            plot::draw_legend(&mut chart, SeriesLabelPosition::UpperLeft, 15)?;
+        for (i, ((label, pts), panel)) in self.paths.iter().zip(panels.iter()).enumerate() {
+            let feet = self.feet.get(i).map_or(&[][..], |f| &f[..]);
+            // (forward, lateral) = (y, x).
+            let fwd = pts.iter().map(|q| q.1).chain(feet.iter().map(|f| f.1));
+            let lat = pts.iter().map(|q| q.0).chain(feet.iter().map(|f| f.0));
+            let xr = plot::range_of(fwd, 0.03);
+            let yr = plot::range_of(lat, 0.15);
+            let (w, h) = panel.dim_in_pixel();
+            let cap = if label.is_empty() { 0 } else { 26 };
+            let inner = (
+                w.saturating_sub(plot::Y_AREA + 2 * plot::MARGIN),
+                h.saturating_sub(plot::X_AREA + plot::MARGIN + cap),
+            );
+            let (xr, yr) = plot::equal_ranges(xr, yr, inner);
+            let mut b = ChartBuilder::on(panel);
+            b.margin(plot::MARGIN)
+                .x_label_area_size(plot::X_AREA)
+                .y_label_area_size(plot::Y_AREA);
+            if !label.is_empty() {
+                b.caption(label, plot::text_font());
+            }
+            let mut chart = b.build_cartesian_2d(xr, yr).map_err(perr)?;
+            plot::axes(&mut chart, "forward position y / L", "lateral x / L")?;
+            chart
+                .draw_series(LineSeries::new(
+                    pts.iter().map(|q| (q.1, q.0)),
+                    STABLE.stroke_width(plot::LINE),
+                ))
+                .map_err(perr)?;
+            chart
+                .draw_series(feet.iter().map(|&(x, y, leg)| {
+                    Circle::new((y, x), plot::MARKER, plot::leg_colour(leg).stroke_width(2))
+                }))
+                .map_err(perr)?;
         }
         Ok(())
     }
@@ -143,6 +183,7 @@ pub struct LegAngleFigure {
     right: Vec<f64>,
     alpha0: f64,
     speed: Vec<f64>,
+    v_star: f64,
 }
 
 impl LegAngleFigure {
@@ -158,6 +199,12 @@ impl LegAngleFigure {
                 .iter()
                 .map(|s| s.vx.hypot(s.vy) / sim.speed_unit)
                 .collect(),
+            // The last impact's post-impact speed: the steady lower bound of the speed.
+            v_star: sim
+                .walker
+                .stances
+                .last()
+                .map_or(f64::NAN, |s| s.w_start.abs() / sim.speed_unit),
         }
     }
 }
@@ -167,15 +214,25 @@ impl Figure for LegAngleFigure {
     where
         DB::ErrorType: 'static,
     {
-        let (upper, lower) = root.split_vertically((root.dim_in_pixel().1 as f64 * 0.62) as u32);
+        let mut legend = plot::Legend::new();
+        plot::leg_legend(&mut legend);
+        legend.push(
+            plot::Mark::Dashed(MUTED),
+            format!("placement angle α₀ = {}", plot::num(self.alpha0, 3)),
+        );
+        legend.push(
+            plot::Mark::Dashed(ACCENT),
+            format!("v* = {} (post-impact speed)", plot::num(self.v_star, 3)),
+        );
+        let root = plot::legend_strip(root, &legend)?;
+        let (upper, lower) = root.split_vertically((root.dim_in_pixel().1 as f64 * 0.6) as u32);
         let t1 = self.t.last().copied().unwrap_or(1.0);
         let lo = self
             .left
             .iter()
             .chain(&self.right)
             .copied()
-            .fold(f64::INFINITY, f64::min)
-            .min(0.0);
+            .fold(f64::INFINITY, f64::min);
         let hi = self
             .left
             .iter()
@@ -184,68 +241,46 @@ impl Figure for LegAngleFigure {
             .fold(f64::NEG_INFINITY, f64::max)
             .max(self.alpha0);
         let mut chart = ChartBuilder::on(&upper)
-            .margin(15)
-            .x_label_area_size(35)
-            .y_label_area_size(60)
+            .margin(plot::MARGIN)
+            .x_label_area_size(plot::X_AREA)
+            .y_label_area_size(plot::Y_AREA)
             .build_cartesian_2d(0.0..t1, plot::padded(lo, hi, 0.05))
             .map_err(perr)?;
-        chart
-            .configure_mesh()
-            .disable_mesh()
-            .y_desc("leg angle α (rad)")
-            .axis_desc_style(plot::label_font(18))
-            .label_style(plot::label_font(14))
-            .draw()
-            .map_err(perr)?;
-        chart
-            .draw_series(LineSeries::new(
-                self.t.iter().copied().zip(self.left.iter().copied()),
-                UNSTABLE.stroke_width(2),
-            ))
-            .map_err(perr)?
-            .label("left")
-            .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], UNSTABLE.stroke_width(2)));
-        chart
-            .draw_series(LineSeries::new(
-                self.t.iter().copied().zip(self.right.iter().copied()),
-                ACCENT.stroke_width(2),
-            ))
-            .map_err(perr)?
-            .label("right")
-            .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], ACCENT.stroke_width(2)));
-        chart
-            .draw_series(DashedLineSeries::new(
-                vec![(0.0, self.alpha0), (t1, self.alpha0)],
-                8,
-                6,
-                MUTED.stroke_width(2),
-            ))
-            .map_err(perr)?
-            .label(format!("α0 = {}", self.alpha0))
-            .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], MUTED.stroke_width(2)));
-        plot::draw_legend(&mut chart, SeriesLabelPosition::LowerRight, 14)?;
-        let vmax = self.speed.iter().copied().fold(0.0, f64::max);
+        plot::axes(&mut chart, "time ω t", "leg angle α (rad)")?;
+        for (data, colour) in [(&self.left, plot::LEFT), (&self.right, plot::RIGHT)] {
+            chart
+                .draw_series(LineSeries::new(
+                    self.t.iter().copied().zip(data.iter().copied()),
+                    colour.stroke_width(plot::LINE),
+                ))
+                .map_err(perr)?;
+        }
+        plot::dashed(
+            &mut chart,
+            &[(0.0, self.alpha0), (t1, self.alpha0)],
+            MUTED,
+            plot::LINE,
+        )?;
+        let vr = plot::range_of(self.speed.iter().copied().chain([self.v_star]), 0.1);
         let mut chart = ChartBuilder::on(&lower)
-            .margin(15)
-            .x_label_area_size(45)
-            .y_label_area_size(60)
-            .build_cartesian_2d(0.0..t1, 0.0..(vmax * 1.1).max(1e-6))
+            .margin(plot::MARGIN)
+            .x_label_area_size(plot::X_AREA)
+            .y_label_area_size(plot::Y_AREA)
+            .build_cartesian_2d(0.0..t1, vr)
             .map_err(perr)?;
-        chart
-            .configure_mesh()
-            .disable_mesh()
-            .x_desc("time ω t")
-            .y_desc("speed v/(ωL)")
-            .axis_desc_style(plot::label_font(18))
-            .label_style(plot::label_font(14))
-            .draw()
-            .map_err(perr)?;
+        plot::axes(&mut chart, "time ω t", "speed v / (ω L)")?;
         chart
             .draw_series(LineSeries::new(
                 self.t.iter().copied().zip(self.speed.iter().copied()),
-                STABLE.stroke_width(2),
+                STABLE.stroke_width(plot::LINE),
             ))
             .map_err(perr)?;
+        plot::dashed(
+            &mut chart,
+            &[(0.0, self.v_star), (t1, self.v_star)],
+            ACCENT,
+            plot::LINE,
+        )?;
         Ok(())
     }
 }
@@ -298,9 +333,16 @@ impl Figure for EnergyFigure {
             .chain(&self.lost)
             .copied()
             .fold(0.0, f64::max);
-        let mut chart = ChartBuilder::on(root)
+        let legend = plot::Legend::new()
+            .add(plot::Mark::Line(STABLE), "kinetic energy")
+            .add(
+                plot::Mark::Line(plot::OI_VERMILLION),
+                "work done by the torque",
+            )
+            .add(plot::Mark::Line(plot::OI_BLUE), "lost at impacts");
+        let root = plot::legend_strip(root, &legend)?;
+        let mut chart = ChartBuilder::on(&root)
             .margin(15)
-            .caption("energy (nondimensional, m ω² L²)", plot::label_font(20))
             .x_label_area_size(50)
             .y_label_area_size(60)
             .build_cartesian_2d(0.0..t1, 0.0..(hi * 1.1).max(1e-6))
@@ -308,29 +350,26 @@ impl Figure for EnergyFigure {
         chart
             .configure_mesh()
             .disable_mesh()
+            .x_label_formatter(&plot::tick)
+            .y_label_formatter(&plot::tick)
             .x_desc("time ω t")
-            .y_desc("energy")
-            .axis_desc_style(plot::label_font(18))
-            .label_style(plot::label_font(14))
+            .y_desc("energy / (m ω² L²)")
+            .axis_desc_style(plot::axis_font())
+            .label_style(plot::text_font())
             .draw()
             .map_err(perr)?;
-        for (data, color, label) in [
-            (&self.kinetic, STABLE, "kinetic energy"),
-            (&self.work, ACCENT, "work done by the torque"),
-            (&self.lost, UNSTABLE, "lost at impacts"),
+        for (data, color) in [
+            (&self.kinetic, STABLE),
+            (&self.work, plot::OI_VERMILLION),
+            (&self.lost, plot::OI_BLUE),
         ] {
             chart
                 .draw_series(LineSeries::new(
                     self.t.iter().copied().zip(data.iter().copied()),
-                    color.stroke_width(2),
+                    color.stroke_width(plot::LINE),
                 ))
-                .map_err(perr)?
-                .label(label)
-                .legend(move |(x, y)| {
-                    PathElement::new(vec![(x, y), (x + 20, y)], color.stroke_width(2))
-                });
+                .map_err(perr)?;
         }
-        plot::draw_legend(&mut chart, SeriesLabelPosition::UpperLeft, 14)?;
         Ok(())
     }
 }
@@ -346,51 +385,89 @@ pub struct SnapshotFigure<'a> {
 }
 
 impl Figure for SnapshotFigure<'_> {
+    /// Three panels at equal scales around the body, the first annotated with the model's
+    /// quantities as in the paper's sketch: mass m and inertia I, leg length L, contact point c,
+    /// the placement angle ±α₀ and the torque T.
     fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<()>
     where
         DB::ErrorType: 'static,
     {
         let l = self.sim.length_unit;
-        let xs: Vec<f64> = self
-            .frames
-            .iter()
-            .map(|&i| self.sim.samples[i].x / l)
-            .collect();
-        let ys: Vec<f64> = self
-            .frames
-            .iter()
-            .map(|&i| self.sim.samples[i].y / l)
-            .collect();
-        let panels = root.split_evenly((1, self.frames.len().max(1)));
-        let _ = (&xs, &ys);
+        let mut legend = plot::Legend::new();
+        legend.push(plot::Mark::Line(plot::LEFT), "left leg");
+        legend.push(plot::Mark::Line(plot::RIGHT), "right leg");
+        legend.push(plot::Mark::Dashed(MUTED), "swing leg dashed");
+        legend.push(
+            plot::Mark::Dot(MUTED),
+            "contact filled, earlier footfalls open",
+        );
+        legend.push(plot::Mark::Line(MUTED), "path so far");
+        let area = plot::legend_strip(root, &legend)?;
+        let panels = area.split_evenly((1, self.frames.len().max(1)));
+        let alpha0 = self
+            .sim
+            .walker
+            .stances
+            .first()
+            .map_or(0.0, |s| s.command.alpha0);
         for (k, (panel, &idx)) in panels.iter().zip(&self.frames).enumerate() {
             let s = &self.sim.samples[idx];
             let (cx, cy) = (s.x / l, s.y / l);
+            let (w, h) = panel.dim_in_pixel();
+            let inner = (
+                w.saturating_sub(plot::Y_AREA_SMALL + 20),
+                h.saturating_sub(plot::X_AREA_SMALL + 46),
+            );
+            let (xr, yr) =
+                plot::equal_ranges((cx - 1.4)..(cx + 1.4), (cy - 1.4)..(cy + 1.4), inner);
             let mut chart = ChartBuilder::on(panel)
                 .margin(10)
                 .caption(
                     format!(
-                        "{}ω t = {:.2}",
+                        "{}ω t = {}",
                         if k == 0 {
                             format!("{}: ", self.title)
                         } else {
                             String::new()
                         },
-                        s.time / self.sim.time_unit
+                        plot::num(s.time / self.sim.time_unit, 2)
                     ),
-                    plot::label_font(16),
+                    plot::text_font(),
                 )
-                .x_label_area_size(30)
-                .y_label_area_size(35)
-                .build_cartesian_2d((cx - 1.6)..(cx + 1.6), (cy - 2.2)..(cy + 2.2))
+                .x_label_area_size(plot::X_AREA_SMALL)
+                .y_label_area_size(plot::Y_AREA_SMALL)
+                .build_cartesian_2d(xr, yr)
                 .map_err(perr)?;
-            chart
-                .configure_mesh()
-                .disable_mesh()
-                .label_style(plot::label_font(11))
-                .draw()
-                .map_err(perr)?;
-            WalkerScene::of_simulation(self.sim, idx, true).draw(&mut chart)?;
+            plot::axes_with(
+                &mut chart,
+                "lateral x / L",
+                "forward y / L",
+                &plot::tick,
+                &plot::tick,
+                true,
+            )?;
+            let scene = WalkerScene::of_simulation(self.sim, idx, true);
+            scene.draw(&mut chart)?;
+            if k == 0 {
+                let mut notes: Vec<(String, (f64, f64), (i32, i32))> =
+                    vec![("m, I".into(), scene.body, (12, -24))];
+                if let Some((_, foot)) = scene.stance {
+                    let mid = (0.5 * (scene.body.0 + foot.0), 0.5 * (scene.body.1 + foot.1));
+                    notes.push(("L".into(), mid, (10, -6)));
+                    notes.push(("c".into(), foot, (10, 2)));
+                    notes.push(("T".into(), scene.body, (-30, 6)));
+                }
+                if let Some((_, tip)) = scene.swing {
+                    notes.push((format!("±α₀ = ±{}", plot::num(alpha0, 2)), tip, (8, -4)));
+                }
+                for (text, at, off) in notes {
+                    chart
+                        .draw_series(std::iter::once(
+                            EmptyElement::at(at) + Text::new(text, off, plot::axis_font()),
+                        ))
+                        .map_err(perr)?;
+                }
+            }
         }
         Ok(())
     }
@@ -411,25 +488,212 @@ pub fn walk_gif(sim: &Simulation) -> Result<Vec<u8>> {
             gif::Encoder::new(&mut bytes, size.0 as u16, size.1 as u16, &[]).map_err(gif_err)?;
         enc.set_repeat(gif::Repeat::Infinite).map_err(gif_err)?;
         let stride = (sim.samples.len() / 150).max(1);
-        let mut buf = vec![0u8; (size.0 * size.1 * 3) as usize];
         for idx in (0..sim.samples.len()).step_by(stride) {
             let frame = crate::walker::WalkerFrame {
                 scene: WalkerScene::of_simulation(sim, idx, true),
                 x_range: xr,
                 y_range: yr,
-                title: format!("ω t = {:.2}", sim.samples[idx].time / sim.time_unit),
+                title: format!(
+                    "ω t = {}",
+                    plot::num(sim.samples[idx].time / sim.time_unit, 2)
+                ),
                 size,
             };
-            {
-                let root = BitMapBackend::with_buffer(&mut buf, size).into_drawing_area();
-                root.fill(&WHITE).map_err(perr)?;
-                frame.draw(&root)?;
-                root.present().map_err(perr)?;
-            }
+            // Rasterised like every PNG (anti-aliased, text on its baseline), at 1x.
+            let (buf, _) = crate::to_rgb_scaled(&frame, 1.0)?;
             let mut f = gif::Frame::from_rgb_speed(size.0 as u16, size.1 as u16, &buf, 10);
             f.delay = 6;
             enc.write_frame(&f).map_err(gif_err)?;
         }
     }
     Ok(bytes)
+}
+
+/// Fig. 2A: the inelastic impact at a leg transition. The post-impact velocity `v⁺` is the
+/// projection of the pre-impact velocity `v⁻` onto the line perpendicular to the new leg.
+pub struct ImpactFigure {
+    body: (f64, f64),
+    old_foot: (f64, f64, Leg),
+    new_foot: (f64, f64, Leg),
+    v_minus: (f64, f64),
+    v_plus: (f64, f64),
+    title: String,
+}
+
+impl ImpactFigure {
+    /// The transition that starts stance `k` (at least 1) of `sim`, in units of L and ω L.
+    pub fn of(sim: &Simulation, k: usize) -> Result<Self> {
+        let st = &sim.walker.stances;
+        if k == 0 || k >= st.len() {
+            return Err(FigureError::Data {
+                what: "impact figure",
+                why: format!("no transition before stance {k} of {}", st.len()),
+            });
+        }
+        let (l, u) = (sim.length_unit, sim.speed_unit);
+        let (old, new) = (&st[k - 1], &st[k]);
+        let p = new.start.position;
+        Ok(ImpactFigure {
+            body: (p.x / l, p.y / l),
+            old_foot: (old.foot.x / l, old.foot.y / l, old.command.leg),
+            new_foot: (new.foot.x / l, new.foot.y / l, new.command.leg),
+            v_minus: (new.before.velocity.x / u, new.before.velocity.y / u),
+            v_plus: (new.start.velocity.x / u, new.start.velocity.y / u),
+            title: format!(
+                "Fig. 2A: the impact at transition {k}: |v⁻| = {}, |v⁺| = {} (ω L)",
+                plot::num(new.before.velocity.norm() / u, 3),
+                plot::num(new.start.velocity.norm() / u, 3)
+            ),
+        })
+    }
+}
+
+impl Figure for ImpactFigure {
+    fn size(&self) -> (u32, u32) {
+        (800, 720)
+    }
+
+    fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<()>
+    where
+        DB::ErrorType: 'static,
+    {
+        let b = self.body;
+        let at = |v: (f64, f64)| (b.0 + v.0, b.1 + v.1);
+        let (vm, vp) = (at(self.v_minus), at(self.v_plus));
+        let legend = plot::Legend::new()
+            .add(plot::Mark::Line(STABLE), "v⁻ before the impact")
+            .add(plot::Mark::Line(ACCENT), "v⁺ after it")
+            .add(plot::Mark::Dashed(MUTED), "perpendicular to the new leg")
+            .add(
+                plot::Mark::Line(plot::leg_colour(self.new_foot.2)),
+                "new stance leg",
+            )
+            .add(
+                plot::Mark::Dashed(plot::leg_colour(self.old_foot.2)),
+                "leg lifting off",
+            );
+        let (t, rest) = root.split_vertically(30);
+        t.draw(&Text::new(
+            self.title.clone(),
+            (plot::Y_AREA as i32, 6),
+            plot::title_font(),
+        ))
+        .map_err(perr)?;
+        let area = plot::legend_strip(&rest, &legend)?;
+        let pts = [
+            b,
+            vm,
+            vp,
+            (self.old_foot.0, self.old_foot.1),
+            (self.new_foot.0, self.new_foot.1),
+        ];
+        let (w, h) = area.dim_in_pixel();
+        let (xr, yr) = plot::equal_ranges(
+            plot::range_of(pts.iter().map(|p| p.0), 0.15),
+            plot::range_of(pts.iter().map(|p| p.1), 0.15),
+            (
+                w.saturating_sub(plot::Y_AREA + 2 * plot::MARGIN),
+                h.saturating_sub(plot::X_AREA + 2 * plot::MARGIN),
+            ),
+        );
+        let mut chart = ChartBuilder::on(&area)
+            .margin(plot::MARGIN)
+            .x_label_area_size(plot::X_AREA)
+            .y_label_area_size(plot::Y_AREA)
+            .build_cartesian_2d(xr, yr)
+            .map_err(perr)?;
+        plot::axes(&mut chart, "lateral x / L", "forward y / L")?;
+        // The line perpendicular to the new leg through the body: where v⁺ must lie.
+        let (nx, ny) = (self.new_foot.0 - b.0, self.new_foot.1 - b.1);
+        let n = nx.hypot(ny).max(1e-12);
+        let (px, py) = (-ny / n, nx / n);
+        plot::dashed(
+            &mut chart,
+            &[
+                (b.0 - 1.5 * px, b.1 - 1.5 * py),
+                (b.0 + 1.5 * px, b.1 + 1.5 * py),
+            ],
+            MUTED,
+            plot::THIN,
+        )?;
+        // The projection: from the tip of v⁻ to the tip of v⁺, along the new leg.
+        plot::dashed(&mut chart, &[vm, vp], MUTED, plot::THIN)?;
+        let old = (self.old_foot.0, self.old_foot.1);
+        let new = (self.new_foot.0, self.new_foot.1);
+        plot::dashed(
+            &mut chart,
+            &[b, old],
+            plot::leg_colour(self.old_foot.2),
+            plot::LINE,
+        )?;
+        chart
+            .draw_series(std::iter::once(PathElement::new(
+                vec![b, new],
+                plot::leg_colour(self.new_foot.2).stroke_width(3),
+            )))
+            .map_err(perr)?;
+        for (f, leg) in [(old, self.old_foot.2), (new, self.new_foot.2)] {
+            chart
+                .draw_series(std::iter::once(Circle::new(
+                    f,
+                    plot::MARKER,
+                    plot::leg_colour(leg).filled(),
+                )))
+                .map_err(perr)?;
+        }
+        for (tip, colour) in [(vm, STABLE), (vp, ACCENT)] {
+            arrow(&mut chart, b, tip, colour)?;
+        }
+        chart
+            .draw_series(std::iter::once(Circle::new(b, 8, STABLE.filled())))
+            .map_err(perr)?;
+        let notes = [
+            ("v⁻", vm, (-12, -34)),
+            ("v⁺", vp, (-12, -34)),
+            ("m", b, (10, 6)),
+            ("cᵢ₋₁", old, (8, 4)),
+            ("cᵢ", new, (8, 4)),
+        ];
+        for (text, p, off) in notes {
+            chart
+                .draw_series(std::iter::once(
+                    EmptyElement::at(p) + Text::new(text, off, plot::axis_font()),
+                ))
+                .map_err(perr)?;
+        }
+        Ok(())
+    }
+}
+
+/// An arrow from `a` to `b` in data coordinates (equal scales), its head a fifth of its length.
+fn arrow<DB: DrawingBackend>(
+    chart: &mut ChartContext<
+        '_,
+        DB,
+        Cartesian2d<plotters::coord::types::RangedCoordf64, plotters::coord::types::RangedCoordf64>,
+    >,
+    a: (f64, f64),
+    b: (f64, f64),
+    colour: RGBColor,
+) -> Result<()>
+where
+    DB::ErrorType: 'static,
+{
+    let (dx, dy) = (b.0 - a.0, b.1 - a.1);
+    let len = dx.hypot(dy).max(1e-12);
+    let (ux, uy) = (dx / len, dy / len);
+    let head = 0.2 * len.min(1.0);
+    let side = |s: f64| {
+        (
+            b.0 - head * ux + s * 0.5 * head * uy,
+            b.1 - head * uy - s * 0.5 * head * ux,
+        )
+    };
+    chart
+        .draw_series([
+            PathElement::new(vec![a, b], colour.stroke_width(3)),
+            PathElement::new(vec![side(1.0), b, side(-1.0)], colour.stroke_width(3)),
+        ])
+        .map_err(perr)?;
+    Ok(())
 }

@@ -1,7 +1,7 @@
 //! Learning-study figures: small multiples of the learning curves, and the table of the 27
 //! hyperparameter runs.
 
-use crate::style::{self as plot, perr, MUTED, PALETTE, STABLE};
+use crate::style::{self as plot, perr, MUTED, STABLE};
 use crate::{Figure, Result};
 use benthic_rl::gait::GaitKind;
 use benthic_rl::study::{Group, RunResult, Study, DISCOUNT, LEARNING_RATE, NOISE};
@@ -9,7 +9,12 @@ use plotters::coord::Shift;
 use plotters::prelude::*;
 
 /// Colour of a converged run's curve.
-const CONVERGED: RGBColor = PALETTE[3];
+const CONVERGED: RGBColor = plot::OI_GREEN;
+
+/// A run's label with the discount factor written as "discount" (γ is the paper's torque).
+fn run_label(label: &str) -> String {
+    label.replace(" γ ", ", disc. ").replace(" lr ", ", lr ")
+}
 
 fn gait_short(k: GaitKind) -> &'static str {
     match k {
@@ -61,7 +66,7 @@ impl CurvesFigure {
         }
         CurvesFigure {
             title: format!(
-                "{}: running average of the episode reward, {} runs, {conv} converged (green; grey: not converged; greedy gait in brackets)",
+                "{}: running average of the episode reward, {} runs, {conv} converged (green; grey: not converged); after the colon: the greedy gait; disc. = discount factor",
                 study.name(),
                 runs.len()
             ),
@@ -77,7 +82,7 @@ impl CurvesFigure {
     /// Its size in pixels.
     pub fn pixels(&self) -> (u32, u32) {
         (
-            (self.cols as u32 * 210).max(900),
+            (self.cols as u32 * 300).max(900),
             self.rows() as u32 * 170 + 40,
         )
     }
@@ -92,7 +97,7 @@ impl Figure for CurvesFigure {
         top.draw(&Text::new(
             self.title.clone(),
             (15, 12),
-            plot::label_font(16),
+            plot::text_font(),
         ))
         .map_err(perr)?;
         let areas = rest.split_evenly((self.rows(), self.cols));
@@ -102,11 +107,11 @@ impl Figure for CurvesFigure {
             let mut chart = ChartBuilder::on(area)
                 .margin(6)
                 .caption(
-                    format!("{label} ({})", gait_short(*gait)),
-                    plot::label_font(12).color(if *conv { &CONVERGED } else { &STABLE }),
+                    format!("{}: {}", run_label(label), gait_short(*gait)),
+                    plot::small_font().color(if *conv { &CONVERGED } else { &STABLE }),
                 )
-                .x_label_area_size(22)
-                .y_label_area_size(38)
+                .x_label_area_size(plot::X_AREA_SMALL)
+                .y_label_area_size(plot::Y_AREA_SMALL)
                 .build_cartesian_2d(0.0..self.episodes.max(2) as f64, yr.clone())
                 .map_err(perr)?;
             chart
@@ -114,9 +119,12 @@ impl Figure for CurvesFigure {
                 .disable_mesh()
                 .x_labels(3)
                 .y_labels(4)
-                .x_label_formatter(&|x| format!("{x:.0}"))
-                .y_label_formatter(&|y| format!("{y:.0}"))
-                .label_style(plot::label_font(10))
+                .x_label_formatter(&plot::tick_int)
+                .y_label_formatter(&plot::tick_int)
+                .x_desc("episode")
+                .y_desc("avg reward")
+                .axis_desc_style(plot::small_font())
+                .label_style(plot::small_font())
                 .draw()
                 .map_err(perr)?;
             chart
@@ -139,19 +147,20 @@ pub struct TableFigure<'a> {
 }
 
 fn gait_colour(converged: bool, gait: GaitKind) -> RGBColor {
+    // Converged: green; the rest pale and distinct from it (no second green).
     if converged {
-        return RGBColor(150, 215, 165);
+        return plot::PALE[2];
     }
     match gait {
-        GaitKind::AlternatingPeriodic => RGBColor(215, 240, 200),
-        GaitKind::TwoLeggedIrregular => RGBColor(200, 215, 240),
-        GaitKind::OneLegged => RGBColor(245, 220, 180),
-        GaitKind::NoLocomotion => RGBColor(225, 225, 225),
+        GaitKind::AlternatingPeriodic => plot::PALE[3],
+        GaitKind::TwoLeggedIrregular => plot::PALE[0],
+        GaitKind::OneLegged => plot::PALE[1],
+        GaitKind::NoLocomotion => plot::PALE[5],
     }
 }
 
 fn cell_colour(r: Option<&RunResult>) -> RGBColor {
-    r.map_or(WHITE, |r| gait_colour(r.converged, r.greedy.gait))
+    r.map_or(plot::PAPER, |r| gait_colour(r.converged, r.greedy.gait))
 }
 
 impl Figure for TableFigure<'_> {
@@ -161,14 +170,13 @@ impl Figure for TableFigure<'_> {
     {
         let (w, h) = root.dim_in_pixel();
         let (w, h) = (w as i32, h as i32);
-        let font = |s| plot::label_font(s);
         root.draw(&Text::new(
             format!(
                 "Hyperparameter study, {} episodes per run: greedy gait and final running average of each run",
                 self.episodes
             ),
             (20, 12),
-            font(17),
+            plot::axis_font(),
         ))
         .map_err(perr)?;
         let block_w = (w - 60) / 3;
@@ -185,14 +193,14 @@ impl Figure for TableFigure<'_> {
                     g.map_or(0, |g| g.runs)
                 ),
                 (x0 - 40, y0 - 50),
-                font(15),
+                plot::text_font(),
             ))
             .map_err(perr)?;
             for (j, d) in DISCOUNT.iter().enumerate() {
                 root.draw(&Text::new(
-                    format!("γ = {d}"),
+                    format!("discount = {d}"),
                     (x0 + j as i32 * cell_w + cell_w / 2 - 25, y0 - 22),
-                    font(13),
+                    plot::text_font(),
                 ))
                 .map_err(perr)?;
             }
@@ -201,7 +209,7 @@ impl Figure for TableFigure<'_> {
                 root.draw(&Text::new(
                     format!("σ = {n}"),
                     (x0 - 70, yc + cell_h / 2 - 7),
-                    font(13),
+                    plot::text_font(),
                 ))
                 .map_err(perr)?;
                 for (j, d) in DISCOUNT.iter().enumerate() {
@@ -231,7 +239,7 @@ impl Figure for TableFigure<'_> {
                         root.draw(&Text::new(
                             l.clone(),
                             (xc + 8, yc + 14 + 26 * k as i32),
-                            font(13),
+                            plot::text_font(),
                         ))
                         .map_err(perr)?;
                     }
@@ -264,7 +272,7 @@ impl Figure for TableFigure<'_> {
                 STABLE.stroke_width(1),
             ))
             .map_err(perr)?;
-            root.draw(&Text::new(name.to_string(), (lx + 30, ly + 2), font(13)))
+            root.draw(&Text::new(name.to_string(), (lx + 30, ly + 2), plot::text_font()))
                 .map_err(perr)?;
         }
         Ok(())
@@ -273,9 +281,5 @@ impl Figure for TableFigure<'_> {
 
 /// Two decimals, or "-" when not finite.
 fn num(x: f64) -> String {
-    if x.is_finite() {
-        format!("{x:.2}")
-    } else {
-        "-".into()
-    }
+    plot::num(x, 2)
 }

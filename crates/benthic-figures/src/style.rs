@@ -1,32 +1,130 @@
-//! The one style of every figure: colours, fonts, sizes, legends, line runs and axis ranges.
-//! Nothing else in the crate sets a colour, a font or a size.
+//! The one style of every figure: colours, fonts, sizes, number formats, legends, line runs and
+//! axis ranges. Nothing else in the crate sets a colour, a font or a size.
+//!
+//! - Colours are the Okabe-Ito palette (safe for the common colour-vision deficiencies); no pair
+//!   carrying meaning is red against green.
+//! - Stable branches are solid black, unstable ones dashed blue: never colour alone.
+//! - The left leg is [`LEFT`] and the right leg [`RIGHT`] in every figure.
+//! - Text is at least [`SMALL`] (12 px at 1x); PNGs are rasterised from the SVG at [`PNG_SCALE`]
+//!   with anti-aliasing (see [`crate::to_png`]).
+//! - Numbers are written by [`num`] and ticks by [`tick`]: a true minus sign (U+2212), integers
+//!   without ".0", round-off zeros as 0.
+//! - Legends sit in a strip of their own above the plot ([`legend_strip`]), never over data.
 
 use crate::{FigureError, Result};
+use plotters::coord::Shift;
+use plotters::element::{DashedPathElement, PathElement};
 use plotters::prelude::*;
 
-/// Stable branches and data: black.
-pub const STABLE: RGBColor = BLACK;
-/// Unstable branches: the paper's blue.
-pub const UNSTABLE: RGBColor = RGBColor(30, 90, 200);
+/// Okabe-Ito black.
+pub const OI_BLACK: RGBColor = RGBColor(0, 0, 0);
+/// Okabe-Ito orange.
+pub const OI_ORANGE: RGBColor = RGBColor(230, 159, 0);
+/// Okabe-Ito sky blue.
+pub const OI_SKY: RGBColor = RGBColor(86, 180, 233);
+/// Okabe-Ito bluish green.
+pub const OI_GREEN: RGBColor = RGBColor(0, 158, 115);
+/// Okabe-Ito yellow.
+pub const OI_YELLOW: RGBColor = RGBColor(240, 228, 66);
+/// Okabe-Ito blue.
+pub const OI_BLUE: RGBColor = RGBColor(0, 114, 178);
+/// Okabe-Ito vermillion.
+pub const OI_VERMILLION: RGBColor = RGBColor(213, 94, 0);
+/// Okabe-Ito reddish purple.
+pub const OI_PURPLE: RGBColor = RGBColor(204, 121, 167);
+
+/// Stable branches and the main data: black, solid.
+pub const STABLE: RGBColor = OI_BLACK;
+/// Unstable branches: the paper's blue, always drawn dashed ([`unstable_series`]).
+pub const UNSTABLE: RGBColor = OI_BLUE;
 /// Special points and highlights.
-pub const ACCENT: RGBColor = RGBColor(200, 40, 40);
+pub const ACCENT: RGBColor = OI_VERMILLION;
 /// Secondary data (grey).
 pub const MUTED: RGBColor = RGBColor(130, 130, 130);
-/// A qualitative palette for several series.
-pub const PALETTE: [RGBColor; 6] = [
-    RGBColor(0, 0, 0),
-    RGBColor(30, 90, 200),
-    RGBColor(200, 40, 40),
-    RGBColor(20, 150, 70),
-    RGBColor(230, 140, 0),
-    RGBColor(140, 60, 170),
+/// Points laid over a diagram (a learned policy's steps): Okabe-Ito bluish green, open.
+pub const OVERLAY: RGBColor = OI_GREEN;
+/// Light grey for backgrounds and outlines.
+pub const LIGHT: RGBColor = RGBColor(215, 215, 215);
+/// The left leg, in every figure.
+pub const LEFT: RGBColor = OI_BLUE;
+/// The right leg, in every figure.
+pub const RIGHT: RGBColor = OI_ORANGE;
+/// A qualitative palette for several series (Okabe-Ito order, black first).
+pub const PALETTE: [RGBColor; 7] = [
+    OI_BLACK,
+    OI_BLUE,
+    OI_VERMILLION,
+    OI_GREEN,
+    OI_ORANGE,
+    OI_PURPLE,
+    OI_SKY,
+];
+/// The fill of a shaded band (the little skate's speeds): Okabe-Ito sky blue, pale.
+pub const BAND: RGBColor = RGBColor(196, 229, 247);
+/// White, for backgrounds.
+pub const PAPER: RGBColor = WHITE;
+
+/// Pale fills for categories (regimes, outcomes, gaits): Okabe-Ito hues lightened, plus a grey.
+pub const PALE: [RGBColor; 6] = [
+    RGBColor(179, 214, 236), // blue
+    RGBColor(245, 216, 153), // orange
+    RGBColor(153, 216, 199), // green
+    RGBColor(235, 201, 220), // purple
+    RGBColor(238, 191, 153), // vermillion
+    RGBColor(230, 230, 230), // grey
 ];
 
-/// The font family every figure uses.
+/// A sequential ramp (light to dark blue) for counts and continuous values, `t` in `[0, 1]`.
+pub fn ramp(t: f64) -> RGBColor {
+    let t = if t.is_finite() {
+        t.clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
+    let lerp = |a: u8, b: u8| (f64::from(a) + t * (f64::from(b) - f64::from(a))).round() as u8;
+    RGBColor(lerp(247, 8), lerp(251, 48), lerp(255, 107))
+}
+
+/// The font family every figure uses (DejaVu Sans, embedded; browsers use their sans-serif).
 pub const FONT: &str = "sans-serif";
 
-/// Default figure size in pixels.
+/// Plotters' font sizes are 1.24 times the pixel size of the text it writes.
+const PX: f64 = 1.24;
+/// Titles (px at 1x).
+pub const TITLE: f64 = 18.0;
+/// Axis labels.
+pub const AXIS: f64 = 16.0;
+/// Tick labels, legends, annotations.
+pub const TEXT: f64 = 14.0;
+/// The smallest text (small panels, insets).
+pub const SMALL: f64 = 12.0;
+
+/// Default figure size in pixels at 1x.
 pub const SIZE: (u32, u32) = (900, 640);
+/// PNGs are rasterised at this multiple of the 1x size.
+pub const PNG_SCALE: f32 = 2.0;
+/// Line widths (px at 1x): data, thin secondary lines, markers' radius.
+pub const LINE: u32 = 2;
+/// Thin lines.
+pub const THIN: u32 = 1;
+/// Marker radius.
+pub const MARKER: i32 = 5;
+/// Small marker radius.
+pub const MARKER_SMALL: i32 = 3;
+/// Dash and gap of unstable branches (px).
+pub const DASH: (u32, u32) = (7, 5);
+/// Margin around a chart.
+pub const MARGIN: u32 = 14;
+/// Height of a legend strip with one row.
+pub const LEGEND_ROW: u32 = 26;
+/// Room for tick labels and axis label below a chart.
+pub const X_AREA: u32 = 50;
+/// Room for tick labels and axis label left of a chart.
+pub const Y_AREA: u32 = 66;
+/// The same two, for small panels.
+pub const X_AREA_SMALL: u32 = 40;
+/// Left room of small panels.
+pub const Y_AREA_SMALL: u32 = 52;
 
 /// Registers the embedded fonts (idempotent); needed before any drawing. In the browser plotters
 /// measures text with the page's own fonts instead.
@@ -45,21 +143,330 @@ pub fn register_fonts() {
     });
 }
 
+/// The fonts the PNG rasteriser lays text out with (the same DejaVu Sans as the SVG's metrics).
+pub fn font_data() -> [&'static [u8]; 3] {
+    [
+        dejavu::sans::regular(),
+        dejavu::sans::bold(),
+        dejavu::sans::oblique(),
+    ]
+}
+
+/// The family name of [`font_data`].
+pub const FONT_NAME: &str = "DejaVu Sans";
+
 /// Converts a plotters error.
 pub fn perr<E: std::fmt::Debug>(e: E) -> FigureError {
     FigureError::Draw(format!("{e:?}"))
 }
 
-/// Caption font.
-pub fn label_font(size: u32) -> TextStyle<'static> {
-    (FONT, size).into_font().color(&BLACK)
+/// A font of `px` pixels at 1x (at least [`SMALL`]).
+pub fn font(px: f64) -> TextStyle<'static> {
+    (FONT, px.max(SMALL) * PX).into_font().color(&BLACK)
 }
 
-/// Draws the series labels of `chart` in the project's legend style.
+/// Text of legends, ticks and annotations.
+pub fn text_font() -> TextStyle<'static> {
+    font(TEXT)
+}
+
+/// Titles.
+pub fn title_font() -> TextStyle<'static> {
+    font(TITLE)
+}
+
+/// Axis labels.
+pub fn axis_font() -> TextStyle<'static> {
+    font(AXIS)
+}
+
+/// The smallest text.
+pub fn small_font() -> TextStyle<'static> {
+    font(SMALL)
+}
+
+/// A number for text: `digits` decimals, a true minus sign, round-off zeros (|x| below half the
+/// last digit) as 0, and no trailing ".0" on integers.
+pub fn num(x: f64, digits: usize) -> String {
+    if !x.is_finite() {
+        return "–".into();
+    }
+    let s = format!("{x:.digits$}");
+    let s = if s.contains('.') {
+        s.trim_end_matches('0').trim_end_matches('.').to_string()
+    } else {
+        s
+    };
+    let s = if s == "-0" { "0".to_string() } else { s };
+    s.replace('-', "\u{2212}")
+}
+
+/// A tick label: up to four decimals, as [`num`] writes numbers.
+pub fn tick(x: &f64) -> String {
+    num(*x, 4)
+}
+
+/// An integer tick label (for integer axes such as episodes and steps).
+pub fn tick_int(x: &f64) -> String {
+    num(x.round(), 0)
+}
+
+/// Configures a chart's axes in the project's style: no grid, ticks by [`tick`], labels with
+/// their units. Returns the mesh so that callers can set more before `draw()`.
+pub fn axes<'a, 'b, DB, X, Y>(
+    chart: &'b mut ChartContext<'a, DB, Cartesian2d<X, Y>>,
+    x_desc: &str,
+    y_desc: &str,
+) -> Result<()>
+where
+    DB: DrawingBackend + 'a,
+    DB::ErrorType: 'static,
+    X: plotters::coord::ranged1d::Ranged<ValueType = f64>
+        + plotters::coord::ranged1d::ValueFormatter<f64>,
+    Y: plotters::coord::ranged1d::Ranged<ValueType = f64>
+        + plotters::coord::ranged1d::ValueFormatter<f64>,
+{
+    axes_with(chart, x_desc, y_desc, &tick, &tick, false)
+}
+
+/// [`axes`] with own tick formatters, and smaller text for small panels.
+pub fn axes_with<'a, 'b, DB, X, Y>(
+    chart: &'b mut ChartContext<'a, DB, Cartesian2d<X, Y>>,
+    x_desc: &str,
+    y_desc: &str,
+    x_fmt: &dyn Fn(&f64) -> String,
+    y_fmt: &dyn Fn(&f64) -> String,
+    small: bool,
+) -> Result<()>
+where
+    DB: DrawingBackend + 'a,
+    DB::ErrorType: 'static,
+    X: plotters::coord::ranged1d::Ranged<ValueType = f64>
+        + plotters::coord::ranged1d::ValueFormatter<f64>,
+    Y: plotters::coord::ranged1d::Ranged<ValueType = f64>
+        + plotters::coord::ranged1d::ValueFormatter<f64>,
+{
+    let (labels, desc, n) = if small {
+        (small_font(), small_font(), 5)
+    } else {
+        (text_font(), axis_font(), 8)
+    };
+    chart
+        .configure_mesh()
+        .disable_mesh()
+        .x_desc(x_desc)
+        .y_desc(y_desc)
+        .x_labels(n)
+        .y_labels(n)
+        .x_label_formatter(x_fmt)
+        .y_label_formatter(y_fmt)
+        .axis_desc_style(desc)
+        .label_style(labels)
+        .draw()
+        .map_err(perr)
+}
+
+/// What a legend entry shows.
+#[derive(Debug, Clone, Copy)]
+pub enum Mark {
+    /// A solid line.
+    Line(RGBColor),
+    /// A dashed line.
+    Dashed(RGBColor),
+    /// A filled circle.
+    Dot(RGBColor),
+    /// An open circle.
+    Ring(RGBColor),
+    /// A filled triangle.
+    Triangle(RGBColor),
+    /// A filled cross.
+    Cross(RGBColor),
+    /// A filled square (a colour of a map or band).
+    Patch(RGBColor),
+}
+
+/// A legend: entries in one or more rows, drawn in a strip of its own.
+#[derive(Debug, Clone, Default)]
+pub struct Legend(pub Vec<(Mark, String)>);
+
+impl Legend {
+    /// An empty legend.
+    pub fn new() -> Self {
+        Legend(Vec::new())
+    }
+    /// Adds an entry.
+    pub fn add(mut self, mark: Mark, label: impl Into<String>) -> Self {
+        self.0.push((mark, label.into()));
+        self
+    }
+    /// Adds an entry in place.
+    pub fn push(&mut self, mark: Mark, label: impl Into<String>) {
+        self.0.push((mark, label.into()));
+    }
+    /// The width of one entry in pixels.
+    fn entry_width(label: &str) -> i32 {
+        // DejaVu Sans averages about 0.6 em a character.
+        32 + (label.chars().count() as f64 * TEXT * 0.6) as i32 + 18
+    }
+    /// How many rows the legend needs in `width` pixels.
+    pub fn rows(&self, width: u32) -> u32 {
+        let mut rows = 1;
+        let mut x = 0;
+        for (_, l) in &self.0 {
+            let w = Self::entry_width(l);
+            if x > 0 && x + w > width as i32 {
+                rows += 1;
+                x = 0;
+            }
+            x += w;
+        }
+        if self.0.is_empty() {
+            0
+        } else {
+            rows
+        }
+    }
+    /// Draws the legend into `area`, entries left to right, wrapping into rows.
+    pub fn draw<DB: DrawingBackend>(&self, area: &DrawingArea<DB, Shift>) -> Result<()>
+    where
+        DB::ErrorType: 'static,
+    {
+        let (w, _) = area.dim_in_pixel();
+        let mut x = 8i32;
+        let mut y = LEGEND_ROW as i32 / 2;
+        for (mark, label) in &self.0 {
+            let ew = Self::entry_width(label);
+            if x > 8 && x + ew > w as i32 {
+                x = 8;
+                y += LEGEND_ROW as i32;
+            }
+            draw_mark(area, *mark, (x + 12, y))?;
+            area.draw(&Text::new(
+                label.clone(),
+                (x + 30, y),
+                text_font().pos(plotters::style::text_anchor::Pos::new(
+                    plotters::style::text_anchor::HPos::Left,
+                    plotters::style::text_anchor::VPos::Center,
+                )),
+            ))
+            .map_err(perr)?;
+            x += ew;
+        }
+        Ok(())
+    }
+}
+
+/// Draws one legend mark centred at `c` (pixels).
+fn draw_mark<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    mark: Mark,
+    c: (i32, i32),
+) -> Result<()>
+where
+    DB::ErrorType: 'static,
+{
+    let (x, y) = c;
+    let seg = vec![(x - 12, y), (x + 12, y)];
+    match mark {
+        Mark::Line(col) => area.draw(&PathElement::new(seg, col.stroke_width(LINE))),
+        Mark::Dashed(col) => area.draw(&DashedPathElement::new(seg, 5, 4, col.stroke_width(LINE))),
+        Mark::Dot(col) => area.draw(&Circle::new(c, MARKER, col.filled())),
+        Mark::Ring(col) => area.draw(&Circle::new(c, MARKER, col.stroke_width(LINE))),
+        Mark::Triangle(col) => area.draw(&TriangleMarker::new(c, MARKER + 2, col.filled())),
+        Mark::Cross(col) => area.draw(&Cross::new(c, MARKER, col.stroke_width(LINE))),
+        Mark::Patch(col) => area.draw(&Rectangle::new(
+            [(x - 9, y - 7), (x + 9, y + 7)],
+            ShapeStyle::from(&col).filled(),
+        )),
+    }
+    .map_err(perr)
+}
+
+/// Splits `area` into a legend strip on top (as many rows as `legend` needs) and the rest, and
+/// draws the legend there.
+pub fn legend_strip<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    legend: &Legend,
+) -> Result<DrawingArea<DB, Shift>>
+where
+    DB::ErrorType: 'static,
+{
+    let (w, _) = area.dim_in_pixel();
+    let rows = legend.rows(w.saturating_sub(16));
+    if rows == 0 {
+        return Ok(area.clone());
+    }
+    let (top, rest) = area.split_vertically(rows * LEGEND_ROW + 6);
+    legend.draw(&top.margin(4, 0, Y_AREA as i32 / 2, 0))?;
+    Ok(rest)
+}
+
+/// A solid line style.
+pub fn line(color: RGBColor, width: u32) -> ShapeStyle {
+    color.stroke_width(width)
+}
+
+/// Draws a polyline solid (stable) or dashed (unstable) in the branch colours.
+pub fn branch<'a, DB, X, Y>(
+    chart: &mut ChartContext<'a, DB, Cartesian2d<X, Y>>,
+    pts: &[(f64, f64)],
+    stable: bool,
+) -> Result<()>
+where
+    DB: DrawingBackend + 'a,
+    DB::ErrorType: 'static,
+    X: plotters::coord::ranged1d::Ranged<ValueType = f64>,
+    Y: plotters::coord::ranged1d::Ranged<ValueType = f64>,
+{
+    if stable {
+        chart
+            .draw_series(LineSeries::new(
+                pts.iter().copied(),
+                STABLE.stroke_width(LINE),
+            ))
+            .map_err(perr)?;
+    } else {
+        dashed(chart, pts, UNSTABLE, LINE)?;
+    }
+    Ok(())
+}
+
+/// Draws a dashed polyline.
+pub fn dashed<'a, DB, X, Y>(
+    chart: &mut ChartContext<'a, DB, Cartesian2d<X, Y>>,
+    pts: &[(f64, f64)],
+    color: RGBColor,
+    width: u32,
+) -> Result<()>
+where
+    DB: DrawingBackend + 'a,
+    DB::ErrorType: 'static,
+    X: plotters::coord::ranged1d::Ranged<ValueType = f64>,
+    Y: plotters::coord::ranged1d::Ranged<ValueType = f64>,
+{
+    chart
+        .draw_series(DashedLineSeries::new(
+            pts.iter().copied(),
+            DASH.0,
+            DASH.1,
+            color.stroke_width(width),
+        ))
+        .map_err(perr)?;
+    Ok(())
+}
+
+/// The legend entries of the two branch kinds.
+pub fn branch_legend(legend: &mut Legend) {
+    legend.push(Mark::Line(STABLE), "stable");
+    legend.push(Mark::Dashed(UNSTABLE), "unstable");
+}
+
+/// Draws the series labels of `chart` in the project's legend style (inside the plot: only for
+/// figures whose data leave that corner empty).
 pub fn draw_legend<'a, DB, CT>(
     chart: &mut ChartContext<'a, DB, CT>,
     position: SeriesLabelPosition,
-    font_size: u32,
+    _font_size: u32,
 ) -> Result<()>
 where
     DB: DrawingBackend + 'a,
@@ -70,21 +477,49 @@ where
         .configure_series_labels()
         .position(position)
         .background_style(WHITE.mix(0.9))
-        .border_style(BLACK)
-        .label_font(label_font(font_size))
+        .border_style(LIGHT)
+        .label_font(text_font())
         .draw()
         .map_err(perr)
-}
-
-/// A line style.
-pub fn line(color: RGBColor, width: u32) -> ShapeStyle {
-    color.stroke_width(width)
 }
 
 /// Axis ranges with a margin.
 pub fn padded(lo: f64, hi: f64, frac: f64) -> std::ops::Range<f64> {
     let span = (hi - lo).abs().max(1e-9);
     (lo - frac * span)..(hi + frac * span)
+}
+
+/// The range of some values, with a margin (`0..1` if there are none).
+pub fn range_of(values: impl IntoIterator<Item = f64>, frac: f64) -> std::ops::Range<f64> {
+    let (lo, hi) = values
+        .into_iter()
+        .filter(|v| v.is_finite())
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
+            (a.min(v), b.max(v))
+        });
+    if lo.is_finite() {
+        padded(lo, hi, frac)
+    } else {
+        0.0..1.0
+    }
+}
+
+/// Ranges of x and y with equal scales in a plot of `px` pixels (width, height), each covering
+/// its data with a margin.
+pub fn equal_ranges(
+    x: std::ops::Range<f64>,
+    y: std::ops::Range<f64>,
+    px: (u32, u32),
+) -> (std::ops::Range<f64>, std::ops::Range<f64>) {
+    let (w, h) = (f64::from(px.0.max(1)), f64::from(px.1.max(1)));
+    let (sx, sy) = ((x.end - x.start).max(1e-9), (y.end - y.start).max(1e-9));
+    // Units per pixel: the larger of the two needs.
+    let u = (sx / w).max(sy / h);
+    let (cx, cy) = (0.5 * (x.start + x.end), 0.5 * (y.start + y.end));
+    (
+        (cx - 0.5 * u * w)..(cx + 0.5 * u * w),
+        (cy - 0.5 * u * h)..(cy + 0.5 * u * h),
+    )
 }
 
 /// Splits a polyline into runs of equal `flag`, each run sharing its end point with the next so
@@ -104,10 +539,50 @@ pub fn runs<T: Copy + PartialEq>(points: &[(f64, f64, T)]) -> Vec<(T, Vec<(f64, 
     out
 }
 
-/// The colour of a leg, the same in every figure: left the unstable-branch blue, right the accent.
+/// The colour of a leg, the same in every figure.
 pub fn leg_colour(leg: benthic_model::engine::Leg) -> RGBColor {
     match leg {
-        benthic_model::engine::Leg::Left => UNSTABLE,
-        benthic_model::engine::Leg::Right => ACCENT,
+        benthic_model::engine::Leg::Left => LEFT,
+        benthic_model::engine::Leg::Right => RIGHT,
+    }
+}
+
+/// The legend entries of the two legs.
+pub fn leg_legend(legend: &mut Legend) {
+    legend.push(Mark::Line(LEFT), "left leg");
+    legend.push(Mark::Line(RIGHT), "right leg");
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn numbers_have_a_true_minus_and_no_round_off_noise() {
+        assert_eq!(num(-5.1e-17, 3), "0");
+        assert_eq!(num(-0.25, 3), "\u{2212}0.25");
+        assert_eq!(num(200.0, 1), "200");
+        assert_eq!(num(1.0, 2), "1");
+        assert_eq!(num(6.47, 2), "6.47");
+        assert_eq!(tick(&0.30000000000000004), "0.3");
+        assert_eq!(tick(&-2.0), "\u{2212}2");
+        assert_eq!(tick_int(&49.99999), "50");
+        assert_eq!(num(f64::NAN, 2), "–");
+    }
+
+    #[test]
+    fn equal_ranges_have_equal_scales_and_cover_the_data() {
+        let (x, y) = equal_ranges(0.0..10.0, -1.0..1.0, (500, 250));
+        let ux = (x.end - x.start) / 500.0;
+        let uy = (y.end - y.start) / 250.0;
+        assert!((ux - uy).abs() < 1e-12);
+        assert!(x.start <= 0.0 && x.end >= 10.0 && y.start <= -1.0 && y.end >= 1.0);
+    }
+
+    #[test]
+    fn ramp_runs_light_to_dark() {
+        let a = ramp(0.0);
+        let b = ramp(1.0);
+        assert!(a.0 > b.0 && a.1 > b.1 && a.2 > b.2);
     }
 }

@@ -66,13 +66,13 @@ impl HeatMap {
 /// The colour of a regime.
 pub fn regime_color(r: Regime) -> RGBColor {
     match r {
-        Regime::Bistable => RGBColor(250, 200, 120),
-        Regime::FixedPoint => RGBColor(235, 235, 235),
-        Regime::Periodic(2) => RGBColor(170, 200, 240),
-        Regime::Periodic(4) => RGBColor(110, 160, 225),
-        Regime::Periodic(8) => RGBColor(60, 110, 200),
-        Regime::Periodic(_) => RGBColor(150, 120, 200),
-        Regime::Aperiodic => RGBColor(120, 40, 60),
+        Regime::Bistable => plot::PALE[1],
+        Regime::FixedPoint => plot::PALE[5],
+        Regime::Periodic(2) => plot::ramp(0.3),
+        Regime::Periodic(4) => plot::ramp(0.55),
+        Regime::Periodic(8) => plot::ramp(0.8),
+        Regime::Periodic(_) => plot::PALE[3],
+        Regime::Aperiodic => plot::OI_PURPLE,
     }
 }
 
@@ -133,10 +133,10 @@ impl RegimeFigure {
             })
             .collect();
         let (y_label, fixed) = match t.second {
-            Parameter::Alpha0 => ("α0 (rad)".to_string(), format!("κ = {}", t.map.kappa)),
+            Parameter::Alpha0 => ("α₀ (rad)".to_string(), format!("κ = {}", t.map.kappa)),
             _ => (
                 "κ = ρ Cd A L / (2m)".to_string(),
-                format!("α0 = {}", t.map.alpha0),
+                format!("α₀ = {}", t.map.alpha0),
             ),
         };
         RegimeFigure {
@@ -152,7 +152,7 @@ impl RegimeFigure {
             cusps,
             y_label,
             title: format!(
-                "Regimes and bifurcation curves, {fixed} (attractor from v0 = rest unless set)"
+                "Regimes and bifurcation curves, {fixed} (attractor from rest unless v₀ is set)"
             ),
         }
     }
@@ -168,7 +168,7 @@ impl Figure for RegimeFigure {
         let (left, right) = root.split_horizontally(w.saturating_sub(270));
         let mut chart = ChartBuilder::on(&left)
             .margin(20)
-            .caption(&self.title, plot::label_font(18))
+            .caption(&self.title, plot::axis_font())
             .x_label_area_size(55)
             .y_label_area_size(70)
             .build_cartesian_2d(h.x_range.0..h.x_range.1, h.y_range.0..h.y_range.1)
@@ -176,10 +176,12 @@ impl Figure for RegimeFigure {
         chart
             .configure_mesh()
             .disable_mesh()
+            .x_label_formatter(&plot::tick)
+            .y_label_formatter(&plot::tick)
             .x_desc("γ = T / (ω² L² m)")
             .y_desc(&self.y_label)
-            .axis_desc_style(plot::label_font(20))
-            .label_style(plot::label_font(16))
+            .axis_desc_style(plot::axis_font())
+            .label_style(plot::text_font())
             .draw()
             .map_err(perr)?;
         h.draw(&mut chart)?;
@@ -189,7 +191,7 @@ impl Figure for RegimeFigure {
                 .draw(&Rectangle::new([(5, y - 7), (23, y + 7)], c.filled()))
                 .map_err(perr)?;
             right
-                .draw(&Text::new(name.clone(), (30, y - 8), plot::label_font(14)))
+                .draw(&Text::new(name.clone(), (30, y - 8), plot::text_font()))
                 .map_err(perr)?;
             y += 24;
         }
@@ -201,19 +203,19 @@ impl Figure for RegimeFigure {
                 .draw(&PathElement::new(vec![(5, y), (23, y)], c.stroke_width(3)))
                 .map_err(perr)?;
             right
-                .draw(&Text::new(name, (30, y - 8), plot::label_font(14)))
+                .draw(&Text::new(name, (30, y - 8), plot::text_font()))
                 .map_err(perr)?;
             y += 24;
         }
         if !self.cusps.is_empty() {
             right
-                .draw(&Circle::new((14, y), 5, BLACK.filled()))
+                .draw(&Circle::new((14, y), 5, STABLE.filled()))
                 .map_err(perr)?;
             right
                 .draw(&Text::new(
                     "cusp (two folds meet)",
                     (30, y - 8),
-                    plot::label_font(14),
+                    plot::text_font(),
                 ))
                 .map_err(perr)?;
         }
@@ -231,7 +233,7 @@ impl Figure for RegimeFigure {
                 .draw_series(
                     self.cusps
                         .iter()
-                        .map(|&p| Circle::new(p, 6, BLACK.filled())),
+                        .map(|&p| Circle::new(p, 6, STABLE.filled())),
                 )
                 .map_err(perr)?;
             for &(x, y) in &self.cusps {
@@ -239,9 +241,9 @@ impl Figure for RegimeFigure {
                     .draw_series(std::iter::once(
                         EmptyElement::at((x, y))
                             + Text::new(
-                                format!("cusp ({x:.4}, {y:.4})"),
+                                format!("cusp ({}, {})", plot::num(x, 4), plot::num(y, 4)),
                                 (8, -20),
-                                plot::label_font(15),
+                                plot::text_font(),
                             ),
                     ))
                     .map_err(perr)?;

@@ -124,26 +124,45 @@ impl WalkerScene {
                 chart
                     .draw_series(DashedLineSeries::new(
                         vec![(x, y0), (x, y1)],
-                        6,
-                        4,
-                        MUTED.stroke_width(1),
+                        plot::DASH.0,
+                        plot::DASH.1,
+                        MUTED.stroke_width(plot::THIN),
                     ))
                     .map_err(perr)?;
             }
         }
-        if !self.trail.is_empty() {
-            chart
-                .draw_series(LineSeries::new(
-                    self.trail.iter().copied(),
-                    MUTED.stroke_width(1),
-                ))
-                .map_err(perr)?;
+        // Only what lies in the window: plotters would pin the rest onto the axes.
+        let (xr, yr) = (chart.x_range(), chart.y_range());
+        let inside = |p: &(f64, f64)| xr.contains(&p.0) && yr.contains(&p.1);
+        let mut run: Vec<(f64, f64)> = Vec::new();
+        for p in self
+            .trail
+            .iter()
+            .chain(std::iter::once(&(f64::NAN, f64::NAN)))
+        {
+            if inside(p) {
+                run.push(*p);
+            } else if !run.is_empty() {
+                chart
+                    .draw_series(LineSeries::new(
+                        std::mem::take(&mut run),
+                        MUTED.stroke_width(plot::LINE),
+                    ))
+                    .map_err(perr)?;
+            }
         }
         chart
             .draw_series(
                 self.feet
                     .iter()
-                    .map(|&(x, y, leg)| Circle::new((x, y), 4, leg_colour(leg).stroke_width(1))),
+                    .filter(|f| inside(&(f.0, f.1)))
+                    .map(|&(x, y, leg)| {
+                        Circle::new(
+                            (x, y),
+                            plot::MARKER - 1,
+                            leg_colour(leg).stroke_width(plot::THIN),
+                        )
+                    }),
             )
             .map_err(perr)?;
         if let Some((leg, foot)) = self.stance {
@@ -162,9 +181,9 @@ impl WalkerScene {
             chart
                 .draw_series(DashedLineSeries::new(
                     vec![self.body, tip],
-                    5,
-                    4,
-                    leg_colour(leg).stroke_width(2),
+                    plot::DASH.0,
+                    plot::DASH.1,
+                    leg_colour(leg).stroke_width(plot::LINE),
                 ))
                 .map_err(perr)?;
         }
@@ -227,7 +246,7 @@ impl crate::Figure for WalkerFrame {
     {
         let mut chart = ChartBuilder::on(root)
             .margin(10)
-            .caption(&self.title, plot::label_font(18))
+            .caption(&self.title, plot::axis_font())
             .x_label_area_size(30)
             .y_label_area_size(40)
             .build_cartesian_2d(
@@ -238,7 +257,9 @@ impl crate::Figure for WalkerFrame {
         chart
             .configure_mesh()
             .disable_mesh()
-            .label_style(plot::label_font(12))
+            .x_label_formatter(&plot::tick)
+            .y_label_formatter(&plot::tick)
+            .label_style(plot::small_font())
             .draw()
             .map_err(perr)?;
         self.scene.draw(&mut chart)

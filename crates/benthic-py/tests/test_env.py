@@ -198,9 +198,9 @@ def test_render_rgb_array():
     def count(rgb, tol=10):
         return int(np.sum(np.all(np.abs(px - np.array(rgb)) <= tol, axis=1)))
 
-    # The walker scene of benthic-figures: left leg blue, right leg red (style::leg_colour), the
-    # body a black disc.
-    assert count((30, 90, 200)) > 20 and count((200, 40, 40)) > 20  # left, right feet and legs
+    # The walker scene of benthic-figures: left leg Okabe-Ito blue, right leg orange
+    # (style::leg_colour), the body a black disc.
+    assert count((0, 114, 178)) > 20 and count((230, 159, 0)) > 20  # left, right feet and legs
     assert count((0, 0, 0)) > 200  # the body
     assert SkateWalkEnv().render() is None
     venv = SkateWalkVectorEnv(num_envs=2, render_mode="rgb_array", render_size=(64, 48))

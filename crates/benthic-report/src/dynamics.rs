@@ -34,6 +34,11 @@ pub fn drag(out: &Path, _quick: bool) -> Result<Vec<Entry>> {
     let a = DragSettings::default();
     let crit = task_drag::critical(&a)?;
     let body = crit.body;
+    let mut lead = String::from("The result is the critical drag kappa_c = rho Cd A L / (2m), a property of the model alone: beyond it the bistable region is gone.");
+    for (s, c) in &crit.by_sweep {
+        lead += &format!(" {s} sweep: kappa_c = {:.6};", c.kappa);
+    }
+    lead += &format!(" A drag coefficient follows only for an assumed body: for the default body below, Cd_c = kappa_c / {:.4} (paper: Cd ~ {}). Sweep models: 'consistent' (default) integrates the swept angle from the tangential speed over the stance, so the geometry and the speed agree; 'velocity-only' is the paper's variant, where drag changes only the speed gain and the angle stays s = w0 + gamma/2. The panels of drag/ use the consistent sweep, those of drag-velocity-only/ the paper's; each panel's title names its model.\n\n", body.kappa_per_cd(), crate::paper::PAPER_CRITICAL_CD);
     let mut table = String::from("| sweep model | critical kappa (cusp) | gamma at cusp | v* at cusp | Cd for the default skate body | paper |\n|---|---|---|---|---|---|\n");
     for (s, c) in &crit.by_sweep {
         table += &format!(
@@ -79,7 +84,7 @@ pub fn drag(out: &Path, _quick: bool) -> Result<Vec<Entry>> {
         title: "Fig. S2: bifurcation diagrams with fluid drag, and the critical drag".into(),
         paper: crate::paper::caption("figS2").into(),
         images,
-        body: format!("{table}\nDefault body (our estimate; the paper does not state it): seawater rho = 1025 kg/m^3, juvenile little skate with L = 1.15 cm, frontal area A = 4 cm^2, mass m = 12 g, so kappa = {:.4} Cd. The critical kappa is the model-level result; Cd_c scales with m / (A L).", body.kappa_per_cd()),
+        body: format!("{lead}{table}\nDefault body (our estimate; the paper does not state it): seawater rho = 1025 kg/m^3, juvenile little skate with L = 1.15 cm, frontal area A = 4 cm^2, mass m = 12 g, so kappa = {:.4} Cd. The critical kappa is the model-level result; Cd_c scales with m / (A L).", body.kappa_per_cd()),
         data,
     });
     Ok(entries)

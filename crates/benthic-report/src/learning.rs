@@ -4,7 +4,9 @@
 
 use crate::paper::{count, data_files, Entry};
 use crate::{save_figure, Result, Written};
-use benthic_figures::learning::{learned_on_diagram, ControlsFigure, CurveFigure, PathsFigure};
+use benthic_figures::learning::{
+    learned_on_diagram, learned_on_paper_diagram, ControlsFigure, CurveFigure, PathsFigure,
+};
 use benthic_io::{write_csv, write_json, write_text};
 use benthic_rl::gait::GaitKind;
 use benthic_rl::train::TrainConfig;
@@ -112,6 +114,20 @@ pub fn write_outputs(r: &TrainResult, out: &Path) -> Result<(Written, serde_json
             a.diagram.as_ref().err().map_or("", |e| e.as_str())
         ),
     }
+    // The paper's view: the same steps over the alpha0 = 2.25 diagram of Fig. 3.
+    let (gmax, vmax) = a
+        .diagram
+        .as_ref()
+        .map_or((1.2, 3.0), |(_, g, v)| (g.max(0.3), v.max(3.0)));
+    let d225 = benthic_tasks::bifurcation::run(
+        &benthic_tasks::bifurcation::BifurcationSettings::fig3(2.25, gmax),
+    )?;
+    save_figure(
+        &mut w,
+        &learned_on_paper_diagram(a, &d225, gmax, vmax),
+        &out.join("best_on_fig3"),
+        benthic_figures::style::SIZE,
+    )?;
     let (evaluated_at, greedy_reward, greedy_gait, alpha) = (
         a.evaluated_at,
         a.greedy_reward,
@@ -223,7 +239,7 @@ pub fn entries(out: &Path, quick: bool) -> Result<Vec<Entry>> {
         Entry {
             title: "Fig. 3 circles: the learned policy on the bifurcation diagram".into(),
             paper: crate::paper::caption("fig3-circles").into(),
-            images: vec![img("best_on_bifurcation.png")],
+            images: vec![img("best_on_fig3.png"), img("best_on_bifurcation.png")],
             body: "Each step of the learned policy's noise-free episode at (gamma = T/(omega^2 L^2 m), v = post-impact speed/(omega L)), on the diagram at the episode's median placement angle (second half).".into(),
             data,
         },

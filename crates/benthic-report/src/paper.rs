@@ -63,7 +63,7 @@ pub const ITEMS: &[PaperItem] = &[
     },
     PaperItem {
         id: "fig2",
-        title: "Fig. 1C-D (model), Fig. 2B: the walker in motion, and the two coexisting gaits",
+        title: "Fig. 1C-D (model), Fig. 2A-B: the walker in motion, the impact, and the two coexisting gaits",
         numbers: &[],
         make: crate::reproduce::simulation_entries,
     },
@@ -138,6 +138,10 @@ pub const CAPTIONS: &[(&str, &str)] = &[
     (
         "fig1cd-model",
         "The model predicts undulatory behavior of the system body with a regular foot placement pattern which is also observed in the animal. (Fig. 1C: trajectory with footsteps; Fig. 1D: left and right leg angles against dimensionless time with the mean placement angle alpha0, and the speed.) The GIF is Fig. 2B in motion.",
+    ),
+    (
+        "fig2a",
+        "The leg transition is modelled with an inelastic impact where the post-impact speed v+ is obtained by a projection of the pre-impact speed v- to the line perpendicular to the attaching leg direction.",
     ),
     (
         "fig2b",

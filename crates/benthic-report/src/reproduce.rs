@@ -102,10 +102,26 @@ fn zero_cost_table() -> Result<String> {
 /// Writes `index.md` and `index.html`.
 pub fn write_index(out: &Path, entries: &[Entry]) -> Result<Vec<PathBuf>> {
     let mut md = String::from("# benthic: reproduced figures and tables\n\nEach entry shows what `benthic reproduce` made, beside the paper's caption or claim.\n\n");
-    let mut html = String::from("<!doctype html><html><head><meta charset=\"utf-8\"><title>benthic reproduce</title><style>body{font-family:sans-serif;max-width:1000px;margin:auto}img{max-width:100%;border:1px solid #ccc}blockquote{color:#444;border-left:3px solid #aaa;padding-left:1em}table{border-collapse:collapse}td,th{border:1px solid #bbb;padding:3px 8px}</style></head><body><h1>benthic: reproduced figures and tables</h1>\n");
-    for e in entries {
+    let mut html = String::from("<!doctype html><html><head><meta charset=\"utf-8\"><title>benthic reproduce</title><style>body{font-family:sans-serif;max-width:1100px;margin:auto;padding:0 1em}img{max-width:100%;border:1px solid #ccc}blockquote{color:#444;border-left:3px solid #aaa;padding-left:1em}table{border-collapse:collapse}td,th{border:1px solid #bbb;padding:3px 8px}.sheet{display:grid;grid-template-columns:repeat(auto-fill,minmax(200px,1fr));gap:12px}.sheet a{text-decoration:none;color:#222;font-size:13px}.sheet img{width:100%;height:150px;object-fit:contain;background:#fff}</style></head><body><h1>benthic: reproduced figures and tables</h1>\n");
+    // The contact sheet: every image at a glance, each a link to its entry.
+    html += "<h2>Contact sheet</h2><div class=\"sheet\">\n";
+    for (k, e) in entries.iter().enumerate() {
+        for i in &e.images {
+            html += &format!(
+                "<a href=\"#e{k}\"><img src=\"{0}\" alt=\"{1}\" loading=\"lazy\"><br>{1}<br><code>{0}</code></a>\n",
+                i.display(),
+                html_escape(&e.title)
+            );
+        }
+    }
+    html += "</div>\n";
+    for (k, e) in entries.iter().enumerate() {
         md += &format!("## {}\n\n> {}\n\n", e.title, e.paper);
-        html += &format!("<h2>{}</h2><blockquote>{}</blockquote>\n", e.title, e.paper);
+        html += &format!(
+            "<h2 id=\"e{k}\">{}</h2><blockquote>{}</blockquote>\n",
+            html_escape(&e.title),
+            html_escape(&e.paper)
+        );
         for i in &e.images {
             md += &format!("![{}]({})\n\n", e.title, i.display());
             html += &format!("<p><img src=\"{}\" alt=\"{}\"></p>\n", i.display(), e.title);
@@ -134,6 +150,13 @@ pub fn write_index(out: &Path, entries: &[Entry]) -> Result<Vec<PathBuf>> {
     write_text(&a, &md)?;
     write_text(&b, &html)?;
     Ok(vec![a, b])
+}
+
+/// Escapes text for HTML.
+fn html_escape(s: &str) -> String {
+    s.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
 }
 
 /// Renders Markdown tables as HTML tables and other lines as paragraphs.
@@ -186,7 +209,7 @@ fn sim_settings(gamma: f64, v0: f64, steps: usize) -> SimulateSettings {
 /// snapshots, and the two coexisting gaits at one bistable torque.
 pub fn simulation_entries(out: &Path, _quick: bool) -> Result<Vec<Entry>> {
     use crate::simulate::write_outputs;
-    use benthic_figures::simulate::{SnapshotFigure, TrajectoryFigure};
+    use benthic_figures::simulate::{ImpactFigure, SnapshotFigure, TrajectoryFigure};
     use benthic_tasks::simulate::run as simulate;
     let gamma = 0.1;
     let v_fast = 1.648269625020;
@@ -208,29 +231,41 @@ pub fn simulation_entries(out: &Path, _quick: bool) -> Result<Vec<Entry>> {
         &benthic_figures::Sized(&snap, (1200, 560)),
         &out.join("fig2b/snapshots"),
     )?;
+    let impact = benthic_figures::save(&ImpactFigure::of(&fast, 10)?, &out.join("fig2a/impact"))?;
     // Two coexisting gaits at gamma = 0.1: from rest, and from a flying start.
     let rest = simulate(&sim_settings(gamma, 0.0, 30))?;
     let flying = simulate(&sim_settings(gamma, 2.4, 30))?;
-    let mut fig = TrajectoryFigure::of(&rest, "γ = 0.1, α0 = 2.25: two coexisting gaits");
-    let f2 = TrajectoryFigure::of(&flying, "");
-    let shift = 4.0;
-    fig.paths[0].0 = format!(
-        "from rest: v -> {:.4}",
-        rest.walker.stances.last().map_or(0.0, |s| s.w_start)
+    let mut fig = TrajectoryFigure::of(
+        &rest,
+        "Two coexisting gaits at γ = 0.1, α₀ = 2.25, 30 steps each",
     );
+    let f2 = TrajectoryFigure::of(&flying, "");
+    let end = |s: &benthic_tasks::simulate::Simulation| {
+        let l = s.length_unit;
+        (
+            s.walker
+                .stances
+                .last()
+                .map_or(0.0, |st| st.w_start / s.speed_unit),
+            s.samples.last().map_or(0.0, |q| q.y / l),
+        )
+    };
+    let (v, y) = end(&rest);
+    fig.paths[0].0 = format!(
+        "from rest: the slow gait, v* → {}, {} L in 30 steps",
+        benthic_figures::style::num(v, 3),
+        benthic_figures::style::num(y, 1)
+    );
+    let (v, y) = end(&flying);
     fig.paths.push((
         format!(
-            "flying start v0 = 2.4 (shifted {shift} L right): v -> {:.4}",
-            flying.walker.stances.last().map_or(0.0, |s| s.w_start)
+            "flying start v₀ = 2.4: the fast gait, v* → {}, {} L in 30 steps",
+            benthic_figures::style::num(v, 3),
+            benthic_figures::style::num(y, 1)
         ),
-        f2.paths[0].1.iter().map(|&(x, y)| (x + shift, y)).collect(),
+        f2.paths[0].1.clone(),
     ));
-    fig.feet.push(
-        f2.feet[0]
-            .iter()
-            .map(|&(x, y, l)| (x + shift, y, l))
-            .collect(),
-    );
+    fig.feet.push(f2.feet[0].clone());
     let bist = benthic_figures::save(&fig, &out.join("fig-bistable/coexisting_gaits"))?;
     let rel1 = |v: Vec<PathBuf>| -> Vec<PathBuf> {
         v.into_iter()
@@ -247,17 +282,24 @@ pub fn simulation_entries(out: &Path, _quick: bool) -> Result<Vec<Entry>> {
             data,
         },
         Entry {
+            title: "Fig. 2A: the impact at a leg transition".into(),
+            paper: crate::paper::caption("fig2a").into(),
+            images: rel1(impact),
+            body: "The fast gait's tenth transition (gamma = 0.1, alpha0 = 2.25): the pre-impact velocity v- of the body is projected onto the line perpendicular to the new stance leg (dashed grey), giving v+; the velocity along the new leg is lost in the impact. Velocities in units of omega L, drawn from the body's centre; positions in L.".into(),
+            data: vec![],
+        },
+        Entry {
             title: "Fig. 2B: the model at three subsequent times".into(),
             paper: crate::paper::caption("fig2b").into(),
             images: rel1(snaps),
-            body: "Stance leg solid (left blue, right red), swing leg dashed, contact point filled, earlier footfalls as open circles, grey: path so far.".into(),
+            body: "Stance leg solid (left blue, right orange), swing leg dashed, contact point filled, earlier footfalls as open circles, grey: path so far. The first panel names the model's quantities as the paper's sketch does: point mass m with inertia I, leg length L, contact point c, placement angle ±α₀ and torque T.".into(),
             data: vec![],
         },
         Entry {
             title: "Bistability: two coexisting gaits at gamma = 0.1".into(),
             paper: crate::paper::caption("bistability").into(),
             images: rel1(bist),
-            body: String::new(),
+            body: "The same torque and placement angle, two starts: from rest the walker settles on the slow gait, from a flying start on the fast one. Each panel has its own range, at equal scales in x and y.".into(),
             data: vec![],
         },
     ])
@@ -311,7 +353,7 @@ pub fn fig3_entries(out: &Path, _quick: bool) -> Result<Vec<Entry>> {
             title: "Bifurcation diagram at the robot's alpha0 = 2.15".into(),
             paper: crate::paper::caption("fig3-robot").into(),
             images: i2,
-            body: String::new(),
+            body: "The same branches as at alpha0 = 2.25, shifted: the lower fold moves to gamma = 0.128 (paper: just below 0.13) and the zero-cost gait to v* = 2 alpha0 - pi = 1.158. The dashed fragment at the top right (gamma > 1.1, v near 3) is a second period-1 family of unstable fixed points that enters the searched speeds (v <= 3) from above; it does not meet the branches below and continues beyond the plotted range.".into(),
             data: d2,
         },
     ])

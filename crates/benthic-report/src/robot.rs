@@ -162,6 +162,23 @@ pub fn table(e: &Experiment) -> String {
     t
 }
 
+/// Where the rig jumps to the fast gait from rest, beside the paper's 0.13.
+fn jump_note(r: &RobotResult) -> String {
+    match benthic_figures::robot::jump_from_rest(&r.points) {
+        Some(g) => {
+            let applied: Vec<f64> = r
+                .points
+                .iter()
+                .filter(|p| p.from_rest && p.gamma == g)
+                .map(|p| p.applied_gamma)
+                .collect();
+            let mean = applied.iter().sum::<f64>() / applied.len().max(1) as f64;
+            format!("The paper sees the jump from rest to the fast gait above gamma = 0.13; on this rig it appears at the target gamma = {g} (applied {mean:.3}): the applied gamma falls short of the target (bearing, pads, motor).")
+        }
+        None => "The paper sees the jump from rest to the fast gait above gamma = 0.13; on this rig no target gamma tried brings most trials from rest to the fast gait.".into(),
+    }
+}
+
 /// Entries for `benthic reproduce`: Fig. 6C and 6B on the default rig, and Fig. 6C with the
 /// motors driven by voltage through their back-EMF line.
 pub fn entries(out: &Path, quick: bool) -> Result<Vec<Entry>> {
@@ -190,14 +207,14 @@ pub fn entries(out: &Path, quick: bool) -> Result<Vec<Entry>> {
                 title: "Fig. 6C: robot speeds against gamma (simulated rig)".into(),
                 paper: crate::paper::caption("fig6c").into(),
                 images: vec![img("fig6c.png")],
-                body: format!("Rig defaults (torque-source motors, bearing, tilt, stops, pads, servo delay, camera noise); speeds after the 20th transition or the last in view.\n\n{}", table(e)),
+                body: format!("Rig defaults (torque-source motors, bearing, tilt, stops, pads, servo delay, camera noise); speeds after the 20th transition or the last in view. Each marker is one trial, drawn at the gamma the rig applied (the mean over its measured stances), with a grey line back to the target gamma that set the voltage; open markers had not settled by the measured transition (the last {} post-impact speeds spread by more than {} % plus {}). {}\n\n{}", benthic_tasks::robot::SETTLE_STEPS, benthic_tasks::robot::SETTLE_RELATIVE * 100.0, benthic_tasks::robot::SETTLE_ABSOLUTE, jump_note(&r), table(e)),
                 data: data.clone(),
             });
             entries.push(Entry {
                 title: "Fig. 6B: bottom view of two trials from rest (simulated rig)".into(),
                 paper: crate::paper::caption("fig6b").into(),
                 images: vec![img("fig6b.png")],
-                body: String::new(),
+                body: format!("The paper's pair is gamma = 0.123 (slow) and 0.148 (fast). Here: {} from rest; the second is the first trial from rest at a target gamma >= 0.148 that reaches the fast gait. Stance legs thick with the contact filled, swing legs thin; left blue, right orange; grey plates: the 10 x 6 cm body.", r.snapshots.iter().map(|(g, t)| format!("gamma = {g}, v = {:.3}", t.measured_speed.unwrap_or(f64::NAN))).collect::<Vec<_>>().join(" and ")),
                 data: vec![],
             });
         } else {

@@ -3,6 +3,7 @@
 //! placement angle, which Fig. 6C is drawn over.
 
 use crate::{Progress, Result};
+use benthic_analysis::continuation::SpecialKind;
 use benthic_analysis::diagram::{bifurcation_diagram, Diagram, DiagramSettings};
 use benthic_model::map::StepMap;
 pub use benthic_robot::config::RigConfig as RobotSettings;
@@ -18,8 +19,63 @@ pub struct RobotResult {
     pub model: Diagram,
     /// The upper end of the gamma axis of Fig. 6C.
     pub gamma_max: f64,
-    /// The two trials from rest of Fig. 6B, at gamma = 0.123 and 0.148.
+    /// The two trials from rest of Fig. 6B: one at gamma = 0.123 that stays on the slow gait,
+    /// and the first trial from rest at gamma >= 0.148 that reaches the fast gait (the paper's
+    /// pair is 0.123 and 0.148; on the simulated rig the jump from rest comes at a larger
+    /// target gamma, because the applied gamma falls short of the target). If no trial from rest
+    /// reaches the fast gait, the second is a run at 0.148.
     pub snapshots: Vec<(f64, Trial)>,
+    /// Every trial with a measured speed, as Fig. 6C plots it.
+    pub points: Vec<TrialPoint>,
+    /// The speed that separates the gaits: the model's lower fold (the fastest slow gait).
+    pub fast_threshold: f64,
+}
+
+/// One trial of Fig. 6C: where it ended, at the torque it asked for and the torque it got.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+pub struct TrialPoint {
+    /// Target `gamma` (sets the voltage).
+    pub gamma: f64,
+    /// Mean `gamma` the rig applied over the measured stances.
+    pub applied_gamma: f64,
+    /// Measured nondimensional speed.
+    pub speed: f64,
+    /// Started from rest (else a flying start).
+    pub from_rest: bool,
+    /// The speed had settled by the measured transition: the last [`SETTLE_STEPS`] post-impact
+    /// speeds spread by at most [`SETTLE_RELATIVE`] of their mean plus [`SETTLE_ABSOLUTE`].
+    pub converged: bool,
+    /// It ended on the fast gait (speed above [`RobotResult::fast_threshold`]).
+    pub fast: bool,
+}
+
+/// Post-impact speeds looked at to decide whether a trial had settled.
+pub const SETTLE_STEPS: usize = 4;
+/// The relative part of their largest spread for a settled trial.
+pub const SETTLE_RELATIVE: f64 = 0.02;
+/// The absolute part (nondimensional speed): the rig's step-to-step noise on a slow gait.
+pub const SETTLE_ABSOLUTE: f64 = 0.005;
+
+/// Whether the trial's speed had settled by its measured transition.
+pub fn settled(t: &Trial) -> bool {
+    let Some(k) = t.measured_transition else {
+        return false;
+    };
+    let end = (k + 1).min(t.stances.len());
+    if end < SETTLE_STEPS {
+        return false;
+    }
+    let v: Vec<f64> = t.stances[end - SETTLE_STEPS..end]
+        .iter()
+        .map(|s| s.post_impact_speed)
+        .collect();
+    let mean = v.iter().sum::<f64>() / v.len() as f64;
+    let (lo, hi) = v
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &x| {
+            (a.min(x), b.max(x))
+        });
+    hi - lo <= SETTLE_RELATIVE * mean.abs() + SETTLE_ABSOLUTE
 }
 
 /// The torques of the paper's Fig. 6B trials.
@@ -47,18 +103,58 @@ pub fn run_with(c: &RobotSettings, progress: &dyn Progress) -> Result<RobotResul
         &StepMap::ideal(a0, 0.0)?,
         &DiagramSettings::gamma(gamma_max, 3.0),
     )?;
-    let rig = &experiment.rig;
-    let snapshots = FIG6B_GAMMAS
+    let fast_threshold = model
+        .special_of(SpecialKind::Fold)
         .iter()
-        .map(|&g| {
-            rig.run_trial(rig.voltage_for_gamma(g), Start::Rest, p.steps, p.seed)
-                .map(|t| (g, t))
+        .filter(|s| s.point.period == 1)
+        .map(|s| s.point.v)
+        .fold(f64::NAN, f64::max);
+    // Without a fold (no bistability) every speed counts as fast.
+    let fast_threshold = if fast_threshold.is_finite() {
+        fast_threshold
+    } else {
+        0.0
+    };
+    let points: Vec<TrialPoint> = experiment
+        .trials
+        .iter()
+        .filter_map(|(g, t)| {
+            let speed = t.measured_speed?;
+            Some(TrialPoint {
+                gamma: *g,
+                applied_gamma: t.mean_gamma(),
+                speed,
+                from_rest: t.start.kind() == "rest",
+                converged: settled(t),
+                fast: speed > fast_threshold,
+            })
         })
-        .collect::<std::result::Result<_, _>>()?;
+        .collect();
+    let rig = &experiment.rig;
+    let from_rest = |g: f64| {
+        rig.run_trial(rig.voltage_for_gamma(g), Start::Rest, p.steps, p.seed)
+            .map(|t| (g, t))
+    };
+    let slow = from_rest(FIG6B_GAMMAS[0])?;
+    let fast = experiment
+        .trials
+        .iter()
+        .find(|(g, t)| {
+            *g >= FIG6B_GAMMAS[1]
+                && t.start.kind() == "rest"
+                && t.measured_speed.is_some_and(|v| v > fast_threshold)
+        })
+        .cloned();
+    let fast = match fast {
+        Some(t) => t,
+        None => from_rest(FIG6B_GAMMAS[1])?,
+    };
     Ok(RobotResult {
         experiment,
         model,
         gamma_max,
-        snapshots,
+        snapshots: vec![slow, fast],
+        points,
+        fast_threshold,
     })
 }

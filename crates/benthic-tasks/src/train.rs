@@ -208,7 +208,7 @@ fn panel(k: &KeptEpisode, steps: &[StepResult], label: &str) -> Result<PathPanel
         .map(|s| (s.stance.foot.x, s.stance.foot.y, s.stance.command.leg))
         .collect();
     Ok((
-        format!("{label}: ep. {} ({:.1})", k.episode, k.reward),
+        format!("{label}: episode {}, reward {:.1}", k.episode, k.reward),
         path,
         feet,
     ))
