@@ -1,7 +1,7 @@
 //! The cobweb of the step map (paper eq. 2): `v_{i+1} = P(v_i)` against the diagonal, iterates
 //! from given starts, and the fixed points (eq. 4) marked by their stability (eq. 5).
 
-use crate::style::{self as plot, perr, MUTED, PALETTE, STABLE, UNSTABLE};
+use crate::style::{self as plot, perr, Legend, Mark, MUTED, PALETTE, STABLE, UNSTABLE};
 use crate::{Figure, Result};
 use benthic_analysis::grid::linspace;
 use benthic_analysis::Stability;
@@ -55,8 +55,10 @@ impl CobwebFigure {
                 .collect(),
             v_max,
             title: format!(
-                "Step map, α0 = {}, γ = {}, κ = {}",
-                map.alpha0, map.gamma, map.kappa
+                "Step map, α₀ = {}, γ = {}, κ = {}",
+                plot::num(map.alpha0, 4),
+                plot::num(map.gamma, 4),
+                plot::num(map.kappa, 4)
             ),
         }
     }
@@ -73,67 +75,64 @@ impl Figure for CobwebFigure {
             .map(|p| p.1)
             .filter(|y| y.is_finite())
             .fold(self.v_max, f64::max);
-        let mut chart = ChartBuilder::on(root)
-            .margin(20)
-            .caption(&self.title, plot::label_font(20))
-            .x_label_area_size(55)
-            .y_label_area_size(70)
+        let path_colour = |k: usize| PALETTE[2 + k % (PALETTE.len() - 2)];
+        let mut legend = Legend::new()
+            .add(Mark::Line(STABLE), "step map P(v)")
+            .add(Mark::Line(MUTED), "v_(i+1) = v_i");
+        for (k, (label, _)) in self.paths.iter().enumerate() {
+            legend.push(Mark::Line(path_colour(k)), label.as_str());
+        }
+        for (stable, mark, label) in [
+            (true, Mark::Dot(STABLE), "stable fixed point"),
+            (false, Mark::Ring(UNSTABLE), "unstable fixed point"),
+        ] {
+            if self.fixed.iter().any(|f| f.1 == stable) {
+                legend.push(mark, label);
+            }
+        }
+        let area = root.titled(&self.title, plot::title_font()).map_err(perr)?;
+        let area = plot::legend_strip(&area, &legend)?;
+        let mut chart = ChartBuilder::on(&area)
+            .margin(plot::MARGIN)
+            .x_label_area_size(plot::X_AREA)
+            .y_label_area_size(plot::Y_AREA)
             .build_cartesian_2d(0.0..self.v_max, 0.0..top * 1.02)
             .map_err(perr)?;
-        chart
-            .configure_mesh()
-            .disable_mesh()
-            .x_desc("post-impact speed v_i / (ω L)")
-            .y_desc("next speed v_(i+1)")
-            .axis_desc_style(plot::label_font(20))
-            .label_style(plot::label_font(16))
-            .draw()
-            .map_err(perr)?;
+        plot::axes(
+            &mut chart,
+            "post-impact speed v_i / (ωL)",
+            "next speed v_(i+1) / (ωL)",
+        )?;
         chart
             .draw_series(LineSeries::new(
                 [(0.0, 0.0), (self.v_max, self.v_max)],
-                plot::line(MUTED, 1),
+                plot::line(MUTED, plot::THIN),
             ))
             .map_err(perr)?;
         chart
             .draw_series(LineSeries::new(
                 self.curve.iter().copied(),
-                plot::line(STABLE, 2),
+                plot::line(STABLE, plot::LINE),
             ))
-            .map_err(perr)?
-            .label("step map P(v)")
-            .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], STABLE.stroke_width(2)));
-        for (k, (label, pts)) in self.paths.iter().enumerate() {
-            let c = PALETTE[2 + k % (PALETTE.len() - 2)];
+            .map_err(perr)?;
+        for (k, (_, pts)) in self.paths.iter().enumerate() {
             chart
-                .draw_series(LineSeries::new(pts.iter().copied(), plot::line(c, 1)))
-                .map_err(perr)?
-                .label(label.as_str())
-                .legend(move |(x, y)| {
-                    PathElement::new(vec![(x, y), (x + 20, y)], c.stroke_width(2))
-                });
+                .draw_series(LineSeries::new(
+                    pts.iter().copied(),
+                    plot::line(path_colour(k), plot::THIN),
+                ))
+                .map_err(perr)?;
         }
-        for stable in [true, false] {
-            let pts: Vec<f64> = self
-                .fixed
-                .iter()
-                .filter(|f| f.1 == stable)
-                .map(|f| f.0)
-                .collect();
-            if pts.is_empty() {
-                continue;
-            }
-            let (label, style) = if stable {
-                ("stable fixed point", STABLE.filled())
+        for &(v, stable) in &self.fixed {
+            let style = if stable {
+                STABLE.filled()
             } else {
-                ("unstable fixed point", UNSTABLE.stroke_width(2))
+                UNSTABLE.stroke_width(plot::LINE)
             };
             chart
-                .draw_series(pts.iter().map(|&v| Circle::new((v, v), 6, style)))
-                .map_err(perr)?
-                .label(label)
-                .legend(move |(x, y)| Circle::new((x + 10, y), 5, style));
+                .draw_series(std::iter::once(Circle::new((v, v), plot::MARKER, style)))
+                .map_err(perr)?;
         }
-        plot::draw_legend(&mut chart, SeriesLabelPosition::UpperLeft, 15)
+        Ok(())
     }
 }
