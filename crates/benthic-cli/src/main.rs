@@ -1,6 +1,7 @@
 //! The `benthic` command: thin glue between the command line, files, figures and the library crates.
 
 mod cmd;
+mod explore;
 mod output;
 
 use clap::{Parser, Subcommand};
@@ -31,6 +32,7 @@ enum Command {
     Rollout(cmd::rollout::Args),
     #[command(visible_alias = "sweep")]
     Study(cmd::study::Args),
+    Explore(explore::Args),
 }
 
 /// The arguments, with a negative non-finite value glued to its option: clap takes `-inf` after
@@ -113,6 +115,7 @@ fn main() -> ExitCode {
         Command::Train(a) => cmd::train::run(&a),
         Command::Rollout(a) => cmd::rollout::run(&a),
         Command::Study(a) => cmd::study::run(&a),
+        Command::Explore(a) => explore::run(&a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
@@ -141,13 +144,14 @@ mod tests {
     /// check that every listed Python name exists), and the table lists nothing the CLI lacks.
     #[test]
     fn every_subcommand_is_a_listed_capability() {
+        use benthic_tasks::capabilities::FRONT_ENDS;
         let table = benthic_tasks::capabilities::CAPABILITIES;
         let cli = super::Cli::command();
         let subs: Vec<String> = cli
             .get_subcommands()
             .map(|c| c.get_name().to_string())
             .collect();
-        for s in &subs {
+        for s in subs.iter().filter(|s| !FRONT_ENDS.contains(&s.as_str())) {
             assert!(
                 table.iter().any(|c| c.cli == s),
                 "`benthic {s}` has no row in benthic_tasks::capabilities::CAPABILITIES"

@@ -88,6 +88,10 @@ pub const CAPABILITIES: &[Capability] = &[
     },
 ];
 
+/// Subcommands that are front ends, not capabilities: `explore` serves the browser explorer
+/// (docs/explore.md), which Python users open in a browser too.
+pub const FRONT_ENDS: &[&str] = &["explore"];
+
 /// The capability of a subcommand (`sweep` finds `study`).
 pub fn of_cli(name: &str) -> Option<&'static Capability> {
     let name = if name == "sweep" { "study" } else { name };
