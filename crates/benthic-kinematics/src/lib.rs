@@ -1,9 +1,10 @@
 //! Animal kinematics: tracked pelvis, mouth and leg tips reduced to Fig. 1C-D and Table 1 of
 //! "Models of benthic bipedalism" (Methods, "Animal data"; docs/model.md section 7).
 //!
-//! * [`track`]: one reader per format ([`TrackReader`]: Kinovea's CSV trajectory export,
-//!   DeepLabCut's CSV, a plain CSV); calibration (px per cm, fps), regular time, gap filling,
-//!   clear errors naming file, row, column.
+//! * [`track`]: one reader per format ([`TrackReader`]: Kinovea's CSV and text trajectory
+//!   exports, DeepLabCut's CSV of one or several animals, SLEAP's analysis CSV, a plain CSV) and
+//!   tracks from arrays; calibration (px per cm, fps), regular time, gap filling, clear errors
+//!   naming file, row, column.
 //! * [`loess`]: MATLAB's `smooth(..., 'loess')` (local quadratic, tricube weights, span 10 %).
 //! * [`reduce`]: centreline, leg angles, velocity, nondimensionalisation (1.15 cm, 1.1 Hz),
 //!   stance/swing, footfalls, slip, steady part, and the Table 1 statistics through

@@ -174,7 +174,17 @@ pub fn kinematics(
     }
     let s: t::kinematics::KinematicsSettings =
         crate::settings::from_val("kinematics", Val::Map(m))?;
-    let r = Arc::new(py.detach(|| t::kinematics::run(&s)).map_err(task_err)?);
+    let r = py.detach(|| t::kinematics::run(&s)).map_err(task_err)?;
+    kinematics_result(py, &s, r)
+}
+
+/// The result of `benthic kinematics` (files) and `benthic.kinematics.reduce` (arrays).
+pub fn kinematics_result(
+    py: Python<'_>,
+    s: &t::kinematics::KinematicsSettings,
+    r: t::kinematics::KinematicsResult,
+) -> PyResult<PyTaskResult> {
+    let r = Arc::new(r);
     let summary = json!({
         "individuals": r.individuals.iter().map(benthic_report::kinematics::individual_json).collect::<Vec<_>>(),
         "warnings": r.warnings,
@@ -193,7 +203,7 @@ pub fn kinematics(
     )?;
     let rs = r.clone();
     let mut out =
-        PyTaskResult::new("kinematics", &s, summary, data, r.clone())?.with_save(Arc::new(
+        PyTaskResult::new("kinematics", s, summary, data, r.clone())?.with_save(Arc::new(
             move |dir: &Path, _| benthic_report::kinematics::write_outputs(&rs.individuals, dir),
         ));
     for (k, i) in r.individuals.iter().enumerate() {

@@ -13,6 +13,7 @@ mod domains;
 mod drag;
 mod env;
 mod figure;
+mod kinematics;
 mod result;
 mod settings;
 mod tasks;
@@ -49,6 +50,7 @@ fn _benthic(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(domains::robot, m)?)?;
     m.add_function(wrap_pyfunction!(domains::kinematics, m)?)?;
     m.add_function(wrap_pyfunction!(domains::synthetic_tracks, m)?)?;
+    m.add_function(wrap_pyfunction!(kinematics::kinematics_arrays, m)?)?;
     m.add_function(wrap_pyfunction!(domains::train, m)?)?;
     m.add_function(wrap_pyfunction!(domains::rollout, m)?)?;
     m.add_function(wrap_pyfunction!(domains::study, m)?)?;

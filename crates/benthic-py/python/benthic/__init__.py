@@ -12,7 +12,8 @@ message, and it returns a :class:`Result` (NumPy arrays of the main series, ``su
 * :func:`fixed_points` (``fixed-points``), :func:`iterate`, :func:`bifurcation` (Fig. 3),
   :func:`drag` (Fig. S2, ``critical=True``), :func:`two_param`, :func:`basins`,
   :func:`orbit_diagram`, :func:`simulate`, :func:`robot` (Fig. 6), :func:`kinematics` (Fig. 1C-D,
-  Table 1), :func:`train` (DDPG, Fig. 5), :func:`rollout`, :func:`study` (the learning studies),
+  Table 1; the module :mod:`benthic.kinematics` also takes NumPy arrays and ``movement`` pose
+  datasets), :func:`train` (DDPG, Fig. 5), :func:`rollout`, :func:`study` (the learning studies),
   :func:`reproduce` (every figure and table of the paper); :func:`capabilities` lists them all.
 * :class:`StepMap`: the step map (paper eq. 2), its multiplier (eq. 5), ``iterate`` and ``run``;
   :func:`bifurcation_diagram` (any parameter, continuation settings), :func:`zero_cost_gaits`.
@@ -42,7 +43,6 @@ from benthic._benthic import (
     drag,
     fixed_points,
     iterate,
-    kinematics,
     orbit_diagram,
     reproduce,
     robot,
@@ -56,6 +56,7 @@ from benthic._benthic import (
     two_param,
     zero_cost_gaits,
 )
+from benthic import kinematics  # a module, callable as benthic kinematics on files
 
 __all__ = [
     "ENV_SETTINGS",

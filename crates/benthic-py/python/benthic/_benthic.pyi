@@ -423,6 +423,9 @@ def robot(*, progress: Optional[Progress] = None, **settings: Any) -> Result:
 def kinematics(files: Any = None, **settings: Any) -> Result:
     """``benthic kinematics`` (Fig. 1C-D, Table 1): files and the pipeline settings."""
     ...
+def kinematics_arrays(tracks: List[Any], **settings: Any) -> Result:
+    """``benthic.kinematics.reduce``: tracks (name, time, parts, points, confidence, units, y_down)."""
+    ...
 def synthetic_tracks(folder: Any) -> List[Any]:
     """``benthic kinematics --synth DIR``: writes the synthetic tracking data set."""
     ...
