@@ -1,6 +1,6 @@
 //! Speed of the pieces of one DDPG environment step at the paper's size (400/300, batch 64):
 //! a whole training step (act + env step + one update), the update alone, and its parts.
-use benthic_rl::ddpg::{Ddpg, DdpgConfig};
+use benthic_rl::ddpg::{Agent, AgentConfig};
 use benthic_rl::env::{Env, EnvConfig};
 use benthic_rl::mlp::{Adam, Mlp, Output, Shape, Workspace};
 use benthic_rl::train::{TrainConfig, Trainer};
@@ -17,7 +17,7 @@ fn bench(c: &mut Criterion) {
         .sample_size(20);
     let mut rng = ChaCha8Rng::seed_from_u64(0);
     // A full agent with a full buffer.
-    let mut agent = Ddpg::new(DdpgConfig::default(), 4, 4, &mut rng).unwrap();
+    let mut agent = Agent::new(AgentConfig::default(), 4, 4, &mut rng).unwrap();
     for _ in 0..10_000 {
         let s: [f64; 4] = std::array::from_fn(|_| rng.random_range(-1.0..1.0));
         let a: [f64; 4] = std::array::from_fn(|_| rng.random_range(-1.0..1.0));

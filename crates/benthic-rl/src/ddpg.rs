@@ -1,7 +1,9 @@
-//! Deep deterministic policy gradient (Lillicrap et al. 2015), the agent of the paper's Methods,
-//! with the defaults of MATLAB's toolbox as far as known (docs/model.md section 5).
+//! The learning agent: deep deterministic policy gradient (DDPG; Lillicrap et al. 2015), the agent
+//! of the paper's Methods, with the defaults of MATLAB's toolbox as far as known (docs/model.md
+//! section 5), and its two successors on the same fused kernels: TD3 ([`crate::td3`]) and SAC
+//! ([`crate::sac`]), chosen by [`AgentConfig::algorithm`].
 //!
-//! Per environment step (once the buffer holds a minibatch): sample a minibatch uniformly with
+//! DDPG, per environment step (once the buffer holds a minibatch): sample a minibatch uniformly with
 //! replacement; critic target `y = r + gamma (1 - terminated) Q'(s', mu'(s'))` (a truncated episode
 //! still bootstraps); critic loss `mean (Q(s,a) - y)^2`; actor loss `-mean Q(s, mu(s))` through the
 //! just-updated critic; Adam on both; soft target updates `theta' <- tau theta + (1 - tau) theta'`.
@@ -14,10 +16,161 @@ use rand_chacha::ChaCha8Rng;
 use rand_distr::StandardNormal;
 use serde::{Deserialize, Serialize};
 
-/// Agent settings (TOML section `[agent]`).
+/// The learning algorithm (`algorithm` of `[agent]`, `--algorithm` of `benthic train`).
+#[derive(
+    Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize, Deserialize, Default,
+)]
+#[serde(rename_all = "lowercase")]
+pub enum Algorithm {
+    /// Deep deterministic policy gradient (Lillicrap et al. 2015), the paper's agent.
+    #[default]
+    Ddpg,
+    /// Twin delayed DDPG (Fujimoto et al. 2018): twin critics, target policy smoothing, delayed
+    /// actor and target updates.
+    Td3,
+    /// Soft actor-critic (Haarnoja et al. 2018): a tanh-Gaussian policy, twin critics, an entropy
+    /// bonus with a learned coefficient.
+    Sac,
+}
+
+impl Algorithm {
+    /// Every algorithm, in order.
+    pub const ALL: [Algorithm; 3] = [Algorithm::Ddpg, Algorithm::Td3, Algorithm::Sac];
+    /// Its name in settings and on the command line.
+    pub fn name(self) -> &'static str {
+        match self {
+            Algorithm::Ddpg => "ddpg",
+            Algorithm::Td3 => "td3",
+            Algorithm::Sac => "sac",
+        }
+    }
+    /// Whether it learns two critics.
+    pub fn twin(self) -> bool {
+        self != Algorithm::Ddpg
+    }
+}
+
+impl std::fmt::Display for Algorithm {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+impl std::str::FromStr for Algorithm {
+    type Err = RlError;
+    fn from_str(s: &str) -> Result<Self, RlError> {
+        Algorithm::ALL
+            .into_iter()
+            .find(|a| a.name() == s)
+            .ok_or_else(|| {
+                RlError::Config(format!(
+                    "invalid algorithm = {s:?}: expected \"ddpg\", \"td3\" or \"sac\""
+                ))
+            })
+    }
+}
+
+/// A setting that is a number or `"auto"` (SB3's `ent_coef` and `target_entropy`).
+///
+/// `ent_coef = "auto"` learns the coefficient from 1; `"auto_0.1"` learns it from 0.1; a number
+/// fixes it. `target_entropy = "auto"` is `-act_dim`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum AutoOr {
+    /// A fixed number.
+    Value(f64),
+    /// `"auto"` or `"auto_<start>"`.
+    Auto(AutoName),
+}
+
+/// The text of an [`AutoOr::Auto`]: `"auto"` or `"auto_<number>"`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct AutoName {
+    /// The number after `auto_` (`None` for plain `"auto"`).
+    pub start: Option<f64>,
+}
+
+impl AutoOr {
+    /// `"auto"`.
+    pub const AUTO: AutoOr = AutoOr::Auto(AutoName { start: None });
+}
+
+/// The binary form (checkpoints): `(kind, number)`, kind 0 a number, 1 `"auto"`, 2
+/// `"auto_<number>"`; bincode cannot read the text form, which needs a self-describing format.
+impl AutoOr {
+    fn binary(self) -> (u8, f64) {
+        match self {
+            AutoOr::Value(v) => (0, v),
+            AutoOr::Auto(AutoName { start: None }) => (1, 0.0),
+            AutoOr::Auto(AutoName { start: Some(x) }) => (2, x),
+        }
+    }
+}
+
+impl Serialize for AutoOr {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        if !s.is_human_readable() {
+            return self.binary().serialize(s);
+        }
+        match self {
+            AutoOr::Value(v) => s.serialize_f64(*v),
+            AutoOr::Auto(AutoName { start: None }) => s.serialize_str("auto"),
+            AutoOr::Auto(AutoName { start: Some(x) }) => s.serialize_str(&format!("auto_{x}")),
+        }
+    }
+}
+
+impl<'de> Deserialize<'de> for AutoOr {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        if !d.is_human_readable() {
+            return match <(u8, f64)>::deserialize(d)? {
+                (0, v) => Ok(AutoOr::Value(v)),
+                (1, _) => Ok(AutoOr::AUTO),
+                (2, x) => Ok(AutoOr::Auto(AutoName { start: Some(x) })),
+                (k, _) => Err(serde::de::Error::custom(format!(
+                    "invalid kind {k} of a number-or-auto setting"
+                ))),
+            };
+        }
+        struct Visit;
+        impl serde::de::Visitor<'_> for Visit {
+            type Value = AutoOr;
+            fn expecting(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+                f.write_str("a number, \"auto\" or \"auto_<number>\"")
+            }
+            fn visit_f64<E: serde::de::Error>(self, v: f64) -> Result<AutoOr, E> {
+                Ok(AutoOr::Value(v))
+            }
+            fn visit_i64<E: serde::de::Error>(self, v: i64) -> Result<AutoOr, E> {
+                Ok(AutoOr::Value(v as f64))
+            }
+            fn visit_u64<E: serde::de::Error>(self, v: u64) -> Result<AutoOr, E> {
+                Ok(AutoOr::Value(v as f64))
+            }
+            fn visit_str<E: serde::de::Error>(self, s: &str) -> Result<AutoOr, E> {
+                if s == "auto" {
+                    return Ok(AutoOr::AUTO);
+                }
+                s.strip_prefix("auto_")
+                    .and_then(|x| x.parse::<f64>().ok())
+                    .map(|x| AutoOr::Auto(AutoName { start: Some(x) }))
+                    .ok_or_else(|| {
+                        E::custom(format!(
+                            "invalid {s:?}: expected a number, \"auto\" or \"auto_<number>\""
+                        ))
+                    })
+            }
+        }
+        d.deserialize_any(Visit)
+    }
+}
+
+/// Agent settings (TOML section `[agent]`). The settings of TD3 and SAC have the names and
+/// defaults of Stable-Baselines3.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
-pub struct DdpgConfig {
+pub struct AgentConfig {
+    /// The learning algorithm: `"ddpg"` (default, the paper's), `"td3"` or `"sac"`.
+    pub algorithm: Algorithm,
     /// Hidden widths of actor and critic (paper: 400, 300).
     pub hidden: Vec<usize>,
     /// Actor learning rate (paper's study: 5e-2, 5e-3, 5e-4; 5e-2 never converged).
@@ -60,13 +213,27 @@ pub struct DdpgConfig {
     /// the gait"): with `y` in view, seed 0's greedy policy walked the alternating gait in at most
     /// 12 of 20 evaluations per 200 episodes and lost it by episode 1600; with `y` hidden, three
     /// seeds of three found it by episode 170 to 280 and kept it in 20 of 20 for a thousand episodes.
-    /// `[1, 1, 1, 1]` is the raw state.
+    /// `[1, 1, 1, 1]` is the raw state. The Gymnasium environment `benthic/SkateWalk-v0` takes the
+    /// same setting with the same default ([`crate::env::DEFAULT_OBS_SCALE`]).
     pub obs_scale: [f64; 4],
+    /// TD3: critic updates per actor and target update (SB3: 2).
+    pub policy_delay: usize,
+    /// TD3: standard deviation of the Gaussian noise added to the target policy's action
+    /// (target policy smoothing; SB3: 0.2).
+    pub target_policy_noise: f64,
+    /// TD3: the target noise is clipped to `+-target_noise_clip` (SB3: 0.5).
+    pub target_noise_clip: f64,
+    /// SAC: the entropy coefficient `alpha`: a number, or `"auto"` (learned from 1, SB3's
+    /// default) or `"auto_<start>"`.
+    pub ent_coef: AutoOr,
+    /// SAC: the entropy the learned coefficient aims at; `"auto"` is `-act_dim` (SB3's default).
+    pub target_entropy: AutoOr,
 }
 
-impl Default for DdpgConfig {
+impl Default for AgentConfig {
     fn default() -> Self {
-        DdpgConfig {
+        AgentConfig {
+            algorithm: Algorithm::Ddpg,
             hidden: vec![400, 300],
             actor_lr: 5e-4,
             critic_lr: 5e-4,
@@ -81,12 +248,17 @@ impl Default for DdpgConfig {
             noise_theta: 0.15,
             noise_sigma: 0.2,
             noise_decay: 2e-5,
-            obs_scale: [1.0, 0.0, 1.0, 1.0],
+            obs_scale: crate::env::DEFAULT_OBS_SCALE,
+            policy_delay: 2,
+            target_policy_noise: 0.2,
+            target_noise_clip: 0.5,
+            ent_coef: AutoOr::AUTO,
+            target_entropy: AutoOr::AUTO,
         }
     }
 }
 
-impl DdpgConfig {
+impl AgentConfig {
     /// The most memory an agent may take (bytes).
     pub const MEMORY_BUDGET: u64 = 2_000_000_000;
 
@@ -106,7 +278,12 @@ impl DdpgConfig {
         let mut critic = vec![obs_dim + act_dim];
         critic.extend(&self.hidden);
         critic.push(1);
-        let weights = params(&actor) + params(&critic);
+        if self.algorithm == Algorithm::Sac {
+            // Mean and log standard deviation of each action.
+            *actor.last_mut().unwrap() = 2 * act_dim;
+        }
+        let critics = if self.algorithm.twin() { 2 } else { 1 };
+        let weights = params(&actor) + critics * params(&critic);
         let widest = self.hidden.iter().copied().max().unwrap_or(1) as u64;
         let activations = 4 * self.batch_size as u64 * widest * self.hidden.len() as u64;
         let transition = (2 * obs_dim + act_dim + 2) as u64;
@@ -183,11 +360,40 @@ impl DdpgConfig {
                 Self::MEMORY_BUDGET as f64 / 1e9
             )));
         }
-        if self.obs_scale.iter().any(|s| !s.is_finite()) {
-            return Err(RlError::Config(format!(
-                "invalid obs_scale = {:?}: expected finite numbers",
-                self.obs_scale
-            )));
+        crate::env::check_obs_scale(&self.obs_scale)?;
+        if self.policy_delay == 0 || self.policy_delay > 1000 {
+            return bad("policy_delay", self.policy_delay as f64, "1 to 1000");
+        }
+        for (n, v) in [
+            ("target_policy_noise", self.target_policy_noise),
+            ("target_noise_clip", self.target_noise_clip),
+        ] {
+            if !(v.is_finite() && (0.0..=10.0).contains(&v)) {
+                return bad(n, v, "a number in [0, 10]");
+            }
+        }
+        match self.ent_coef {
+            AutoOr::Value(v) | AutoOr::Auto(AutoName { start: Some(v) })
+                if !(v.is_finite() && v > 0.0 && v <= 1e6) =>
+            {
+                return Err(RlError::Config(format!(
+                    "invalid ent_coef = {}: expected a number in (0, 1e6], \"auto\" or \"auto_<number in (0, 1e6]>\"",
+                    benthic_model::show(v)
+                )));
+            }
+            _ => {}
+        }
+        match self.target_entropy {
+            AutoOr::Value(v) if !(v.is_finite() && v.abs() <= 1e3) => {
+                return bad("target_entropy", v, "a number in [-1000, 1000] or \"auto\"");
+            }
+            AutoOr::Auto(AutoName { start: Some(v) }) => {
+                return Err(RlError::Config(format!(
+                    "invalid target_entropy = \"auto_{}\": expected a number in [-1000, 1000] or \"auto\"",
+                    benthic_model::show(v)
+                )));
+            }
+            _ => {}
         }
         Ok(())
     }
@@ -276,14 +482,37 @@ impl OuNoise {
     }
 }
 
+/// The second critic of TD3 and SAC, with its target and optimiser.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct TwinCritic {
+    /// `Q2(s, a)`.
+    pub critic: Mlp<f32>,
+    /// Its target.
+    pub target: Mlp<f32>,
+    /// Its optimiser.
+    pub opt: Adam<f32>,
+}
+
+/// SAC's entropy coefficient `alpha = exp(log_alpha)`, and its optimiser when it is learned.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct EntropyCoefficient {
+    /// `ln alpha`.
+    pub log_alpha: f64,
+    /// The entropy the learned coefficient aims at.
+    pub target_entropy: f64,
+    /// Adam on `ln alpha` (`None`: the coefficient is fixed).
+    pub opt: Option<Adam<f64>>,
+}
+
 /// The learner's state that must survive a checkpoint.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct AgentState {
-    /// Policy `mu(s)`.
+    /// Policy: `mu(s)` (DDPG, TD3), or the mean and log standard deviation of the Gaussian
+    /// before the tanh (SAC).
     pub actor: Mlp<f32>,
-    /// `Q(s, a)`.
+    /// `Q(s, a)` (TD3 and SAC: `Q1`).
     pub critic: Mlp<f32>,
-    /// Target policy.
+    /// Target policy (SAC has none; this stays a copy of the initial actor).
     pub actor_target: Mlp<f32>,
     /// Target critic.
     pub critic_target: Mlp<f32>,
@@ -293,40 +522,56 @@ pub struct AgentState {
     pub critic_opt: Adam<f32>,
     /// Experience.
     pub replay: Replay,
-    /// Exploration.
+    /// Exploration (DDPG and TD3).
     pub noise: OuNoise,
     /// Gradient updates done.
     pub updates: u64,
+    /// TD3 and SAC: the second critic.
+    pub twin: Option<TwinCritic>,
+    /// SAC: the entropy coefficient.
+    pub entropy: Option<EntropyCoefficient>,
 }
 
 /// Buffers for one update (allocated once).
 #[derive(Debug, Clone)]
-struct Scratch {
-    s: Vec<f32>,
-    a: Vec<f32>,
-    r: Vec<f32>,
-    s2: Vec<f32>,
-    done: Vec<f32>,
-    sa: Vec<f32>,
-    y: Vec<f32>,
-    dq: Vec<f32>,
-    da: Vec<f32>,
-    actor_grad: Vec<f32>,
-    critic_grad: Vec<f32>,
-    actor_ws: Workspace<f32>,
-    critic_ws: Workspace<f32>,
-    actor_one: Workspace<f32>,
-    obs_one: Vec<f32>,
+pub(crate) struct Scratch {
+    pub(crate) s: Vec<f32>,
+    pub(crate) a: Vec<f32>,
+    pub(crate) r: Vec<f32>,
+    pub(crate) s2: Vec<f32>,
+    pub(crate) done: Vec<f32>,
+    pub(crate) sa: Vec<f32>,
+    pub(crate) y: Vec<f32>,
+    pub(crate) dq: Vec<f32>,
+    pub(crate) da: Vec<f32>,
+    pub(crate) actor_grad: Vec<f32>,
+    pub(crate) critic_grad: Vec<f32>,
+    pub(crate) actor_ws: Workspace<f32>,
+    pub(crate) critic_ws: Workspace<f32>,
+    pub(crate) actor_one: Workspace<f32>,
+    pub(crate) obs_one: Vec<f32>,
+    /// TD3 and SAC: the second critic's gradient and buffers, a second actor pass, per-sample
+    /// values.
+    pub(crate) critic2_grad: Vec<f32>,
+    pub(crate) critic2_ws: Workspace<f32>,
+    pub(crate) actor2_ws: Workspace<f32>,
+    pub(crate) q1: Vec<f32>,
+    pub(crate) dq2: Vec<f32>,
+    pub(crate) eps: Vec<f32>,
+    pub(crate) eps2: Vec<f32>,
+    pub(crate) a_pi: Vec<f32>,
+    pub(crate) logp: Vec<f32>,
+    pub(crate) d_actor: Vec<f32>,
 }
 
-/// The DDPG agent.
+/// The agent: DDPG, TD3 or SAC ([`AgentConfig::algorithm`]).
 #[derive(Debug, Clone)]
-pub struct Ddpg {
+pub struct Agent {
     /// Settings.
-    pub config: DdpgConfig,
+    pub config: AgentConfig,
     /// Learned state.
     pub state: AgentState,
-    scratch: Scratch,
+    pub(crate) scratch: Scratch,
 }
 
 /// Observation and action sizes of the benthic environment.
@@ -334,35 +579,37 @@ pub const OBS_DIM: usize = 4;
 /// Action size.
 pub const ACT_DIM: usize = 4;
 
-impl Ddpg {
+impl Agent {
     /// A fresh agent for observations of `obs_dim` and actions of `act_dim`.
+    ///
+    /// The random draws are: the actor, the critic, then (TD3, SAC) the second critic, so a
+    /// DDPG agent is the same as before TD3 and SAC existed.
     pub fn new(
-        config: DdpgConfig,
+        config: AgentConfig,
         obs_dim: usize,
         act_dim: usize,
         rng: &mut ChaCha8Rng,
     ) -> Result<Self, RlError> {
         config.validate()?;
+        let sac = config.algorithm == Algorithm::Sac;
         let mut a_sizes = vec![obs_dim];
         a_sizes.extend(&config.hidden);
-        a_sizes.push(act_dim);
+        a_sizes.push(if sac { 2 * act_dim } else { act_dim });
         let mut c_sizes = vec![obs_dim + act_dim];
         c_sizes.extend(&config.hidden);
         c_sizes.push(1);
         let actor = Mlp::new(
             Shape {
                 sizes: a_sizes,
-                output: Output::Tanh,
+                output: if sac { Output::Identity } else { Output::Tanh },
             },
             rng,
         );
-        let critic = Mlp::new(
-            Shape {
-                sizes: c_sizes,
-                output: Output::Identity,
-            },
-            rng,
-        );
+        let c_shape = Shape {
+            sizes: c_sizes,
+            output: Output::Identity,
+        };
+        let critic = Mlp::new(c_shape.clone(), rng);
         let opt = |n: usize, lr: f64| {
             Adam::new(
                 n,
@@ -373,6 +620,33 @@ impl Ddpg {
                 config.weight_decay,
             )
         };
+        let twin = config.algorithm.twin().then(|| {
+            let critic = Mlp::new(c_shape, rng);
+            TwinCritic {
+                opt: opt(critic.params.len(), config.critic_lr),
+                target: critic.clone(),
+                critic,
+            }
+        });
+        let entropy = sac.then(|| {
+            let target_entropy = match config.target_entropy {
+                AutoOr::Value(v) => v,
+                AutoOr::Auto(_) => -(act_dim as f64),
+            };
+            let (log_alpha, opt) = match config.ent_coef {
+                AutoOr::Value(v) => (v.ln(), None),
+                // SB3: Adam on log alpha at the (actor's) learning rate, PyTorch's defaults.
+                AutoOr::Auto(AutoName { start }) => (
+                    start.unwrap_or(1.0).ln(),
+                    Some(Adam::new(1, config.actor_lr, 0.9, 0.999, 1e-8, 0.0)),
+                ),
+            };
+            EntropyCoefficient {
+                log_alpha,
+                target_entropy,
+                opt,
+            }
+        });
         let state = AgentState {
             actor_opt: opt(actor.params.len(), config.actor_lr),
             critic_opt: opt(critic.params.len(), config.critic_lr),
@@ -388,15 +662,23 @@ impl Ddpg {
                 decay: config.noise_decay,
             },
             updates: 0,
+            twin,
+            entropy,
         };
         Ok(Self::from_state(config, state))
     }
 
     /// An agent around a saved state.
-    pub fn from_state(config: DdpgConfig, state: AgentState) -> Self {
+    pub fn from_state(config: AgentConfig, state: AgentState) -> Self {
         let b = config.batch_size;
         let od = state.actor.shape.inputs();
-        let ad = state.actor.shape.outputs();
+        let ad = state.critic.shape.inputs() - od;
+        let twin = state.twin.is_some();
+        let twin_n = if twin { b } else { 0 };
+        let critic2_ws = match &state.twin {
+            Some(t) => Workspace::new(&t.critic.shape, b),
+            None => Workspace::new(&state.critic.shape, 0),
+        };
         let scratch = Scratch {
             s: vec![0.0; b * od],
             a: vec![0.0; b * ad],
@@ -413,8 +695,18 @@ impl Ddpg {
             critic_ws: Workspace::new(&state.critic.shape, b),
             actor_one: Workspace::new(&state.actor.shape, 1),
             obs_one: vec![0.0; od],
+            critic2_grad: vec![0.0; state.twin.as_ref().map_or(0, |t| t.critic.params.len())],
+            critic2_ws,
+            actor2_ws: Workspace::new(&state.actor.shape, twin_n),
+            q1: vec![0.0; twin_n],
+            dq2: vec![0.0; twin_n],
+            eps: vec![0.0; twin_n * ad],
+            eps2: vec![0.0; twin_n * ad],
+            a_pi: vec![0.0; twin_n * ad],
+            logp: vec![0.0; twin_n],
+            d_actor: vec![0.0; twin_n * state.actor.shape.outputs()],
         };
-        Ddpg {
+        Agent {
             config,
             state,
             scratch,
@@ -428,19 +720,39 @@ impl Ddpg {
         }
     }
 
-    /// The policy's action (no noise), in `[-1, 1]^act_dim`.
+    /// The policy's action (no noise), in `[-1, 1]^act_dim`: `mu(s)`, or for SAC `tanh` of the
+    /// Gaussian's mean (SB3's `deterministic=True`).
     pub fn act(&mut self, obs: &[f64; 4], out: &mut [f64]) {
         let mut o = std::mem::take(&mut self.scratch.obs_one);
         self.scaled(obs, &mut o);
         let y = self.state.actor.forward(&o, 1, &mut self.scratch.actor_one);
+        let squash = self.config.algorithm == Algorithm::Sac;
         for (a, &y) in out.iter_mut().zip(y) {
-            *a = y as f64;
+            *a = if squash { y.tanh() as f64 } else { y as f64 };
         }
         self.scratch.obs_one = o;
     }
 
-    /// The exploring action: policy plus OU noise, clipped to `[-1, 1]`.
+    /// The exploring action: DDPG and TD3, the policy plus OU noise, clipped to `[-1, 1]`; SAC, a
+    /// sample of the tanh-Gaussian policy.
     pub fn explore(&mut self, obs: &[f64; 4], rng: &mut ChaCha8Rng, out: &mut [f64]) {
+        if self.config.algorithm == Algorithm::Sac {
+            let mut o = std::mem::take(&mut self.scratch.obs_one);
+            self.scaled(obs, &mut o);
+            let y = self.state.actor.forward(&o, 1, &mut self.scratch.actor_one);
+            let ad = out.len();
+            let mut eps = [0f32; 8];
+            for e in &mut eps[..ad] {
+                *e = rng.sample::<f64, _>(StandardNormal) as f32;
+            }
+            let mut a = [0f32; 8];
+            crate::sac::squashed_sample(&y[..ad], &y[ad..2 * ad], &eps[..ad], &mut a[..ad]);
+            for (o, &a) in out.iter_mut().zip(&a) {
+                *o = a as f64;
+            }
+            self.scratch.obs_one = o;
+            return;
+        }
         self.act(obs, out);
         let n = self.state.noise.sample(rng);
         for (a, &n) in out.iter_mut().zip(n) {
@@ -463,9 +775,39 @@ impl Ddpg {
             .push(&so, &ao[..a.len()], r as f32, &s2o, terminated);
     }
 
-    /// One gradient update of critic and actor and the soft target updates; does nothing until
-    /// the buffer holds a minibatch. Returns the critic loss when it updated.
+    /// One gradient update of the algorithm ([`Agent::update_ddpg`], [`crate::td3`],
+    /// [`crate::sac`]); does nothing until the buffer holds a minibatch. Returns the critic loss
+    /// (the mean squared TD error; with two critics, the mean of their two) when it updated.
     pub fn update(&mut self, rng: &mut ChaCha8Rng) -> Option<f64> {
+        if self.state.replay.len() < self.config.batch_size {
+            return None;
+        }
+        match self.config.algorithm {
+            Algorithm::Ddpg => self.update_ddpg(rng),
+            Algorithm::Td3 => Some(self.update_td3(rng)),
+            Algorithm::Sac => Some(self.update_sac(rng)),
+        }
+    }
+
+    /// Draws a minibatch (uniform, with replacement) into the scratch buffers.
+    pub(crate) fn sample_minibatch(&mut self, rng: &mut ChaCha8Rng) {
+        let b = self.config.batch_size;
+        let rp = &self.state.replay;
+        let sc = &mut self.scratch;
+        let (od, ad) = (rp.obs_dim, rp.act_dim);
+        for k in 0..b {
+            let i = rng.random_range(0..rp.len);
+            sc.s[k * od..(k + 1) * od].copy_from_slice(&rp.obs[i * od..(i + 1) * od]);
+            sc.a[k * ad..(k + 1) * ad].copy_from_slice(&rp.act[i * ad..(i + 1) * ad]);
+            sc.s2[k * od..(k + 1) * od].copy_from_slice(&rp.next[i * od..(i + 1) * od]);
+            sc.r[k] = rp.reward[i];
+            sc.done[k] = rp.done[i];
+        }
+    }
+
+    /// One DDPG update of critic and actor and the soft target updates (module documentation);
+    /// does nothing until the buffer holds a minibatch. Returns the critic loss when it updated.
+    pub fn update_ddpg(&mut self, rng: &mut ChaCha8Rng) -> Option<f64> {
         let b = self.config.batch_size;
         if self.state.replay.len() < b {
             return None;

@@ -244,6 +244,31 @@ pub struct StepResult {
     pub stance: Stance,
 }
 
+/// The default observation scale of the agent and of the Gymnasium environment: the networks see
+/// `(x, 0 y, vx, vy)`, the forward position hidden (why: [`crate::ddpg::AgentConfig::obs_scale`]).
+pub const DEFAULT_OBS_SCALE: [f64; 4] = [1.0, 0.0, 1.0, 1.0];
+
+/// Checks an observation scale (`obs_scale` of `[agent]` and of `benthic/SkateWalk-v0`): four
+/// finite numbers of magnitude at most 1e6.
+pub fn check_obs_scale(scale: &[f64; 4]) -> Result<(), RlError> {
+    if scale.iter().any(|s| !(s.is_finite() && s.abs() <= 1e6)) {
+        return Err(RlError::Config(format!(
+            "invalid obs_scale = [{}]: expected four finite numbers in [-1e6, 1e6]",
+            scale
+                .iter()
+                .map(|&v| benthic_model::show(v))
+                .collect::<Vec<_>>()
+                .join(", ")
+        )));
+    }
+    Ok(())
+}
+
+/// What the agent sees of an observation: `(x, y, vx, vy) * scale`, component by component.
+pub fn scale_observation(obs: &[f64; 4], scale: &[f64; 4]) -> [f64; 4] {
+    std::array::from_fn(|i| obs[i] * scale[i])
+}
+
 /// The environment (Gymnasium-style `reset` / `step`).
 #[derive(Debug, Clone)]
 pub struct Env {

@@ -1,11 +1,13 @@
 //! Learning the benthic gait: the paper's stepping environment on the shared engine and a fast,
-//! deterministic DDPG agent with hand-fused network kernels.
+//! deterministic DDPG, TD3 or SAC agent with hand-fused network kernels.
 //!
 //! * [`env`](mod@env): the environment of the paper's Methods ("Reinforcement learning framework", docs/model.md
 //!   section 5) with a Gymnasium-style `reset` / `step`.
 //! * [`mlp`]: the 400/300 ReLU networks, forward/backward, Adam and soft updates as fused loops over
 //!   `faer`'s GEMM, allocation-free.
-//! * [`ddpg`]: DDPG (Lillicrap et al. 2015): replay buffer, target networks, Ornstein-Uhlenbeck noise.
+//! * [`ddpg`]: the agent and DDPG (Lillicrap et al. 2015): replay buffer, target networks,
+//!   Ornstein-Uhlenbeck noise; [`td3`] (Fujimoto et al. 2018) and [`sac`] (Haarnoja et al. 2018)
+//!   beside it on the same kernels (`algorithm` of `[agent]`).
 //! * [`gait`]: the gait classifier (no locomotion, one-legged, two-legged irregular, alternating).
 //! * [`train`]: the training loop, learning curve, checkpoints and resume (paper Fig. 5, S3, S4).
 //! * [`study`] (also [`sweep`]): the paper's learning studies (Methods: the 27-run hyperparameter
@@ -30,9 +32,11 @@ pub mod gait;
 pub mod interrupt;
 pub mod mlp;
 pub mod real;
+pub mod sac;
 pub mod study;
 /// The learning studies under their former name (`benthic_rl::sweep::X` = `benthic_rl::study::X`).
 pub use study as sweep;
+pub mod td3;
 pub mod train;
 
 /// Errors of the learning crate.

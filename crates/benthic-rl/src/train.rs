@@ -7,7 +7,7 @@
 //! (networks, targets, Adam moments, buffer, noise, RNG, curve) at an episode boundary, so a resumed
 //! run continues exactly as if it had never stopped.
 
-use crate::ddpg::{Ddpg, DdpgConfig, ACT_DIM, OBS_DIM};
+use crate::ddpg::{Agent, AgentConfig, ACT_DIM, OBS_DIM};
 use crate::env::{Env, EnvConfig, StepResult};
 use crate::gait::{classify, GaitKind, GaitRules, StepSummary};
 use crate::mlp::Mlp;
@@ -50,7 +50,7 @@ pub struct TrainConfig {
     /// Environment.
     pub env: EnvConfig,
     /// Agent.
-    pub agent: DdpgConfig,
+    pub agent: AgentConfig,
     /// Gait classification.
     pub gait: GaitRules,
 }
@@ -64,7 +64,7 @@ impl Default for TrainConfig {
             average_window: 50,
             eval_every: 10,
             env: EnvConfig::default(),
-            agent: DdpgConfig::default(),
+            agent: AgentConfig::default(),
             gait: GaitRules::default(),
         }
     }
@@ -168,19 +168,35 @@ pub struct Policy {
 
 impl Policy {
     /// Checks a policy read from a file: its environment, a finite observation scale, and an
-    /// actor that fits the environment (4 observations in, 4 actions out, `tanh` output), with one
-    /// finite parameter per weight and bias.
+    /// actor that fits the environment (4 observations in; 4 actions out through `tanh`, or for a
+    /// SAC policy 8 outputs, the Gaussian's means and log standard deviations), with one finite
+    /// parameter per weight and bias.
     pub fn check(&self) -> Result<(), RlError> {
+        use crate::mlp::Output;
         self.env.validate()?;
-        if self.obs_scale.iter().any(|s| !s.is_finite()) {
-            return Err(RlError::Config(format!(
-                "invalid obs_scale = {:?}: expected finite numbers",
-                self.obs_scale
-            )));
-        }
+        crate::env::check_obs_scale(&self.obs_scale)?;
+        let outputs = match self.actor.shape.output {
+            Output::Tanh => ACT_DIM,
+            Output::Identity => 2 * ACT_DIM,
+        };
         self.actor
-            .check("actor", OBS_DIM, ACT_DIM, crate::mlp::Output::Tanh)
+            .check("actor", OBS_DIM, outputs, self.actor.shape.output)
             .map_err(RlError::Config)
+    }
+
+    /// The greedy action of an observation: `mu(s)`, or for a SAC policy `tanh` of the Gaussian's
+    /// mean. `ws` is a workspace of the actor's shape.
+    pub fn action(&self, obs: &[f64; 4], ws: &mut crate::mlp::Workspace<f32>) -> [f64; 4] {
+        let x = crate::env::scale_observation(obs, &self.obs_scale).map(|v| v as f32);
+        let y = self.actor.forward(&x, 1, ws);
+        let squash = self.actor.shape.output == crate::mlp::Output::Identity;
+        std::array::from_fn(|i| {
+            if squash {
+                y[i].tanh() as f64
+            } else {
+                y[i] as f64
+            }
+        })
     }
 
     /// Runs one greedy (noise-free) episode ([`Policy::check`]ed first).
@@ -191,13 +207,7 @@ impl Policy {
         let mut obs = env.reset(None);
         let mut out = Vec::new();
         loop {
-            let x: Vec<f32> = obs
-                .iter()
-                .zip(&self.obs_scale)
-                .map(|(o, s)| (o * s) as f32)
-                .collect();
-            let y = self.actor.forward(&x, 1, &mut ws);
-            let a = [y[0] as f64, y[1] as f64, y[2] as f64, y[3] as f64];
+            let a = self.action(&obs, &mut ws);
             let r = env.step(&a)?;
             obs = r.obs;
             out.push(r);
@@ -250,8 +260,9 @@ pub(crate) fn one_line(e: &impl std::fmt::Display) -> String {
 pub const CHECKPOINT_MAGIC: [u8; 8] = *b"BNTHCKPT";
 
 /// The version of the checkpoint format (1: the header of [`Trainer::to_bytes`]; files written
-/// before it, without a header, are refused).
-pub const CHECKPOINT_VERSION: u32 = 1;
+/// before it, without a header, are refused; 2: the agent's algorithm and the second critic and
+/// entropy coefficient of TD3 and SAC; version 1 files are refused with a message saying so).
+pub const CHECKPOINT_VERSION: u32 = 2;
 
 /// Bytes of the checkpoint header: magic, version (u32), payload length (u64), CRC-32 (u32),
 /// little endian.
@@ -286,8 +297,13 @@ fn open_checkpoint(bytes: &[u8]) -> Result<&[u8], String> {
         |a: usize| u32::from_le_bytes([bytes[a], bytes[a + 1], bytes[a + 2], bytes[a + 3]]);
     let version = u32_at(8);
     if version != CHECKPOINT_VERSION {
+        let why = if version < CHECKPOINT_VERSION {
+            " (written by an older benthic, before TD3 and SAC)"
+        } else {
+            " (written by a newer benthic)"
+        };
         return Err(format!(
-            "checkpoint format version {version}, this program reads version {CHECKPOINT_VERSION}"
+            "checkpoint format version {version}, this program reads version {CHECKPOINT_VERSION}{why}"
         ));
     }
     let length = u64::from(u32_at(12)) | (u64::from(u32_at(16)) << 32);
@@ -311,31 +327,76 @@ fn open_checkpoint(bytes: &[u8]) -> Result<&[u8], String> {
 
 /// Checks that a decoded state fits its settings (see [`Trainer::from_bytes`]).
 fn check_state(s: &Saved) -> Result<(), String> {
+    use crate::ddpg::Algorithm;
     use crate::mlp::Output;
     let a = &s.agent;
     let cfg = &s.config.agent;
+    let sac = cfg.algorithm == Algorithm::Sac;
+    let (actor_out, actor_act) = if sac {
+        (2 * ACT_DIM, Output::Identity)
+    } else {
+        (ACT_DIM, Output::Tanh)
+    };
     let hidden = |m: &Mlp<f32>| m.shape.sizes[1..m.shape.sizes.len() - 1].to_vec();
+    let fits = |what: &str, m: &Mlp<f32>, inputs, outputs, act| -> Result<(), String> {
+        m.check(what, inputs, outputs, act)?;
+        if hidden(m) != cfg.hidden {
+            return Err(format!(
+                "{what}: hidden layers do not match the settings' hidden"
+            ));
+        }
+        Ok(())
+    };
     for (what, m) in [("actor", &a.actor), ("target actor", &a.actor_target)] {
-        m.check(what, OBS_DIM, ACT_DIM, Output::Tanh)?;
-        if hidden(m) != cfg.hidden {
-            return Err(format!(
-                "{what}: hidden layers do not match the settings' hidden"
-            ));
-        }
+        fits(what, m, OBS_DIM, actor_out, actor_act)?;
     }
+    let critic_in = OBS_DIM + ACT_DIM;
     for (what, m) in [("critic", &a.critic), ("target critic", &a.critic_target)] {
-        m.check(what, OBS_DIM + ACT_DIM, 1, Output::Identity)?;
-        if hidden(m) != cfg.hidden {
-            return Err(format!(
-                "{what}: hidden layers do not match the settings' hidden"
-            ));
-        }
+        fits(what, m, critic_in, 1, Output::Identity)?;
     }
     a.actor_opt.check("actor optimiser", a.actor.params.len())?;
     a.critic_opt
         .check("critic optimiser", a.critic.params.len())?;
+    match (&a.twin, cfg.algorithm.twin()) {
+        (Some(t), true) => {
+            fits("second critic", &t.critic, critic_in, 1, Output::Identity)?;
+            fits(
+                "second target critic",
+                &t.target,
+                critic_in,
+                1,
+                Output::Identity,
+            )?;
+            t.opt
+                .check("second critic optimiser", t.critic.params.len())?;
+        }
+        (None, false) => {}
+        _ => {
+            return Err(format!(
+                "a second critic does not fit algorithm = {}",
+                cfg.algorithm
+            ))
+        }
+    }
+    match (&a.entropy, sac) {
+        (Some(e), true) => {
+            if !(e.log_alpha.is_finite() && e.target_entropy.is_finite()) {
+                return Err("entropy coefficient: not finite".into());
+            }
+            if let Some(o) = &e.opt {
+                o.check("entropy coefficient optimiser", 1)?;
+            }
+        }
+        (None, false) => {}
+        _ => {
+            return Err(format!(
+                "an entropy coefficient does not fit algorithm = {}",
+                cfg.algorithm
+            ))
+        }
+    }
     if let Some((_, m)) = &s.best_greedy {
-        m.check("best evaluated actor", OBS_DIM, ACT_DIM, Output::Tanh)?;
+        m.check("best evaluated actor", OBS_DIM, actor_out, actor_act)?;
     }
     let n = &a.noise;
     if n.x.len() != ACT_DIM
@@ -405,7 +466,7 @@ pub struct Trainer {
     pub episode: usize,
     rng: ChaCha8Rng,
     /// The agent.
-    pub agent: Ddpg,
+    pub agent: Agent,
     env: Env,
     /// Learning curve so far.
     pub curve: Vec<EpisodeRecord>,
@@ -432,7 +493,7 @@ impl Trainer {
     pub fn new(config: TrainConfig) -> Result<Self, RlError> {
         config.validate()?;
         let mut rng = ChaCha8Rng::seed_from_u64(config.seed);
-        let agent = Ddpg::new(config.agent.clone(), OBS_DIM, ACT_DIM, &mut rng)?;
+        let agent = Agent::new(config.agent.clone(), OBS_DIM, ACT_DIM, &mut rng)?;
         let env = Env::new(config.env.clone())?;
         Ok(Trainer {
             episode: 0,
@@ -645,7 +706,7 @@ impl Trainer {
             .validate()
             .map_err(|e| format!("its settings: {e}"))?;
         check_state(&s)?;
-        let agent = Ddpg::from_state(s.config.agent.clone(), s.agent);
+        let agent = Agent::from_state(s.config.agent.clone(), s.agent);
         Ok(Trainer {
             env: Env::new(s.config.env.clone()).map_err(|e| format!("its settings: {e}"))?,
             episode: s.episode,

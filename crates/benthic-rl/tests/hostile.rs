@@ -242,7 +242,16 @@ fn load_names_the_file_and_the_way_forward() {
     std::fs::write(&p, &version).unwrap();
     let e = Trainer::load(&p).err().unwrap().to_string();
     assert!(
-        e.contains("checkpoint format version 9, this program reads version 1"),
+        e.contains("checkpoint format version 9, this program reads version 2 (written by a newer benthic)"),
+        "{e}"
+    );
+    // A version 1 checkpoint (before TD3 and SAC) is refused with a message saying why.
+    version[8] = 1;
+    std::fs::write(&p, &version).unwrap();
+    let e = Trainer::load(&p).err().unwrap().to_string();
+    assert!(
+        e.contains("checkpoint format version 1, this program reads version 2 (written by an older benthic, before TD3 and SAC)")
+            && e.ends_with("delete it to restart the run from scratch"),
         "{e}"
     );
 }

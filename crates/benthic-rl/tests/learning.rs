@@ -1,7 +1,7 @@
 //! DDPG on a task with a known optimum, a short end-to-end training run on the paper's
 //! environment, determinism, and resume after a kill.
 
-use benthic_rl::ddpg::{Ddpg, DdpgConfig};
+use benthic_rl::ddpg::{Agent, AgentConfig};
 use benthic_rl::train::{TrainConfig, Trainer};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -10,7 +10,7 @@ use rand_chacha::ChaCha8Rng;
 /// -sum (a - s/2)^2. The optimal policy is a = s/2 with Q* = 0 there.
 #[test]
 fn ddpg_learns_a_task_with_a_known_optimum() {
-    let cfg = DdpgConfig {
+    let cfg = AgentConfig {
         hidden: vec![64, 64],
         actor_lr: 1e-3,
         critic_lr: 1e-3,
@@ -19,10 +19,10 @@ fn ddpg_learns_a_task_with_a_known_optimum() {
         buffer_size: 5000,
         // The bandit's optimum depends on every state component (the walker's default hides y).
         obs_scale: [1.0; 4],
-        ..DdpgConfig::default()
+        ..AgentConfig::default()
     };
     let mut rng = ChaCha8Rng::seed_from_u64(7);
-    let mut agent = Ddpg::new(cfg, 4, 4, &mut rng).unwrap();
+    let mut agent = Agent::new(cfg, 4, 4, &mut rng).unwrap();
     let target = |s: &[f64; 4]| s.map(|x| 0.5 * x);
     let mut a = [0.0; 4];
     for _ in 0..6000 {

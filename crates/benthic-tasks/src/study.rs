@@ -15,7 +15,8 @@ use std::time::Instant;
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct StudySettings {
-    /// `hyperparameters` (27 runs), `reward-weights` (3 x K runs) or `all`.
+    /// `hyperparameters` (27 runs), `reward-weights` (3 x K runs), `all`, or `algorithms` (DDPG,
+    /// TD3 and SAC, K runs each).
     pub study: Study,
     /// Episodes per run (none: the base's, 5000 as in the paper).
     pub episodes: Option<usize>,

@@ -54,6 +54,7 @@ impl TryFrom<&Args> for RolloutSettings {
                     config: Some(c.clone()),
                     seed: None,
                     episodes: None,
+                    algorithm: None,
                     resume: false,
                     out: PathBuf::new(),
                 })?

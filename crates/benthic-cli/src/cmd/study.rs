@@ -21,14 +21,14 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 pub struct Args {
     #[command(subcommand)]
     pub command: Option<StudyCommand>,
-    /// Study: hyperparameters (27 runs), reward-weights (3 x K runs) or all. May be left out to
-    /// resume the sweep in --out.
+    /// Study: hyperparameters (27 runs), reward-weights (3 x K runs), all, or algorithms (DDPG, TD3,
+    /// SAC x K runs). May be left out to resume the sweep in --out.
     #[arg(long)]
     pub study: Option<String>,
     /// Episodes per run (default: the config's, 5000 as in the paper).
     #[arg(long)]
     pub episodes: Option<i64>,
-    /// Runs per reward weighting, K.
+    /// Runs per reward weighting (or per algorithm), K.
     #[arg(long, default_value_t = 20)]
     pub runs_per_weighting: i64,
     /// Base TOML settings of every run (as `benthic train --config`); the study sets the seed,

@@ -1,4 +1,5 @@
-//! `benthic train`: DDPG on the paper's stepping environment (Fig. 5, S3, S4, the circles of Fig. 3).
+//! `benthic train`: DDPG (or TD3, SAC) on the paper's stepping environment (Fig. 5, S3, S4, the
+//! circles of Fig. 3).
 
 use super::input_error;
 use crate::output::report;
@@ -7,11 +8,12 @@ use benthic_tasks::train::{self as task, Start, TrainSettings};
 use indicatif::{ProgressBar, ProgressStyle};
 use std::path::PathBuf;
 
-/// Trains a DDPG agent to walk; writes the learning curve, paths, controls, policy and checkpoints.
+/// Trains an agent (DDPG, the paper's; or TD3, SAC) to walk; writes the learning curve, paths,
+/// controls, policy and checkpoints.
 #[derive(clap::Args, Debug)]
 #[command(
     allow_negative_numbers = true,
-    after_help = "Examples:\n  benthic train --out out/train\n  benthic train --config rl.toml --seed 3 --episodes 1000 --out out/train3\n  benthic train --resume --out out/train3   (continues from out/train3/checkpoint.bin)"
+    after_help = "Examples:\n  benthic train --out out/train\n  benthic train --config rl.toml --seed 3 --episodes 1000 --out out/train3\n  benthic train --algorithm sac --out out/sac\n  benthic train --resume --out out/train3   (continues from out/train3/checkpoint.bin)"
 )]
 pub struct Args {
     /// TOML settings (top level: seed, episodes, checkpoint_every, average_window; sections
@@ -24,6 +26,9 @@ pub struct Args {
     /// Episodes (overrides the config; paper: 5000).
     #[arg(long)]
     pub episodes: Option<usize>,
+    /// Learning algorithm: ddpg (the paper's), td3 or sac (overrides [agent] algorithm).
+    #[arg(long)]
+    pub algorithm: Option<String>,
     /// Continue from DIR/checkpoint.bin (the settings are the checkpoint's; --episodes may extend).
     #[arg(long)]
     pub resume: bool,
@@ -52,6 +57,11 @@ pub fn config(a: &Args) -> Result<TrainSettings> {
         benthic_tasks::check_count("episodes", n, 1, 10_000_000)?;
         c.episodes = n;
     }
+    if let Some(alg) = &a.algorithm {
+        c.agent.algorithm = alg
+            .parse()
+            .map_err(|e: benthic_rl::RlError| input_error(e.to_string()))?;
+    }
     c.validate().map_err(|e| input_error(e.to_string()))?;
     Ok(c)
 }
@@ -59,9 +69,9 @@ pub fn config(a: &Args) -> Result<TrainSettings> {
 /// `benthic train`.
 pub fn run(a: &Args) -> Result<()> {
     let (c, start) = if a.resume {
-        if a.config.is_some() || a.seed.is_some() {
+        if a.config.is_some() || a.seed.is_some() || a.algorithm.is_some() {
             return Err(input_error(
-                "invalid --config/--seed with --resume: a resumed run keeps the checkpoint's settings (only --episodes may extend it)",
+                "invalid --config/--seed/--algorithm with --resume: a resumed run keeps the checkpoint's settings (only --episodes may extend it)",
             ));
         }
         (TrainSettings::default(), Start::Resume(a.episodes))

@@ -19,10 +19,15 @@
 //!   study out of 3 K.
 //! * **all**: both, hyperparameter runs first. A run's seed and settings do not depend on which
 //!   study it was planned in, so `all` repeats exactly the runs of the two studies.
+//! * **algorithms** (not in `all`; a question the paper could not ask): DDPG, TD3 and SAC
+//!   ([`crate::ddpg::Algorithm`]) with `runs_per_weighting` (K) seeds each, index
+//!   `K i_algorithm + repeat`, the other settings the base configuration's. Repeat `r` has the same
+//!   seed for every algorithm, so the comparison is paired.
 //!
 //! # Seeds
 //! Run `i` of study `s` has seed `splitmix64(splitmix64(base_seed ^ tag(s)) ^ i)` ([`run_seed`]),
-//! `tag` = 1 for hyperparameters and 2 for reward weights, `base_seed` the base configuration's
+//! `tag` = 1 for hyperparameters, 2 for reward weights and 4 for algorithms (where `i` is the
+//! repeat, shared by the algorithms), `base_seed` the base configuration's
 //! `seed` (0 by default). Each run is single-threaded, so a run gives the same numbers bit for bit
 //! whatever the number of runs in parallel, the shard it ran in, or whether it was resumed.
 //!
@@ -34,6 +39,7 @@
 //! result files alone and has no timing, paths or shard in it.
 
 use super::{ConvergenceRule, SweepError};
+use crate::ddpg::Algorithm;
 use crate::train::TrainConfig;
 use serde::{Deserialize, Serialize};
 
@@ -58,6 +64,8 @@ pub enum Study {
     RewardWeights,
     /// Both.
     All,
+    /// DDPG, TD3 and SAC, `runs_per_weighting` seeds each.
+    Algorithms,
 }
 
 impl Study {
@@ -67,6 +75,7 @@ impl Study {
             Study::Hyperparameters => "hyperparameters",
             Study::RewardWeights => "reward-weights",
             Study::All => "all",
+            Study::Algorithms => "algorithms",
         }
     }
     fn tag(self) -> u64 {
@@ -74,6 +83,7 @@ impl Study {
             Study::Hyperparameters => 1,
             Study::RewardWeights => 2,
             Study::All => 3,
+            Study::Algorithms => 4,
         }
     }
 }
@@ -85,8 +95,9 @@ impl std::str::FromStr for Study {
             "hyperparameters" => Ok(Study::Hyperparameters),
             "reward-weights" => Ok(Study::RewardWeights),
             "all" => Ok(Study::All),
+            "algorithms" => Ok(Study::Algorithms),
             _ => Err(SweepError::Input(format!(
-                "unknown study {s:?}: expected hyperparameters, reward-weights or all"
+                "unknown study {s:?}: expected hyperparameters, reward-weights, all or algorithms"
             ))),
         }
     }
@@ -126,8 +137,11 @@ pub struct RunSettings {
     pub speed_weight: f64,
     /// Weight of the distance-times-saving term.
     pub progress_weight: f64,
-    /// Repeat number within a reward weighting (0 for hyperparameter runs).
+    /// Repeat number within a reward weighting or algorithm (0 for hyperparameter runs).
     pub repeat: usize,
+    /// The learning algorithm (plans written before TD3 and SAC: DDPG).
+    #[serde(default)]
+    pub algorithm: Algorithm,
 }
 
 /// One planned run.
@@ -238,6 +252,7 @@ impl Plan {
                                 speed_weight: e.speed_weight,
                                 progress_weight: e.progress_weight,
                                 repeat: 0,
+                                algorithm: a.algorithm,
                             },
                         });
                     }
@@ -263,6 +278,32 @@ impl Plan {
                             speed_weight: sw,
                             progress_weight: pw,
                             repeat: rep,
+                            algorithm: a.algorithm,
+                        },
+                    });
+                }
+            }
+        }
+        if study == Study::Algorithms {
+            for (i_a, &algorithm) in Algorithm::ALL.iter().enumerate() {
+                for rep in 0..runs_per_weighting {
+                    let k = runs_per_weighting * i_a + rep;
+                    runs.push(RunSpec {
+                        index: runs.len(),
+                        id: format!("algorithms-{k:03}"),
+                        study: Study::Algorithms,
+                        study_index: k,
+                        label: format!("{algorithm} #{rep}"),
+                        seed: run_seed(base.seed, Study::Algorithms, rep),
+                        settings: RunSettings {
+                            noise_sigma: a.noise_sigma,
+                            discount: a.discount,
+                            actor_lr: a.actor_lr,
+                            critic_lr: a.critic_lr,
+                            speed_weight: e.speed_weight,
+                            progress_weight: e.progress_weight,
+                            repeat: rep,
+                            algorithm,
                         },
                     });
                 }
@@ -291,6 +332,7 @@ impl Plan {
         c.agent.critic_lr = s.critic_lr;
         c.env.speed_weight = s.speed_weight;
         c.env.progress_weight = s.progress_weight;
+        c.agent.algorithm = s.algorithm;
         c
     }
 
@@ -449,5 +491,27 @@ mod tests {
             Err(SweepError::Input(_))
         ));
         assert!("everything".parse::<Study>().is_err());
+    }
+
+    #[test]
+    fn algorithms_share_seeds_per_repeat() {
+        let plan = Plan::new(Study::Algorithms, TrainConfig::default(), Some(10), 3).unwrap();
+        assert_eq!(plan.runs.len(), 9);
+        for (i, r) in plan.runs.iter().enumerate() {
+            let (alg, rep) = (Algorithm::ALL[i / 3], i % 3);
+            assert_eq!((r.settings.algorithm, r.settings.repeat), (alg, rep));
+            assert_eq!(r.seed, plan.runs[rep].seed);
+            assert_eq!(plan.config(r).agent.algorithm, alg);
+        }
+        assert_ne!(plan.runs[0].seed, plan.runs[1].seed);
+        // The other studies keep the base's algorithm.
+        let mut base = TrainConfig::default();
+        base.agent.algorithm = Algorithm::Td3;
+        let hp = Plan::new(Study::Hyperparameters, base, Some(10), 3).unwrap();
+        assert!(hp
+            .runs
+            .iter()
+            .all(|r| hp.config(r).agent.algorithm == Algorithm::Td3));
+        assert_eq!("algorithms".parse::<Study>().unwrap(), Study::Algorithms);
     }
 }

@@ -331,6 +331,27 @@ pub struct RewardWeightReport {
     pub best_weighting: Option<Group>,
 }
 
+/// One algorithm's runs in the algorithms study: counts and the distributions of the first greedy
+/// alternating evaluation and the final greedy reward (one entry per run, in repeat order).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct AlgorithmGroup {
+    /// Counts over its runs (`parameter` = `algorithm`, `value` its name).
+    pub group: Group,
+    /// Per run: the first greedy evaluation (episode) that walked the alternating gait, if any.
+    pub first_alternating_greedy: Vec<Option<usize>>,
+    /// Per run: the final greedy policy's reward.
+    pub greedy_rewards: Vec<f64>,
+}
+
+/// The algorithms study's counts.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct AlgorithmReport {
+    /// DDPG, TD3, SAC.
+    pub by_algorithm: Vec<AlgorithmGroup>,
+    /// The algorithm with the most converged runs (ties: the first), if any run finished.
+    pub most_reliable: Option<String>,
+}
+
 /// The study report (`report.json`).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Report {
@@ -356,6 +377,9 @@ pub struct Report {
     pub hyperparameters: Option<HyperparameterReport>,
     /// Reward-weight study (if planned).
     pub reward_weights: Option<RewardWeightReport>,
+    /// Algorithms study (if planned).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub algorithms: Option<AlgorithmReport>,
     /// Every finished run.
     pub overall: Group,
     /// The paper's numbers.
@@ -390,7 +414,56 @@ pub fn report(plan: &Plan, results: &[RunResult]) -> Report {
         .iter()
         .filter(|s| s.study == Study::Hyperparameters)
         .count();
-    let planned_rw = plan.runs.len() - planned_hp;
+    let planned_rw = plan
+        .runs
+        .iter()
+        .filter(|s| s.study == Study::RewardWeights)
+        .count();
+    let al: Vec<&RunRow> = rows
+        .iter()
+        .filter(|r| r.study == Study::Algorithms)
+        .collect();
+    let algorithms = plan
+        .runs
+        .iter()
+        .any(|s| s.study == Study::Algorithms)
+        .then(|| {
+            let k = plan.runs_per_weighting;
+            let by_algorithm: Vec<AlgorithmGroup> = crate::ddpg::Algorithm::ALL
+                .iter()
+                .map(|&alg| {
+                    let sel: Vec<&RunRow> = al
+                        .iter()
+                        .copied()
+                        .filter(|r| r.settings.algorithm == alg)
+                        .collect();
+                    AlgorithmGroup {
+                        group: group("algorithm", alg.name().into(), k, &sel),
+                        first_alternating_greedy: sel
+                            .iter()
+                            .map(|r| {
+                                r.first_seen_greedy
+                                    .get(&GaitKind::AlternatingPeriodic)
+                                    .copied()
+                            })
+                            .collect(),
+                        greedy_rewards: sel.iter().map(|r| r.greedy_reward).collect(),
+                    }
+                })
+                .collect();
+            let most_reliable = by_algorithm
+                .iter()
+                .filter(|g| g.group.runs > 0)
+                .fold(None::<&AlgorithmGroup>, |best, g| match best {
+                    Some(b) if b.group.converged >= g.group.converged => Some(b),
+                    _ => Some(g),
+                })
+                .map(|g| g.group.value.clone());
+            AlgorithmReport {
+                by_algorithm,
+                most_reliable,
+            }
+        });
     let hyperparameters = (planned_hp > 0).then(|| {
         let mut by_value = Vec::new();
         type Get = fn(&RunSettings) -> f64;
@@ -465,6 +538,7 @@ pub fn report(plan: &Plan, results: &[RunResult]) -> Report {
         base: plan.base.clone(),
         hyperparameters,
         reward_weights,
+        algorithms,
         overall: group("all", "all".into(), plan.runs.len(), &all),
         paper: PaperNumbers::default(),
         runs: rows,

@@ -1,0 +1,158 @@
+//! The training step against its floor, measured in the same run (BENCHMARKS.md, benthic-rl):
+//! the core's single-thread sgemm rate on the 64 x 400 x 300 product (faer, `Par::Seq`, the
+//! kernels the networks use), the floor of a DDPG step (the ten such products of an update at that
+//! rate), and the time of a whole training step (act, environment step, one update) of DDPG, TD3
+//! and SAC at the paper's size.
+//!
+//! `cargo bench -p benthic-rl --bench floor` (`BENTHIC_BENCH_ROUNDS`, default 5). Times are the
+//! thread's own CPU time (`/proc/thread-self/schedstat`, in ns), not wall time, so that on a
+//! machine shared with other work the time another process holds the core is not counted (on
+//! Linux; elsewhere wall time). The rounds interleave the GEMM and the training so that both see
+//! the same conditions (caches, clock); the best round of each is reported, and the ratio of floor
+//! to step.
+
+use benthic_rl::ddpg::Algorithm;
+use benthic_rl::train::{TrainConfig, Trainer};
+use std::hint::black_box;
+use std::time::{Duration, Instant};
+
+const B: usize = 64;
+const K: usize = 400;
+const N: usize = 300;
+/// The floating-point operations of one 64 x 400 x 300 product.
+const GEMM_FLOP: f64 = 2.0 * (B * K * N) as f64;
+/// The 64 x 400 x 300 products (the 400 -> 300 layer) of one DDPG update: the target actor and
+/// target critic forward (2); the critic forward, weight gradient and delta to the layer below (3);
+/// the actor forward (1); the critic forward and its delta for the actor's action gradient (2); the
+/// actor's weight gradient and delta (2). The other layers have 4 or 8 inputs or 1 or 4 outputs.
+const GEMMS_PER_DDPG_UPDATE: f64 = 10.0;
+
+fn data(n: usize, seed: u32) -> Vec<f32> {
+    (0..n)
+        .map(|i| {
+            (((i as u32).wrapping_mul(2654435761).wrapping_add(seed)) % 1000) as f32 / 1000.0 - 0.5
+        })
+        .collect()
+}
+
+/// This thread's CPU time (s), or wall time where the kernel does not say.
+fn now() -> f64 {
+    let cpu = std::fs::read_to_string("/proc/thread-self/schedstat")
+        .ok()
+        .and_then(|s| s.split_whitespace().next()?.parse::<u64>().ok());
+    match cpu {
+        Some(ns) => ns as f64 * 1e-9,
+        None => {
+            static START: std::sync::OnceLock<Instant> = std::sync::OnceLock::new();
+            START.get_or_init(Instant::now).elapsed().as_secs_f64()
+        }
+    }
+}
+
+/// Seconds per 64 x 400 x 300 product, over about `budget` of CPU time.
+fn gemm_seconds(budget: Duration) -> f64 {
+    let a = data(B * K, 1);
+    let w = data(K * N, 2);
+    let mut out = vec![0f32; B * N];
+    let mut n = 0u32;
+    let t = now();
+    while now() - t < budget.as_secs_f64() {
+        for _ in 0..20 {
+            let av = faer::MatRef::from_row_major_slice(&a, B, K);
+            let wv = faer::MatRef::from_row_major_slice(&w, K, N);
+            let ov = faer::MatMut::from_row_major_slice_mut(&mut out, B, N);
+            faer::linalg::matmul::matmul(ov, faer::Accum::Replace, av, wv, 1.0f32, faer::Par::Seq);
+            black_box(&out);
+        }
+        n += 20;
+    }
+    (now() - t) / n as f64
+}
+
+/// Seconds per environment step of training (one update each), over about `budget`.
+fn step_seconds(t: &mut Trainer, budget: Duration) -> f64 {
+    let steps0 = t.env_steps;
+    let start = now();
+    while now() - start < budget.as_secs_f64() {
+        t.run_episode().unwrap();
+    }
+    (now() - start) / (t.env_steps - steps0) as f64
+}
+
+fn cpu_model() -> String {
+    std::fs::read_to_string("/proc/cpuinfo")
+        .ok()
+        .and_then(|s| {
+            s.lines()
+                .find(|l| l.starts_with("model name"))
+                .and_then(|l| l.split(':').nth(1))
+                .map(|m| m.trim().to_string())
+        })
+        .unwrap_or_else(|| "unknown".into())
+}
+
+fn main() {
+    // `cargo bench` passes `--bench`; a filter argument is not used.
+    let rounds: usize = std::env::var("BENTHIC_BENCH_ROUNDS")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(5);
+    let features: Vec<&str> = [
+        ("avx2", std::arch::is_x86_feature_detected!("avx2")),
+        ("fma", std::arch::is_x86_feature_detected!("fma")),
+        ("avx512f", std::arch::is_x86_feature_detected!("avx512f")),
+    ]
+    .into_iter()
+    .filter_map(|(n, on)| on.then_some(n))
+    .collect();
+    println!("cpu: {} ({})", cpu_model(), features.join(", "));
+    let mut trainers: Vec<(Algorithm, Trainer)> = Algorithm::ALL
+        .into_iter()
+        .map(|alg| {
+            let mut c = TrainConfig {
+                eval_every: 0,
+                ..TrainConfig::default()
+            };
+            c.agent.algorithm = alg;
+            let mut t = Trainer::new(c).unwrap();
+            // Past the first minibatch, so every step updates.
+            for _ in 0..10 {
+                t.run_episode().unwrap();
+            }
+            (alg, t)
+        })
+        .collect();
+    let mut gemm = f64::INFINITY;
+    let mut best = vec![f64::INFINITY; trainers.len()];
+    for r in 0..rounds {
+        let g = gemm_seconds(Duration::from_millis(500));
+        gemm = gemm.min(g);
+        let mut line = format!("round {r}: sgemm {:.1} GFLOP/s", GEMM_FLOP / g / 1e9);
+        for (i, (alg, t)) in trainers.iter_mut().enumerate() {
+            let s = step_seconds(t, Duration::from_millis(1500));
+            best[i] = best[i].min(s);
+            line += &format!(", {alg} {:.0} steps/s", 1.0 / s);
+        }
+        println!("{line}");
+    }
+    let rate = GEMM_FLOP / gemm;
+    let floor = GEMMS_PER_DDPG_UPDATE * gemm;
+    println!(
+        "sgemm 64x400x300 (faer, one thread), best round: {:.1} GFLOP/s, {:.1} us a product",
+        rate / 1e9,
+        gemm * 1e6
+    );
+    println!(
+        "DDPG floor (10 products an update): {:.3} ms a step, {:.0} steps/s",
+        floor * 1e3,
+        1.0 / floor
+    );
+    for ((alg, _), s) in trainers.iter().zip(&best) {
+        println!(
+            "{alg}: {:.3} ms a training step, {:.0} steps/s, {:.0} % of the DDPG floor's rate",
+            s * 1e3,
+            1.0 / s,
+            100.0 * floor / s
+        );
+    }
+}
