@@ -4,7 +4,9 @@ The paper (Methods, "Reinforcement learning framework"; docs/model.md section 5)
 (Lillicrap et al. 2015) in MATLAB: actor and critic with two hidden layers of 400 and 300 ReLU
 units (tanh actor output), discount 0.99, minibatch 64, experience buffer 10^4, target smoothing
 10^-3 every step, Ornstein-Uhlenbeck exploration noise with "variance" (scale) 0.3 and mean
-attraction 0.15, Adam, 5000 episodes of at most 30 stances. This script sets the same in SB3 and
+attraction 0.15, Adam, 5000 episodes of at most 30 stances. The networks see the Rust agent's
+observation, ``obs_scale = (1, 0, 1, 1)`` (the forward position hidden; with it in view DDPG finds
+the alternating gait and then loses it, docs/learning.md). This script sets the same in SB3 and
 is meant to show how the Python package plugs into the Python learning ecosystem; the Rust
 trainer (``benthic train``) is the project's reference implementation and is much faster.
 
@@ -42,6 +44,9 @@ def parse_args(argv=None):
     p.add_argument("--gamma", type=float, default=0.99, help="discount (paper: 0.8, 0.9, 0.99)")
     p.add_argument("--speed-weight", type=float, default=1.0, help="reward weight w_v (paper: 1:3, 1:1, 3:1)")
     p.add_argument("--progress-weight", type=float, default=1.0, help="reward weight w_d")
+    p.add_argument("--obs-scale", type=float, nargs=4, default=[1.0, 0.0, 1.0, 1.0],
+                   metavar=("X", "Y", "VX", "VY"),
+                   help="observation scale, as [agent] obs_scale (default 1 0 1 1: y hidden; 1 1 1 1: raw state)")
     p.add_argument("--out", type=pathlib.Path, default=pathlib.Path("sb3-ddpg"))
     p.add_argument("--device", default="cpu")
     return p.parse_args(argv)
@@ -57,7 +62,8 @@ def main(argv=None) -> int:
         print("this example needs stable-baselines3: pip install stable-baselines3", file=sys.stderr)
         return 2
 
-    env = gym.make("benthic/SkateWalk-v0", speed_weight=a.speed_weight, progress_weight=a.progress_weight)
+    env = gym.make("benthic/SkateWalk-v0", speed_weight=a.speed_weight, progress_weight=a.progress_weight,
+                   obs_scale=tuple(a.obs_scale))
     n = env.action_space.shape[0]
     noise = OrnsteinUhlenbeckActionNoise(mean=np.zeros(n), sigma=a.noise * np.ones(n), theta=0.15, dt=1.0)
     model = DDPG(

@@ -500,7 +500,8 @@ pub fn rollout(
 
 /// The paper's learning studies (`benthic study`, alias `sweep`): the 27 hyperparameter runs or
 /// the reward weightings, in parallel over runs, resumable, sharded, into the study folder `out`.
-/// Keywords: the study settings (`study`: `"hyperparameters"`, `"reward-weights"` or `"all"`;
+/// Keywords: the study settings (`study`: `"hyperparameters"`, `"reward-weights"`, `"all"` or
+/// `"algorithms"` (DDPG, TD3 and SAC, `runs_per_weighting` seeds each);
 /// `episodes`; `runs_per_weighting`; `base`, the train settings of every run as a dict), or
 /// `config` (a train TOML for `base`). With no `study` the study already in `out` is resumed.
 /// `shard="I/N"` runs one share of the runs; `threads` (default: all cores); `merge=[dirs]`

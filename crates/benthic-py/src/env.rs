@@ -4,14 +4,15 @@
 use crate::convert::{extract_f64, extract_leg, repr, value_err};
 use crate::walker::{footfalls, frame, sample, samples_dict, stance_dict, stances_dict};
 use benthic_model::engine::StepCommand;
-use benthic_rl::env::{Env, EnvConfig, Range, Scaling, StepResult};
+use benthic_rl::env::{scale_observation, Env, EnvConfig, Range, Scaling, StepResult};
 use numpy::ndarray::{Array1, Array2};
 use numpy::{IntoPyArray, PyArray1, PyArray2, PyArray3};
 use pyo3::prelude::*;
 use pyo3::types::{PyBool, PyDict, PyList, PyTuple};
 
-/// Every setting of `EnvConfig`, by its field name (the keys of the `[env]` TOML section).
-pub const SETTINGS: [&str; 8] = [
+/// Every setting of the environment: those of `EnvConfig` by their field names (the keys of the
+/// `[env]` TOML section), and `obs_scale`, the agent's observation scale (`[agent]`, same default).
+pub const SETTINGS: [&str; 9] = [
     "target_speed",
     "speed_weight",
     "progress_weight",
@@ -20,6 +21,7 @@ pub const SETTINGS: [&str; 8] = [
     "alpha0",
     "lateral_bound",
     "max_steps",
+    "obs_scale",
 ];
 
 /// Most environments in one vector.
@@ -85,12 +87,39 @@ fn parse_range(name: &str, v: &Bound<'_, PyAny>, default: Range) -> PyResult<Ran
     Err(what())
 }
 
-/// An `EnvConfig` from keyword arguments named as its fields; unknown names and bad values raise
-/// `ValueError` naming the value and what is allowed.
-pub fn config_from_kwargs(kwargs: Option<&Bound<'_, PyDict>>) -> PyResult<EnvConfig> {
+/// An observation scale from a sequence of four numbers, checked by the agent's own rule.
+fn parse_obs_scale(v: &Bound<'_, PyAny>) -> PyResult<[f64; 4]> {
+    let bad = || {
+        value_err(format!(
+            "invalid obs_scale = {}: expected four finite numbers (x, y, vx, vy)",
+            repr(v)
+        ))
+    };
+    if !(v.is_instance_of::<PyTuple>() || v.is_instance_of::<PyList>() || v.hasattr("__array__")?) {
+        return Err(bad());
+    }
+    let items: Vec<Bound<'_, PyAny>> = v.try_iter()?.collect::<PyResult<_>>()?;
+    if items.len() != 4 {
+        return Err(bad());
+    }
+    let mut out = [0.0; 4];
+    for (o, x) in out.iter_mut().zip(&items) {
+        if x.is_instance_of::<PyBool>() {
+            return Err(bad());
+        }
+        *o = x.extract::<f64>().map_err(|_| bad())?;
+    }
+    benthic_rl::env::check_obs_scale(&out).map_err(value_err)?;
+    Ok(out)
+}
+
+/// An `EnvConfig` and an observation scale from keyword arguments named as their fields; unknown
+/// names and bad values raise `ValueError` naming the value and what is allowed.
+pub fn config_from_kwargs(kwargs: Option<&Bound<'_, PyDict>>) -> PyResult<(EnvConfig, [f64; 4])> {
     let mut c = EnvConfig::default();
+    let mut scale = benthic_rl::env::DEFAULT_OBS_SCALE;
     let Some(kwargs) = kwargs else {
-        return Ok(c);
+        return Ok((c, scale));
     };
     for (k, v) in kwargs.iter() {
         let key: String = k.extract()?;
@@ -103,6 +132,7 @@ pub fn config_from_kwargs(kwargs: Option<&Bound<'_, PyDict>>) -> PyResult<EnvCon
             "torque" => c.torque = parse_range(&key, &v, c.torque)?,
             "omega" => c.omega = parse_range(&key, &v, c.omega)?,
             "alpha0" => c.alpha0 = parse_range(&key, &v, c.alpha0)?,
+            "obs_scale" => scale = parse_obs_scale(&v)?,
             "max_steps" => {
                 let bad = || {
                     value_err(format!(
@@ -125,7 +155,7 @@ pub fn config_from_kwargs(kwargs: Option<&Bound<'_, PyDict>>) -> PyResult<EnvCon
         }
     }
     c.validate().map_err(value_err)?;
-    Ok(c)
+    Ok((c, scale))
 }
 
 fn range_dict<'py>(py: Python<'py>, r: &Range) -> PyResult<Bound<'py, PyDict>> {
@@ -137,7 +167,11 @@ fn range_dict<'py>(py: Python<'py>, r: &Range) -> PyResult<Bound<'py, PyDict>> {
 }
 
 /// Every setting as a dict (accepted back as keyword arguments).
-pub fn config_dict<'py>(py: Python<'py>, c: &EnvConfig) -> PyResult<Bound<'py, PyDict>> {
+pub fn config_dict<'py>(
+    py: Python<'py>,
+    c: &EnvConfig,
+    obs_scale: &[f64; 4],
+) -> PyResult<Bound<'py, PyDict>> {
     let d = PyDict::new(py);
     d.set_item("target_speed", c.target_speed)?;
     d.set_item("speed_weight", c.speed_weight)?;
@@ -147,6 +181,7 @@ pub fn config_dict<'py>(py: Python<'py>, c: &EnvConfig) -> PyResult<Bound<'py, P
     d.set_item("alpha0", range_dict(py, &c.alpha0)?)?;
     d.set_item("lateral_bound", c.lateral_bound)?;
     d.set_item("max_steps", c.max_steps)?;
+    d.set_item("obs_scale", obs_scale.to_vec())?;
     Ok(d)
 }
 
@@ -166,11 +201,12 @@ fn action_of(py: Python<'_>, action: &Bound<'_, PyAny>) -> PyResult<[f64; 4]> {
     Ok([a[0], a[1], a[2], a[3]])
 }
 
-/// The Gymnasium `info` of a step: the physical command and the stance.
+/// The Gymnasium `info` of a step: the physical command, the stance and the unscaled state.
 fn info_dict<'py>(py: Python<'py>, r: &StepResult, steps: usize) -> PyResult<Bound<'py, PyDict>> {
     let c = r.stance.command;
     let d = PyDict::new(py);
     d.set_item("step", steps)?;
+    d.set_item("state", r.obs.to_vec())?;
     d.set_item("leg", c.leg.sign() as i64)?;
     d.set_item("torque", c.torque)?;
     d.set_item("omega", c.frequency)?;
@@ -198,37 +234,42 @@ type StepTuple<'py> = (
 
 /// The stepping environment of the paper on the shared engine: observation `(x, y, vx, vy)` of the
 /// centre of mass after each stance, action `(T, omega, alpha0, l)` in `[-1, 1]^4`, reward (eq. 8)
-/// `-w_v |vy - vT| + w_d dy (1 - T/Tmax)`. Keyword arguments are the `EnvConfig` settings.
+/// `-w_v |vy - vT| + w_d dy (1 - T/Tmax)`. Keyword arguments are the `EnvConfig` settings and
+/// `obs_scale`: the observation is `(x, y, vx, vy) * obs_scale`, by default `[1, 0, 1, 1]` (the
+/// forward position hidden, as the Rust agent sees it); `info["state"]` is the unscaled state.
 #[pyclass(name = "Env", module = "benthic._benthic")]
 pub struct PyEnv {
     pub inner: Env,
+    pub obs_scale: [f64; 4],
 }
 
 #[pymethods]
 impl PyEnv {
     /// `Env(**settings)`: `target_speed`, `speed_weight`, `progress_weight`, `torque`, `omega`,
     /// `alpha0` (ranges: `(lo, hi)`, `(lo, hi, "linear" | "log")` or a dict), `lateral_bound`,
-    /// `max_steps`.
+    /// `max_steps`, `obs_scale` (four numbers; default `[1, 0, 1, 1]`).
     #[new]
     #[pyo3(signature = (**kwargs))]
     fn new(kwargs: Option<&Bound<'_, PyDict>>) -> PyResult<Self> {
-        let c = config_from_kwargs(kwargs)?;
+        let (c, obs_scale) = config_from_kwargs(kwargs)?;
         Ok(PyEnv {
             inner: Env::new(c).map_err(value_err)?,
+            obs_scale,
         })
     }
 
     /// Every setting as a dict.
     #[getter]
     fn config<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
-        config_dict(py, &self.inner.config)
+        config_dict(py, &self.inner.config, &self.obs_scale)
     }
 
     /// Puts the body at the origin at rest; returns the observation. The dynamics are
     /// deterministic: `seed` is accepted for the Gymnasium interface.
     #[pyo3(signature = (seed = None))]
     fn reset<'py>(&mut self, py: Python<'py>, seed: Option<u64>) -> Bound<'py, PyArray1<f64>> {
-        obs_array(py, self.inner.reset(seed))
+        let o = self.inner.reset(seed);
+        obs_array(py, scale_observation(&o, &self.obs_scale))
     }
 
     /// One stance from an action in `[-1, 1]^4` (clipped): `(obs, reward, terminated, truncated,
@@ -288,9 +329,18 @@ impl PyEnv {
         Ok(obs_array(py, self.inner.config.action(&c)))
     }
 
-    /// The current observation.
+    /// The current observation (scaled by `obs_scale`).
     #[getter]
     fn observation<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        obs_array(
+            py,
+            scale_observation(&self.inner.observation(), &self.obs_scale),
+        )
+    }
+
+    /// The current unscaled state `(x, y, vx, vy)`.
+    #[getter]
+    fn state<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
         obs_array(py, self.inner.observation())
     }
 
@@ -348,7 +398,7 @@ impl PyEnv {
 impl PyEnv {
     fn result<'py>(&self, py: Python<'py>, r: &StepResult) -> PyResult<StepTuple<'py>> {
         Ok((
-            obs_array(py, r.obs),
+            obs_array(py, scale_observation(&r.obs, &self.obs_scale)),
             r.reward,
             r.terminated,
             r.truncated,
@@ -372,11 +422,17 @@ type VecStep<'py> = (
 pub struct PyVecEnv {
     envs: Vec<Env>,
     needs_reset: Vec<bool>,
+    obs_scale: [f64; 4],
 }
 
-fn obs_matrix<'py>(py: Python<'py>, rows: &[[f64; 4]]) -> Bound<'py, PyArray2<f64>> {
+fn obs_matrix<'py>(
+    py: Python<'py>,
+    rows: &[[f64; 4]],
+    scale: &[f64; 4],
+) -> Bound<'py, PyArray2<f64>> {
     let mut a = Array2::<f64>::zeros((rows.len(), 4));
     for (i, r) in rows.iter().enumerate() {
+        let r = scale_observation(r, scale);
         for k in 0..4 {
             a[[i, k]] = r[k];
         }
@@ -395,11 +451,12 @@ impl PyVecEnv {
                 "invalid num_envs = {num_envs}: expected 1 to {MAX_ENVS}"
             )));
         }
-        let c = config_from_kwargs(kwargs)?;
+        let (c, obs_scale) = config_from_kwargs(kwargs)?;
         let env = Env::new(c).map_err(value_err)?;
         Ok(PyVecEnv {
             envs: vec![env; num_envs],
             needs_reset: vec![false; num_envs],
+            obs_scale,
         })
     }
 
@@ -412,7 +469,7 @@ impl PyVecEnv {
     /// Every setting as a dict.
     #[getter]
     fn config<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
-        config_dict(py, &self.envs[0].config)
+        config_dict(py, &self.envs[0].config, &self.obs_scale)
     }
 
     /// Resets every environment; returns the `(num_envs, 4)` observations.
@@ -425,7 +482,7 @@ impl PyVecEnv {
             .map(|(i, e)| e.reset(seed.map(|s| s.wrapping_add(i as u64))))
             .collect();
         self.needs_reset.iter_mut().for_each(|r| *r = false);
-        obs_matrix(py, &obs)
+        obs_matrix(py, &obs, &self.obs_scale)
     }
 
     /// Steps every environment with a row of `actions` (`(num_envs, 4)` in `[-1, 1]`): returns
@@ -481,7 +538,7 @@ impl PyVecEnv {
         });
         let (obs, rew, term, trunc, reset) = out.map_err(value_err)?;
         Ok((
-            obs_matrix(py, &obs),
+            obs_matrix(py, &obs, &self.obs_scale),
             rew.into_pyarray(py),
             term.into_pyarray(py),
             trunc.into_pyarray(py),

@@ -59,6 +59,59 @@ def test_check_env_passes_cleanly():
     assert isinstance(env.unwrapped, SkateWalkEnv)
 
 
+def test_stable_baselines3_gets_float32_actions_and_a_symmetric_box():
+    # What SB3's checker (stable_baselines3.common.env_checker.check_env) warns about: an action
+    # space that is not float32 or not the symmetric [-1, 1]. SB3 itself (it needs torch) is
+    # checked by scripts/sb3_compare.py outside CI; here its two conditions.
+    env = gym.make("benthic/SkateWalk-v0").unwrapped
+    a = env.action_space
+    assert a.dtype == np.float32 and np.all(a.low == -1) and np.all(a.high == 1)
+    # float32 actions reach the engine exactly: the same step as from the float64 action.
+    rng = np.random.default_rng(4)
+    e64 = SkateWalkEnv()
+    e64.reset()
+    env.reset()
+    for _ in range(5):
+        act = rng.uniform(-1, 1, 4).astype(np.float32)
+        o32, r32, *_ = env.step(act)
+        o64, r64, *_ = e64.step(act.astype(np.float64))
+        assert np.array_equal(o32, o64) and r32 == r64 and o32.dtype == np.float64
+
+
+def test_stable_baselines3_checker_passes_when_installed():
+    sb3 = pytest.importorskip("stable_baselines3.common.env_checker")
+    no_warnings(sb3.check_env, gym.make("benthic/SkateWalk-v0").unwrapped)
+
+
+def test_observation_scale_is_the_agents():
+    # Default (1, 0, 1, 1), the Rust agent's obs_scale: y hidden, the raw state in info.
+    env = SkateWalkEnv()
+    assert env.settings["obs_scale"] == [1.0, 0.0, 1.0, 1.0]
+    raw = SkateWalkEnv(obs_scale=(1, 1, 1, 1))
+    half = SkateWalkEnv(obs_scale=[0.5, -2.0, 1.0, 0.0])
+    for e in (env, raw, half):
+        e.reset()
+    for i in range(6):
+        c = (0.3, 1.0, 2.25, 1 if i % 2 == 0 else -1)
+        o, r, *_, info = env.step_command(*c)
+        o_raw, r_raw, *_, info_raw = raw.step_command(*c)
+        o_half, *_ = half.step_command(*c)
+        assert r == r_raw and info["state"] == o_raw.tolist() == info_raw["state"]
+        assert o.tolist() == [o_raw[0], 0.0, o_raw[2], o_raw[3]]
+        assert o_half.tolist() == [0.5 * o_raw[0], -2.0 * o_raw[1], o_raw[2], 0.0]
+        assert o_raw[1] > 0.0 and np.array_equal(env.engine.state, o_raw)
+        for e, obs in ((env, o), (raw, o_raw), (half, o_half)):
+            assert e.observation_space.contains(obs) and np.array_equal(e.engine.observation, obs)
+    no_warnings(check_env, SkateWalkEnv(obs_scale=(1, 1, 1, 1)))
+    # The vector environment scales alike.
+    venv = SkateWalkVectorEnv(num_envs=2, obs_scale=(1, 1, 1, 1))
+    venv.reset()
+    vo, *_ = venv.step(np.tile(raw.engine.action(0.3, 1.0, 2.25, 1), (2, 1)))
+    assert vo[0, 1] > 0.0
+    vo, *_ = SkateWalkVectorEnv(num_envs=2).step(np.zeros((2, 4)))
+    assert np.all(vo[:, 1] == 0.0)
+
+
 def test_spaces_bound_every_observation():
     env = SkateWalkEnv()
     b = observation_bounds(env.settings)
@@ -102,7 +155,7 @@ def test_determinism_under_seeds():
 def test_steps_equal_the_rust_rollout(golden, golden_name, actions, settings):
     g = golden(golden_name)
     cmds = read_actions(actions)
-    env = SkateWalkEnv(**settings)
+    env = SkateWalkEnv(obs_scale=(1, 1, 1, 1), **settings)
     env.reset(seed=0)
     assert g["target_speed"] == env.settings["target_speed"]
     total = 0.0
@@ -119,7 +172,7 @@ def test_steps_equal_the_rust_rollout(golden, golden_name, actions, settings):
     assert total == pytest.approx(g["total_reward"], abs=1e-12)
     # The same episode from actions in [-1, 1] (the agent's view): equal to rounding of the
     # linear / log range maps.
-    env2 = SkateWalkEnv(**settings)
+    env2 = SkateWalkEnv(obs_scale=(1, 1, 1, 1), **settings)
     env2.reset()
     for row, c in zip(g["steps"], cmds):
         obs, r, *_ = env2.step(env2.engine.action(*c))
@@ -144,11 +197,12 @@ def test_steps_equal_the_live_cli(cli_json, golden_name, actions, settings):
     if settings:
         args += ["--config", "env_custom.toml"]
     g = cli_json(*args)
-    env = SkateWalkEnv(**settings)
+    env = SkateWalkEnv(**settings)  # the default obs_scale: the unscaled state in info
     env.reset()
     for row, c in zip(g["steps"], read_actions(actions)):
-        obs, r, *_ = env.step_command(*c)
-        assert obs.tolist() == [row["x"], row["y"], row["vx"], row["vy"]] and r == row["reward"]
+        obs, r, *_, info = env.step_command(*c)
+        assert info["state"] == [row["x"], row["y"], row["vx"], row["vy"]] and r == row["reward"]
+        assert obs.tolist() == [row["x"], 0.0, row["vx"], row["vy"]]
 
 
 def test_vector_env_equals_single_envs():
@@ -226,6 +280,10 @@ def test_render_rgb_array():
         ({"omega": {"lo": 0.0, "scaling": "log"}}, r"invalid omega range \[0, 1000\]"),
         ({"omega": {"low": 1.0}}, r"invalid omega key 'low': expected lo, hi or scaling"),
         ({"alpha0": (0.0, 4.0)}, r"invalid alpha0 range \[0, 4\]: expected within \[0, pi\]"),
+        ({"obs_scale": (1.0, 0.0, 1.0)}, r"invalid obs_scale = \(1.0, 0.0, 1.0\): expected four finite numbers"),
+        ({"obs_scale": 1.0}, r"invalid obs_scale = 1.0: expected four finite numbers"),
+        ({"obs_scale": (1.0, float("nan"), 1.0, 1.0)}, r"invalid obs_scale = \[1, NaN, 1, 1\]: expected four finite numbers in \[-1e6, 1e6\]"),
+        ({"obs_scale": (1.0, "y", 1.0, 1.0)}, r"invalid obs_scale = \(1.0, 'y', 1.0, 1.0\)"),
         ({"render_mode": "human"}, r"invalid render_mode = 'human': expected None or 'rgb_array'"),
         ({"render_size": (8, 8)}, r"invalid render_size = \(8, 8\)"),
     ],
@@ -263,3 +321,18 @@ def test_settings_round_trip():
     assert env.settings["omega"] == {"lo": 0.5, "hi": 50.0, "scaling": "log"}
     assert set(env.settings) == set(benthic.ENV_SETTINGS)
     assert SkateWalkEnv().settings["max_steps"] == 30
+
+
+def test_sb3_example_uses_the_agents_observation():
+    # examples/sb3_ddpg.py trains on the observation the Rust agent sees (it imports SB3 only
+    # in main, so its arguments are checked here without it).
+    import importlib.util
+    import pathlib
+
+    path = pathlib.Path(__file__).parent.parent / "examples" / "sb3_ddpg.py"
+    spec = importlib.util.spec_from_file_location("sb3_ddpg", path)
+    m = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(m)
+    a = m.parse_args([])
+    assert a.obs_scale == SkateWalkEnv().settings["obs_scale"] == [1.0, 0.0, 1.0, 1.0]
+    assert m.parse_args(["--obs-scale", "1", "1", "1", "1"]).obs_scale == [1.0] * 4

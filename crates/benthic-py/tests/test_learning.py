@@ -9,6 +9,7 @@ import numpy as np
 import pytest
 
 import benthic
+from benthic.envs import SkateWalkEnv
 from conftest import DATA
 from test_tasks import CLI, needs_cli, run_cli, same, without_files
 
@@ -123,3 +124,14 @@ def test_reproduce_list_and_an_item(tmp_path):
     r = benthic.reproduce(tmp_path / "py", only="fig3")
     assert (tmp_path / "py" / "index.md").read_text() == (tmp_path / "cli" / "index.md").read_text()
     assert r.entries and r.entries[0]["title"]
+
+
+def test_env_obs_scale_default_is_the_agents(tmp_path):
+    # The Gymnasium environment's obs_scale has the Rust agent's name and default ([agent] of
+    # the config.toml a run writes).
+    import tomllib
+
+    benthic.train(out=tmp_path, episodes=1, agent={"hidden": [8, 8]})
+    agent = tomllib.loads((tmp_path / "config.toml").read_text())["agent"]
+    assert agent["obs_scale"] == SkateWalkEnv().settings["obs_scale"] == [1.0, 0.0, 1.0, 1.0]
+    assert agent["algorithm"] == "ddpg"

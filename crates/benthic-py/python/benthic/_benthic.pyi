@@ -77,6 +77,7 @@ class EnvConfigDict(TypedDict):
     alpha0: RangeDict
     lateral_bound: float
     max_steps: int
+    obs_scale: List[float]
 
 class StateDict(TypedDict):
     time: float
@@ -102,6 +103,7 @@ class StanceDict(TypedDict):
 
 class StepInfo(TypedDict):
     step: int
+    state: List[float]
     leg: int
     torque: float
     omega: float
@@ -302,6 +304,7 @@ class Env:
         alpha0: RangeLike = ...,
         lateral_bound: float = ...,
         max_steps: int = ...,
+        obs_scale: Sequence[float] = ...,
     ) -> None: ...
     @property
     def config(self) -> EnvConfigDict: ...
@@ -314,6 +317,8 @@ class Env:
     def action(self, torque: float, omega: float, alpha0: float, leg: LegLike) -> FloatArray: ...
     @property
     def observation(self) -> FloatArray: ...
+    @property
+    def state(self) -> FloatArray: ...
     @property
     def steps(self) -> int: ...
     def stances(self) -> Dict[str, FloatArray]: ...
@@ -337,6 +342,7 @@ class VecEnv:
         alpha0: RangeLike = ...,
         lateral_bound: float = ...,
         max_steps: int = ...,
+        obs_scale: Sequence[float] = ...,
     ) -> None: ...
     @property
     def num_envs(self) -> int: ...

@@ -9,12 +9,21 @@ Importing this module registers
   ``gymnasium.make_vec("benthic/SkateWalk-v0", num_envs=64, vectorization_mode="vector_entry_point")``.
 
 The environment is the paper's (Methods, "Reinforcement learning framework"; docs/model.md section 5):
-observation ``(x, y, vx, vy)`` of the centre of mass after each stance (``m = L = 1``, at rest at
-the origin after ``reset``); action ``(T, omega, alpha0, l)`` in ``[-1, 1]^4``, mapped to
+observation ``(x, y, vx, vy) * obs_scale`` of the centre of mass after each stance (``m = L = 1``,
+at rest at the origin after ``reset``). ``obs_scale`` is the Rust agent's setting of the same name
+(``[agent]``) with the same default ``(1, 0, 1, 1)``: the forward position ``y`` is hidden, because
+with it in view DDPG finds the alternating gait and then loses it (docs/learning.md); pass
+``obs_scale=(1, 1, 1, 1)`` for the raw state, which ``info["state"]`` always holds. Action ``(T, omega, alpha0, l)`` in ``[-1, 1]^4``, mapped to
 ``T in [0, 1]``, ``omega in [1, 1000]``, ``alpha0 in [0, pi]``, ``l = sign`` (negative: left);
 reward ``-w_v |vy - vT| + w_d dy (1 - T/Tmax)``; ``terminated`` when ``|x|`` exceeds the lateral
 bound, ``truncated`` after ``max_steps`` stances. Every ``EnvConfig`` setting is a keyword
 argument (see :data:`benthic.ENV_SETTINGS`); unknown keywords and bad values raise ``ValueError``.
+
+The action space is ``float32``: Stable-Baselines3's policies and replay buffers are ``float32`` (its
+checker warns on a ``float64`` action space), the Rust agent's actor is ``float32`` too, and every
+``float32`` is exactly a ``float64``, so the engine gets the same command either way. Observations
+stay ``float64``: ``y`` grows to about 60 leg lengths over an episode and ``float32`` would round
+the state that the engine computes in ``float64``.
 """
 
 from __future__ import annotations
@@ -57,17 +66,18 @@ def observation_bounds(config: dict) -> np.ndarray:
     these settings (``m = L = 1``): ``|x| <= lateral_bound + 2`` (the step that leaves the bound
     starts inside it; foot and body are each within a leg length), ``|y| <= 2 max_steps`` (a stance
     moves the body along a chord of its unit circle), ``|v| <= max_steps Tmax / omega_min`` (an
-    impact never adds speed; a stance adds at most ``T / omega``)."""
+    impact never adds speed; a stance adds at most ``T / omega``), each times ``|obs_scale|``."""
     n = float(config["max_steps"])
     v = n * config["torque"]["hi"] / config["omega"]["lo"]
     b = np.array([config["lateral_bound"] + 2.0, 2.0 * n, v, v], dtype=np.float64)
+    b = b * np.abs(np.asarray(config.get("obs_scale", (1.0, 1.0, 1.0, 1.0)), dtype=np.float64))
     return b * (1.0 + 1e-9) + 1e-9
 
 
 def _spaces(config: dict) -> Tuple[spaces.Box, spaces.Box]:
     b = observation_bounds(config)
     obs = spaces.Box(low=-b, high=b, shape=(4,), dtype=np.float64)
-    act = spaces.Box(low=-1.0, high=1.0, shape=(4,), dtype=np.float64)
+    act = spaces.Box(low=-1.0, high=1.0, shape=(4,), dtype=np.float32)
     return obs, act
 
 
@@ -81,7 +91,8 @@ class SkateWalkEnv(gym.Env):
         render_size: ``(width, height)`` of rendered frames in pixels.
         **settings: ``target_speed``, ``speed_weight``, ``progress_weight``, ``torque``,
             ``omega``, ``alpha0`` (ranges ``(lo, hi)``, ``(lo, hi, "linear" | "log")`` or dicts
-            ``{"lo", "hi", "scaling"}``), ``lateral_bound``, ``max_steps``.
+            ``{"lo", "hi", "scaling"}``), ``lateral_bound``, ``max_steps``, ``obs_scale`` (four
+            numbers, default ``(1, 0, 1, 1)``: the observation is the state times it).
     """
 
     metadata = {"render_modes": list(RENDER_MODES), "render_fps": 4}
