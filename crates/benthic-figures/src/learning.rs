@@ -184,12 +184,8 @@ impl Figure for ControlsFigure {
         DB::ErrorType: 'static,
     {
         let (top, rest) = root.split_vertically(30);
-        top.draw(&Text::new(
-            self.title.clone(),
-            (20, 5),
-            plot::text_font(),
-        ))
-        .map_err(perr)?;
+        top.draw(&Text::new(self.title.clone(), (20, 5), plot::text_font()))
+            .map_err(perr)?;
         let areas = rest.split_evenly((4, 1));
         let n = self.rows.len().max(2) as f64 + 0.5;
         // The environment's units: m, L and its time unit τ (the paper's Tmax = 1).

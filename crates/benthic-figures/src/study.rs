@@ -94,12 +94,8 @@ impl Figure for CurvesFigure {
         DB::ErrorType: 'static,
     {
         let (top, rest) = root.split_vertically(40);
-        top.draw(&Text::new(
-            self.title.clone(),
-            (15, 12),
-            plot::text_font(),
-        ))
-        .map_err(perr)?;
+        top.draw(&Text::new(self.title.clone(), (15, 12), plot::text_font()))
+            .map_err(perr)?;
         let areas = rest.split_evenly((self.rows(), self.cols));
         let yr = plot::padded(self.y.0, self.y.1, 0.05);
         for (area, (label, pts, conv, gait)) in areas.iter().zip(&self.panels) {
@@ -272,8 +268,12 @@ impl Figure for TableFigure<'_> {
                 STABLE.stroke_width(1),
             ))
             .map_err(perr)?;
-            root.draw(&Text::new(name.to_string(), (lx + 30, ly + 2), plot::text_font()))
-                .map_err(perr)?;
+            root.draw(&Text::new(
+                name.to_string(),
+                (lx + 30, ly + 2),
+                plot::text_font(),
+            ))
+            .map_err(perr)?;
         }
         Ok(())
     }

@@ -27,7 +27,8 @@ pub struct RobotResult {
     pub snapshots: Vec<(f64, Trial)>,
     /// Every trial with a measured speed, as Fig. 6C plots it.
     pub points: Vec<TrialPoint>,
-    /// The speed that separates the gaits: the model's lower fold (the fastest slow gait).
+    /// The speed that separates the gaits: halfway between the model's lower fold (the fastest
+    /// slow gait) and its zero-cost fold, the two ends of the unstable branch.
     pub fast_threshold: f64,
 }
 
@@ -103,17 +104,26 @@ pub fn run_with(c: &RobotSettings, progress: &dyn Progress) -> Result<RobotResul
         &StepMap::ideal(a0, 0.0)?,
         &DiagramSettings::gamma(gamma_max, 3.0),
     )?;
-    let fast_threshold = model
-        .special_of(SpecialKind::Fold)
-        .iter()
-        .filter(|s| s.point.period == 1)
-        .map(|s| s.point.v)
-        .fold(f64::NAN, f64::max);
-    // Without a fold (no bistability) every speed counts as fast.
-    let fast_threshold = if fast_threshold.is_finite() {
-        fast_threshold
-    } else {
-        0.0
+    // Between the gaits: halfway along the unstable branch, from the lower fold (the fastest
+    // slow gait) to the zero-cost fold. Past the fold a trial from rest lingers near the fold's
+    // speed for many steps before it accelerates: that is not yet the fast gait.
+    let fold_speed = |kind: SpecialKind| {
+        model
+            .special_of(kind)
+            .iter()
+            .filter(|s| s.point.period == 1)
+            .map(|s| s.point.v)
+            .fold(f64::NAN, f64::max)
+    };
+    let (lower, upper) = (
+        fold_speed(SpecialKind::Fold),
+        fold_speed(SpecialKind::ZeroCostFold),
+    );
+    let fast_threshold = match (lower.is_finite(), upper.is_finite()) {
+        (true, true) => 0.5 * (lower + upper),
+        (true, false) => 2.0 * lower,
+        // Without a fold (no bistability) every speed counts as fast.
+        _ => 0.0,
     };
     let points: Vec<TrialPoint> = experiment
         .trials
