@@ -449,8 +449,9 @@ impl Figure for SnapshotFigure<'_> {
             let scene = WalkerScene::of_simulation(self.sim, idx, true);
             scene.draw(&mut chart)?;
             if k == 0 {
-                let mut notes: Vec<(String, (f64, f64), (i32, i32))> =
-                    vec![("m, I".into(), scene.body, (12, -24))];
+                // Each annotation: its text, the point it names and its offset in pixels.
+                type Note = (String, (f64, f64), (i32, i32));
+                let mut notes: Vec<Note> = vec![("m, I".into(), scene.body, (12, -24))];
                 if let Some((_, foot)) = scene.stance {
                     let mid = (0.5 * (scene.body.0 + foot.0), 0.5 * (scene.body.1 + foot.1));
                     notes.push(("L".into(), mid, (10, -6)));
