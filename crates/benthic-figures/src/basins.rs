@@ -156,7 +156,7 @@ impl Figure for BasinFigure<'_> {
                 .caption(title, plot::axis_font())
                 .x_label_area_size(50)
                 .y_label_area_size(65)
-                .build_cartesian_2d(g0..g1, v0..v1)
+                .build_cartesian_2d(plot::axis(g0..g1)?, plot::axis(v0..v1)?)
                 .map_err(perr)?;
             chart
                 .configure_mesh()

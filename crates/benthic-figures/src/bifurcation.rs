@@ -165,7 +165,10 @@ impl Figure for DiagramFigure {
             .margin_bottom(plot::MARGIN / 2)
             .x_label_area_size(plot::X_AREA)
             .y_label_area_size(plot::Y_AREA)
-            .build_cartesian_2d(self.x_range.0..self.x_range.1, self.y_range.0..self.top())
+            .build_cartesian_2d(
+                plot::axis(self.x_range.0..self.x_range.1)?,
+                plot::axis(self.y_range.0..self.top())?,
+            )
             .map_err(perr)?;
         plot::axes(&mut chart, &self.x_label, "fixed-point speed v* / (ω L)")?;
         for (stable, pts) in &self.curves {

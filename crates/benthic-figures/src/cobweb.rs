@@ -96,7 +96,7 @@ impl Figure for CobwebFigure {
             .margin(plot::MARGIN)
             .x_label_area_size(plot::X_AREA)
             .y_label_area_size(plot::Y_AREA)
-            .build_cartesian_2d(0.0..self.v_max, 0.0..top * 1.02)
+            .build_cartesian_2d(plot::axis(0.0..self.v_max)?, plot::axis(0.0..top * 1.02)?)
             .map_err(perr)?;
         plot::axes(
             &mut chart,

@@ -73,7 +73,7 @@ impl Figure for PathFigure {
             .caption(&self.title, plot::axis_font())
             .x_label_area_size(50)
             .y_label_area_size(60)
-            .build_cartesian_2d(xr, yr)
+            .build_cartesian_2d(plot::axis(xr)?, plot::axis(yr)?)
             .map_err(perr)?;
         chart
             .configure_mesh()
@@ -181,7 +181,10 @@ impl Figure for AngleFigure {
             .caption(&self.title, plot::axis_font())
             .x_label_area_size(50)
             .y_label_area_size(65)
-            .build_cartesian_2d(t0..t1, (a0 - 0.05 * (a1 - a0))..top)
+            .build_cartesian_2d(
+                plot::axis(t0..t1)?,
+                plot::axis((a0 - 0.05 * (a1 - a0))..top)?,
+            )
             .map_err(perr)?;
         chart
             .configure_mesh()
@@ -251,7 +254,10 @@ impl Figure for AngleFigure {
             .margin(6)
             .x_label_area_size(32)
             .y_label_area_size(45)
-            .build_cartesian_2d(t0..t1, (s0.min(self.v_star) * 0.95)..(s1 * 1.05))
+            .build_cartesian_2d(
+                plot::axis(t0..t1)?,
+                plot::axis((s0.min(self.v_star) * 0.95)..(s1 * 1.05))?,
+            )
             .map_err(perr)?;
         ic.configure_mesh()
             .disable_mesh()

@@ -63,7 +63,7 @@ impl Figure for CurveFigure {
             .margin(plot::MARGIN)
             .x_label_area_size(plot::X_AREA)
             .y_label_area_size(plot::Y_AREA)
-            .build_cartesian_2d(0.0..n, plot::padded(lo, hi, 0.05))
+            .build_cartesian_2d(plot::axis(0.0..n)?, plot::axis(plot::padded(lo, hi, 0.05))?)
             .map_err(perr)?;
         plot::axes_with(
             &mut chart,
@@ -156,7 +156,7 @@ impl Figure for PathsFigure {
                 )
                 .x_label_area_size(plot::X_AREA_SMALL)
                 .y_label_area_size(plot::Y_AREA_SMALL)
-                .build_cartesian_2d(xr, yr)
+                .build_cartesian_2d(plot::axis(xr)?, plot::axis(yr)?)
                 .map_err(perr)?;
             plot::axes_with(&mut chart, "x / L", "y / L", &plot::tick, &plot::tick, true)?;
             chart
@@ -219,7 +219,7 @@ impl Figure for ControlsFigure {
                 .margin_right(plot::MARGIN)
                 .x_label_area_size(x_area)
                 .y_label_area_size(plot::Y_AREA + 20)
-                .build_cartesian_2d(0.5..n, range)
+                .build_cartesian_2d(plot::axis(0.5..n)?, plot::axis(range)?)
                 .map_err(perr)?;
             chart
                 .configure_mesh()

@@ -38,7 +38,10 @@ impl Figure for OrbitFigure<'_> {
             )
             .x_label_area_size(40)
             .y_label_area_size(70)
-            .build_cartesian_2d(g0..g1, 0.0..(1.32 * vmax).max(0.1))
+            .build_cartesian_2d(
+                plot::axis(g0..g1)?,
+                plot::axis(0.0..(1.32 * vmax).max(0.1))?,
+            )
             .map_err(perr)?;
         chart
             .configure_mesh()
@@ -131,7 +134,7 @@ impl Figure for OrbitFigure<'_> {
             .margin(15)
             .x_label_area_size(50)
             .y_label_area_size(70)
-            .build_cartesian_2d(g0..g1, lmin..(lmax + 0.1))
+            .build_cartesian_2d(plot::axis(g0..g1)?, plot::axis(lmin..(lmax + 0.1))?)
             .map_err(perr)?;
         lc.configure_mesh()
             .disable_mesh()

@@ -180,7 +180,7 @@ impl Figure for Fig6c {
             .margin_left(plot::MARGIN)
             .x_label_area_size(plot::X_AREA)
             .y_label_area_size(plot::Y_AREA)
-            .build_cartesian_2d(x0..x1, 0.0..self.v_top)
+            .build_cartesian_2d(plot::axis(x0..x1)?, plot::axis(0.0..self.v_top)?)
             .map_err(perr)?;
         plot::axes(&mut chart, "γ = T / (ω² L² m), applied", "speed v / (ω L)")?;
         let (b0, b1) = skate_band();
@@ -287,7 +287,7 @@ impl Fig6c {
                 .caption(&t.label, plot::small_font())
                 .x_label_area_size(plot::X_AREA_SMALL)
                 .y_label_area_size(plot::Y_AREA_SMALL)
-                .build_cartesian_2d(xr.clone(), yr.clone())
+                .build_cartesian_2d(plot::axis(xr.clone())?, plot::axis(yr.clone())?)
                 .map_err(perr)?;
             plot::axes_with(
                 &mut ch,
@@ -397,7 +397,7 @@ impl Figure for Fig6b {
                 .caption(label, plot::text_font())
                 .x_label_area_size(plot::X_AREA)
                 .y_label_area_size(plot::Y_AREA)
-                .build_cartesian_2d(xr.clone(), yr.clone())
+                .build_cartesian_2d(plot::axis(xr.clone())?, plot::axis(yr.clone())?)
                 .map_err(perr)?;
             plot::axes(&mut ch, "along the rod (cm)", "across (cm)")?;
             // Snapshots every few stances: body, stance leg to its contact, swing leg forward.

@@ -158,7 +158,9 @@ impl Figure for TrajectoryFigure {
             if !label.is_empty() {
                 b.caption(label, plot::text_font());
             }
-            let mut chart = b.build_cartesian_2d(xr, yr).map_err(perr)?;
+            let mut chart = b
+                .build_cartesian_2d(plot::axis(xr)?, plot::axis(yr)?)
+                .map_err(perr)?;
             plot::axes(&mut chart, "forward position y / L", "lateral x / L")?;
             chart
                 .draw_series(LineSeries::new(
@@ -244,7 +246,10 @@ impl Figure for LegAngleFigure {
             .margin(plot::MARGIN)
             .x_label_area_size(plot::X_AREA)
             .y_label_area_size(plot::Y_AREA)
-            .build_cartesian_2d(0.0..t1, plot::padded(lo, hi, 0.05))
+            .build_cartesian_2d(
+                plot::axis(0.0..t1)?,
+                plot::axis(plot::padded(lo, hi, 0.05))?,
+            )
             .map_err(perr)?;
         plot::axes(&mut chart, "time ω t", "leg angle α (rad)")?;
         for (data, colour) in [(&self.left, plot::LEFT), (&self.right, plot::RIGHT)] {
@@ -266,7 +271,7 @@ impl Figure for LegAngleFigure {
             .margin(plot::MARGIN)
             .x_label_area_size(plot::X_AREA)
             .y_label_area_size(plot::Y_AREA)
-            .build_cartesian_2d(0.0..t1, vr)
+            .build_cartesian_2d(plot::axis(0.0..t1)?, plot::axis(vr)?)
             .map_err(perr)?;
         plot::axes(&mut chart, "time ω t", "speed v / (ω L)")?;
         chart
@@ -345,7 +350,7 @@ impl Figure for EnergyFigure {
             .margin(15)
             .x_label_area_size(50)
             .y_label_area_size(60)
-            .build_cartesian_2d(0.0..t1, 0.0..(hi * 1.1).max(1e-6))
+            .build_cartesian_2d(plot::axis(0.0..t1)?, plot::axis(0.0..(hi * 1.1).max(1e-6))?)
             .map_err(perr)?;
         chart
             .configure_mesh()
@@ -436,7 +441,7 @@ impl Figure for SnapshotFigure<'_> {
                 )
                 .x_label_area_size(plot::X_AREA_SMALL)
                 .y_label_area_size(plot::Y_AREA_SMALL)
-                .build_cartesian_2d(xr, yr)
+                .build_cartesian_2d(plot::axis(xr)?, plot::axis(yr)?)
                 .map_err(perr)?;
             plot::axes_with(
                 &mut chart,
@@ -601,7 +606,7 @@ impl Figure for ImpactFigure {
             .margin(plot::MARGIN)
             .x_label_area_size(plot::X_AREA)
             .y_label_area_size(plot::Y_AREA)
-            .build_cartesian_2d(xr, yr)
+            .build_cartesian_2d(plot::axis(xr)?, plot::axis(yr)?)
             .map_err(perr)?;
         plot::axes(&mut chart, "lateral x / L", "forward y / L")?;
         // The line perpendicular to the new leg through the body: where v⁺ must lie.

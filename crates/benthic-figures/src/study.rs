@@ -108,7 +108,10 @@ impl Figure for CurvesFigure {
                 )
                 .x_label_area_size(plot::X_AREA_SMALL)
                 .y_label_area_size(plot::Y_AREA_SMALL)
-                .build_cartesian_2d(0.0..self.episodes.max(2) as f64, yr.clone())
+                .build_cartesian_2d(
+                    plot::axis(0.0..self.episodes.max(2) as f64)?,
+                    plot::axis(yr.clone())?,
+                )
                 .map_err(perr)?;
             chart
                 .configure_mesh()

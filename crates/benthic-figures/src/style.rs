@@ -483,6 +483,43 @@ where
         .map_err(perr)
 }
 
+/// The largest coordinate an axis may reach. Plotters' tick search does not end on ranges near
+/// `f64::MAX`, so a figure of absurd data is refused here rather than hanging; no quantity of the
+/// model (nondimensional speeds, angles, positions in leg lengths, episodes) comes near it.
+pub const AXIS_LIMIT: f64 = 1e12;
+
+/// Every axis range passes here before a chart is built: a non-finite or absurd range is an error
+/// naming it, and an empty one (all data equal) is widened so that ticks can be placed.
+///
+/// ```
+/// use benthic_figures::style::axis;
+/// assert_eq!(axis(0.0..2.0).unwrap(), 0.0..2.0);
+/// assert!(axis(0.0..f64::INFINITY).is_err());
+/// assert!(axis(-1e300..1e300).is_err());
+/// let r = axis(3.0..3.0).unwrap();
+/// assert!(r.start < 3.0 && r.end > 3.0);
+/// ```
+pub fn axis(r: std::ops::Range<f64>) -> Result<std::ops::Range<f64>> {
+    let (a, b) = (r.start, r.end);
+    let refuse = |why: &str| FigureError::Data {
+        what: "a figure",
+        why: format!("axis range {a}..{b} {why}"),
+    };
+    if !a.is_finite() || !b.is_finite() {
+        return Err(refuse("is not finite"));
+    }
+    let size = a.abs().max(b.abs());
+    if size > AXIS_LIMIT {
+        return Err(refuse(&format!("exceeds ±{AXIS_LIMIT:e}")));
+    }
+    // Ticks need a span that is not lost in the ends' rounding.
+    if (b - a).abs() <= 1e-9 * size || a == b {
+        let half = if size > 0.0 { 1e-6 * size } else { 1.0 };
+        return Ok((a.min(b) - half)..(a.max(b) + half));
+    }
+    Ok(r)
+}
+
 /// Axis ranges with a margin.
 pub fn padded(lo: f64, hi: f64, frac: f64) -> std::ops::Range<f64> {
     let span = (hi - lo).abs().max(1e-9);

@@ -179,7 +179,10 @@ impl Figure for RegimeFigure {
             .caption(&self.title, plot::axis_font())
             .x_label_area_size(55)
             .y_label_area_size(70)
-            .build_cartesian_2d(h.x_range.0..h.x_range.1, h.y_range.0..h.y_range.1)
+            .build_cartesian_2d(
+                plot::axis(h.x_range.0..h.x_range.1)?,
+                plot::axis(h.y_range.0..h.y_range.1)?,
+            )
             .map_err(perr)?;
         chart
             .configure_mesh()

@@ -250,8 +250,8 @@ impl crate::Figure for WalkerFrame {
             .x_label_area_size(30)
             .y_label_area_size(40)
             .build_cartesian_2d(
-                self.x_range.0..self.x_range.1,
-                self.y_range.0..self.y_range.1,
+                plot::axis(self.x_range.0..self.x_range.1)?,
+                plot::axis(self.y_range.0..self.y_range.1)?,
             )
             .map_err(perr)?;
         chart
