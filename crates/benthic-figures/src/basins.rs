@@ -48,7 +48,7 @@ where
     }
     area.draw(&Rectangle::new(
         [(8, top), (26, bottom)],
-        STABLE.stroke_width(1),
+        STABLE.stroke_width(plot::THIN),
     ))
     .map_err(perr)?;
     let mut ticks = vec![0u32];
@@ -152,10 +152,10 @@ impl Figure for BasinFigure<'_> {
             let (g0, g1) = (r.gammas[0], *r.gammas.last().unwrap());
             let (v0, v1) = (r.v0s[0], *r.v0s.last().unwrap());
             let mut chart = ChartBuilder::on(panel)
-                .margin(15)
+                .margin(plot::MARGIN)
                 .caption(title, plot::axis_font())
-                .x_label_area_size(50)
-                .y_label_area_size(65)
+                .x_label_area_size(plot::X_AREA)
+                .y_label_area_size(plot::Y_AREA)
                 .build_cartesian_2d(plot::axis(g0..g1)?, plot::axis(v0..v1)?)
                 .map_err(perr)?;
             chart
@@ -189,13 +189,13 @@ impl Figure for BasinFigure<'_> {
                 chart
                     .draw_series(LineSeries::new(
                         th.iter().map(|t| (t.gamma, t.fast)),
-                        STABLE.stroke_width(2),
+                        STABLE.stroke_width(plot::LINE),
                     ))
                     .map_err(perr)?;
                 chart
                     .draw_series(LineSeries::new(
                         th.iter().map(|t| (t.gamma, t.slow)),
-                        STABLE.stroke_width(2),
+                        STABLE.stroke_width(plot::LINE),
                     ))
                     .map_err(perr)?;
             }

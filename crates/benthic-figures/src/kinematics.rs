@@ -63,16 +63,21 @@ impl Figure for PathFigure {
             y0 = y0.min(y);
             y1 = y1.max(y);
         }
+        let root = root.titled(&self.title, plot::title_font()).map_err(perr)?;
+        let mut legend = plot::Legend::new();
+        legend.push(plot::Mark::Line(STABLE), "pelvis");
+        legend.push(plot::Mark::Ring(plot::LEFT), "left footfalls");
+        legend.push(plot::Mark::Ring(plot::RIGHT), "right footfalls");
+        let root = plot::legend_strip(&root, &legend)?;
         let xr = plot::padded(x0, x1, 0.03);
         // Equal scales: the plotting area is about 900 x 250 px.
         let half = 0.5 * (xr.end - xr.start) * 250.0 / 900.0;
         let ym = 0.5 * (y0 + y1);
         let yr = (ym - half.max(0.6 * (y1 - y0)))..(ym + half.max(0.6 * (y1 - y0)));
-        let mut chart = ChartBuilder::on(root)
-            .margin(20)
-            .caption(&self.title, plot::axis_font())
-            .x_label_area_size(50)
-            .y_label_area_size(60)
+        let mut chart = ChartBuilder::on(&root)
+            .margin(plot::MARGIN)
+            .x_label_area_size(plot::X_AREA)
+            .y_label_area_size(plot::Y_AREA)
             .build_cartesian_2d(plot::axis(xr)?, plot::axis(yr)?)
             .map_err(perr)?;
         chart
@@ -89,30 +94,23 @@ impl Figure for PathFigure {
         chart
             .draw_series(LineSeries::new(
                 self.path.iter().copied(),
-                plot::line(STABLE, 2),
+                plot::line(STABLE, plot::LINE),
             ))
-            .map_err(perr)?
-            .label("pelvis")
-            .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], STABLE.stroke_width(2)));
+            .map_err(perr)?;
         chart
             .draw_series(
                 self.left
                     .iter()
-                    .map(|&p| Circle::new(p, 6, plot::LEFT.stroke_width(2))),
+                    .map(|&p| Circle::new(p, plot::MARKER, plot::LEFT.stroke_width(plot::LINE))),
             )
-            .map_err(perr)?
-            .label("left footfalls")
-            .legend(|(x, y)| Circle::new((x + 10, y), 6, plot::LEFT.stroke_width(2)));
+            .map_err(perr)?;
         chart
             .draw_series(
                 self.right
                     .iter()
-                    .map(|&p| Circle::new(p, 6, plot::RIGHT.stroke_width(2))),
+                    .map(|&p| Circle::new(p, plot::MARKER, plot::RIGHT.stroke_width(plot::LINE))),
             )
-            .map_err(perr)?
-            .label("right footfalls")
-            .legend(|(x, y)| Circle::new((x + 10, y), 6, plot::RIGHT.stroke_width(2)));
-        plot::draw_legend(&mut chart, SeriesLabelPosition::UpperLeft, 14)?;
+            .map_err(perr)?;
         Ok(())
     }
 }
@@ -174,13 +172,21 @@ impl Figure for AngleFigure {
             let (_, _, b0, b1) = range_of(&self.right);
             (t0, t1, a0.min(b0), a1.max(b1))
         };
+        let root = root.titled(&self.title, plot::title_font()).map_err(perr)?;
+        let mut legend = plot::Legend::new();
+        plot::leg_legend(&mut legend);
+        legend.push(
+            plot::Mark::Dashed(STABLE),
+            format!("mean placement angle α₀ = {}", plot::num(self.alpha0, 2)),
+        );
+        legend.push(plot::Mark::Dashed(MUTED), "window of the table");
+        let root = plot::legend_strip(&root, &legend)?;
         // Head room above the curves for the inset.
         let top = a1 + 0.9 * (a1 - a0);
-        let mut chart = ChartBuilder::on(root)
-            .margin(20)
-            .caption(&self.title, plot::axis_font())
-            .x_label_area_size(50)
-            .y_label_area_size(65)
+        let mut chart = ChartBuilder::on(&root)
+            .margin(plot::MARGIN)
+            .x_label_area_size(plot::X_AREA)
+            .y_label_area_size(plot::Y_AREA)
             .build_cartesian_2d(
                 plot::axis(t0..t1)?,
                 plot::axis((a0 - 0.05 * (a1 - a0))..top)?,
@@ -199,49 +205,26 @@ impl Figure for AngleFigure {
             .map_err(perr)?;
         let (w0, w1) = self.window;
         for wx in [w0, w1] {
-            chart
-                .draw_series(DashedLineSeries::new(
-                    vec![(wx, a0), (wx, a1)],
-                    4,
-                    4,
-                    MUTED.stroke_width(1),
-                ))
-                .map_err(perr)?;
+            plot::dashed(&mut chart, &[(wx, a0), (wx, a1)], MUTED, plot::THIN)?;
         }
         chart
             .draw_series(LineSeries::new(
                 self.left.iter().copied(),
-                plot::line(plot::LEFT, 2),
+                plot::line(plot::LEFT, plot::LINE),
             ))
-            .map_err(perr)?
-            .label("left")
-            .legend(|(x, y)| {
-                PathElement::new(vec![(x, y), (x + 20, y)], plot::LEFT.stroke_width(2))
-            });
+            .map_err(perr)?;
         chart
             .draw_series(LineSeries::new(
                 self.right.iter().copied(),
-                plot::line(plot::RIGHT, 2),
+                plot::line(plot::RIGHT, plot::LINE),
             ))
-            .map_err(perr)?
-            .label("right")
-            .legend(|(x, y)| {
-                PathElement::new(vec![(x, y), (x + 20, y)], plot::RIGHT.stroke_width(2))
-            });
-        chart
-            .draw_series(DashedLineSeries::new(
-                vec![(t0, self.alpha0), (t1, self.alpha0)],
-                8,
-                5,
-                STABLE.stroke_width(2),
-            ))
-            .map_err(perr)?
-            .label(format!(
-                "mean placement angle α₀ = {}",
-                plot::num(self.alpha0, 2)
-            ))
-            .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], STABLE.stroke_width(2)));
-        plot::draw_legend(&mut chart, SeriesLabelPosition::UpperLeft, 14)?;
+            .map_err(perr)?;
+        plot::dashed(
+            &mut chart,
+            &[(t0, self.alpha0), (t1, self.alpha0)],
+            STABLE,
+            plot::LINE,
+        )?;
         // Inset: speed with v*.
         let (w, h) = root.dim_in_pixel();
         let inset = root.clone().shrink(
@@ -251,9 +234,9 @@ impl Figure for AngleFigure {
         inset.fill(&plot::PAPER).map_err(perr)?;
         let (_, _, s0, s1) = range_of(&self.speed);
         let mut ic = ChartBuilder::on(&inset)
-            .margin(6)
-            .x_label_area_size(32)
-            .y_label_area_size(45)
+            .margin(plot::MARGIN_INSET)
+            .x_label_area_size(plot::X_AREA_SMALL)
+            .y_label_area_size(plot::Y_AREA_SMALL)
             .build_cartesian_2d(
                 plot::axis(t0..t1)?,
                 plot::axis((s0.min(self.v_star) * 0.95)..(s1 * 1.05))?,
@@ -271,16 +254,15 @@ impl Figure for AngleFigure {
             .map_err(perr)?;
         ic.draw_series(LineSeries::new(
             self.speed.iter().copied(),
-            plot::line(STABLE, 1),
+            plot::line(STABLE, plot::THIN),
         ))
         .map_err(perr)?;
-        ic.draw_series(DashedLineSeries::new(
-            vec![(t0, self.v_star), (t1, self.v_star)],
-            6,
-            4,
-            ACCENT.stroke_width(2),
-        ))
-        .map_err(perr)?;
+        plot::dashed(
+            &mut ic,
+            &[(t0, self.v_star), (t1, self.v_star)],
+            ACCENT,
+            plot::LINE,
+        )?;
         ic.draw_series(std::iter::once(
             EmptyElement::at((t0 + 0.7 * (t1 - t0), self.v_star))
                 + Text::new(
@@ -299,7 +281,7 @@ impl Figure for AngleFigure {
                         inset.dim_in_pixel().1 as i32 - 1,
                     ),
                 ],
-                STABLE.stroke_width(1),
+                STABLE.stroke_width(plot::THIN),
             ))
             .map_err(perr)?;
         Ok(())

@@ -149,7 +149,7 @@ impl Figure for PathsFigure {
             );
             let (xr, yr) = plot::equal_ranges(xr, yr, inner);
             let mut chart = ChartBuilder::on(area)
-                .margin(10)
+                .margin(plot::MARGIN)
                 .caption(
                     title.replace("reward -", "reward \u{2212}"),
                     plot::small_font(),
@@ -160,11 +160,18 @@ impl Figure for PathsFigure {
                 .map_err(perr)?;
             plot::axes_with(&mut chart, "x / L", "y / L", &plot::tick, &plot::tick, true)?;
             chart
-                .draw_series(LineSeries::new(path.iter().copied(), plot::line(STABLE, 2)))
+                .draw_series(LineSeries::new(
+                    path.iter().copied(),
+                    plot::line(STABLE, plot::LINE),
+                ))
                 .map_err(perr)?;
             chart
                 .draw_series(feet.iter().map(|&(x, y, leg)| {
-                    Circle::new((x, y), 4, plot::leg_colour(leg).stroke_width(2))
+                    Circle::new(
+                        (x, y),
+                        plot::MARKER_SMALL,
+                        plot::leg_colour(leg).stroke_width(plot::LINE),
+                    )
                 }))
                 .map_err(perr)?;
         }
@@ -215,7 +222,7 @@ impl Figure for ControlsFigure {
                 (plot::X_AREA_SMALL - 12, "")
             };
             let mut chart = ChartBuilder::on(area)
-                .margin(6)
+                .margin(plot::MARGIN_INSET)
                 .margin_right(plot::MARGIN)
                 .x_label_area_size(x_area)
                 .y_label_area_size(plot::Y_AREA + 20)
@@ -239,10 +246,16 @@ impl Figure for ControlsFigure {
                 .map(|(i, &v)| (i as f64 + 1.0, v))
                 .collect();
             chart
-                .draw_series(LineSeries::new(pts.iter().copied(), plot::line(MUTED, 1)))
+                .draw_series(LineSeries::new(
+                    pts.iter().copied(),
+                    plot::line(MUTED, plot::THIN),
+                ))
                 .map_err(perr)?;
             chart
-                .draw_series(pts.iter().map(|&p| Circle::new(p, 4, STABLE.filled())))
+                .draw_series(
+                    pts.iter()
+                        .map(|&p| Circle::new(p, plot::MARKER_SMALL, STABLE.filled())),
+                )
                 .map_err(perr)?;
         }
         Ok(())

@@ -27,7 +27,7 @@ impl Figure for OrbitFigure<'_> {
             * 1.05;
         let (top, bottom) = root.split_vertically((root.dim_in_pixel().1 as f64 * 0.62) as u32);
         let mut chart = ChartBuilder::on(&top)
-            .margin(15)
+            .margin(plot::MARGIN)
             .caption(
                 format!(
                     "Orbit diagram, α₀ = {}, κ = {} (from v₀, after the transient)",
@@ -36,8 +36,8 @@ impl Figure for OrbitFigure<'_> {
                 ),
                 plot::axis_font(),
             )
-            .x_label_area_size(40)
-            .y_label_area_size(70)
+            .x_label_area_size(plot::X_AREA_SMALL)
+            .y_label_area_size(plot::Y_AREA)
             .build_cartesian_2d(
                 plot::axis(g0..g1)?,
                 plot::axis(0.0..(1.32 * vmax).max(0.1))?,
@@ -79,7 +79,7 @@ impl Figure for OrbitFigure<'_> {
             chart
                 .draw_series(LineSeries::new(
                     vec![(*g, 0.0), (*g, 1.3 * vmax)],
-                    ACCENT.mix(0.5).stroke_width(1),
+                    ACCENT.mix(0.5).stroke_width(plot::THIN),
                 ))
                 .map_err(perr)?;
             if i < 3 {
@@ -97,7 +97,7 @@ impl Figure for OrbitFigure<'_> {
             chart
                 .draw_series(LineSeries::new(
                     vec![(on, 0.0), (on, 1.12 * vmax)],
-                    UNSTABLE.mix(0.6).stroke_width(1),
+                    UNSTABLE.mix(0.6).stroke_width(plot::THIN),
                 ))
                 .map_err(perr)?;
             chart
@@ -131,9 +131,9 @@ impl Figure for OrbitFigure<'_> {
             .filter(|x| x.is_finite())
             .fold(0.0f64, f64::max);
         let mut lc = ChartBuilder::on(&bottom)
-            .margin(15)
-            .x_label_area_size(50)
-            .y_label_area_size(70)
+            .margin(plot::MARGIN)
+            .x_label_area_size(plot::X_AREA)
+            .y_label_area_size(plot::Y_AREA)
             .build_cartesian_2d(plot::axis(g0..g1)?, plot::axis(lmin..(lmax + 0.1))?)
             .map_err(perr)?;
         lc.configure_mesh()
@@ -148,19 +148,19 @@ impl Figure for OrbitFigure<'_> {
             .map_err(perr)?;
         lc.draw_series(LineSeries::new(
             vec![(g0, 0.0), (g1, 0.0)],
-            MUTED.stroke_width(1),
+            MUTED.stroke_width(plot::THIN),
         ))
         .map_err(perr)?;
         lc.draw_series(LineSeries::new(
             cols.iter()
                 .map(|c| (c.gamma, c.attractor.lyapunov.max(lmin))),
-            STABLE.stroke_width(1),
+            STABLE.stroke_width(plot::THIN),
         ))
         .map_err(perr)?;
         for (g, _) in &marks {
             lc.draw_series(LineSeries::new(
                 vec![(*g, lmin), (*g, lmax + 0.1)],
-                ACCENT.stroke_width(1),
+                ACCENT.stroke_width(plot::THIN),
             ))
             .map_err(perr)?;
         }

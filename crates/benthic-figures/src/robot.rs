@@ -433,7 +433,7 @@ impl Figure for Fig6b {
                 let swing_colour = plot::leg_colour(rec.leg.other());
                 ch.draw_series(std::iter::once(PathElement::new(
                     vec![c, foot],
-                    color.stroke_width(3),
+                    color.stroke_width(plot::HEAVY),
                 )))
                 .map_err(perr)?;
                 let other = -rec.leg.sign();
@@ -462,7 +462,7 @@ impl Figure for Fig6b {
             let sx = xr.end - 0.04 * (xr.end - xr.start);
             ch.draw_series(std::iter::once(PathElement::new(
                 vec![(sx - 5.0, sy), (sx, sy)],
-                STABLE.stroke_width(3),
+                STABLE.stroke_width(plot::HEAVY),
             )))
             .map_err(perr)?;
             ch.draw_series(std::iter::once(Text::new(

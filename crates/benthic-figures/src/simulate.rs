@@ -170,7 +170,11 @@ impl Figure for TrajectoryFigure {
                 .map_err(perr)?;
             chart
                 .draw_series(feet.iter().map(|&(x, y, leg)| {
-                    Circle::new((y, x), plot::MARKER, plot::leg_colour(leg).stroke_width(2))
+                    Circle::new(
+                        (y, x),
+                        plot::MARKER,
+                        plot::leg_colour(leg).stroke_width(plot::LINE),
+                    )
                 }))
                 .map_err(perr)?;
         }
@@ -347,9 +351,9 @@ impl Figure for EnergyFigure {
             .add(plot::Mark::Line(plot::OI_BLUE), "lost at impacts");
         let root = plot::legend_strip(root, &legend)?;
         let mut chart = ChartBuilder::on(&root)
-            .margin(15)
-            .x_label_area_size(50)
-            .y_label_area_size(60)
+            .margin(plot::MARGIN)
+            .x_label_area_size(plot::X_AREA)
+            .y_label_area_size(plot::Y_AREA)
             .build_cartesian_2d(plot::axis(0.0..t1)?, plot::axis(0.0..(hi * 1.1).max(1e-6))?)
             .map_err(perr)?;
         chart
@@ -426,7 +430,7 @@ impl Figure for SnapshotFigure<'_> {
             let (xr, yr) =
                 plot::equal_ranges((cx - 1.4)..(cx + 1.4), (cy - 1.4)..(cy + 1.4), inner);
             let mut chart = ChartBuilder::on(panel)
-                .margin(10)
+                .margin(plot::MARGIN)
                 .caption(
                     format!(
                         "{}ω t = {}",
@@ -635,7 +639,7 @@ impl Figure for ImpactFigure {
         chart
             .draw_series(std::iter::once(PathElement::new(
                 vec![b, new],
-                plot::leg_colour(self.new_foot.2).stroke_width(3),
+                plot::leg_colour(self.new_foot.2).stroke_width(plot::HEAVY),
             )))
             .map_err(perr)?;
         for (f, leg) in [(old, self.old_foot.2), (new, self.new_foot.2)] {
@@ -651,7 +655,11 @@ impl Figure for ImpactFigure {
             arrow(&mut chart, b, tip, colour)?;
         }
         chart
-            .draw_series(std::iter::once(Circle::new(b, 8, STABLE.filled())))
+            .draw_series(std::iter::once(Circle::new(
+                b,
+                plot::MARKER_LARGE,
+                STABLE.filled(),
+            )))
             .map_err(perr)?;
         let notes = [
             ("v⁻", vm, (-12, -34)),
@@ -697,8 +705,11 @@ where
     };
     chart
         .draw_series([
-            PathElement::new(vec![a, b], colour.stroke_width(3)),
-            PathElement::new(vec![side(1.0), b, side(-1.0)], colour.stroke_width(3)),
+            PathElement::new(vec![a, b], colour.stroke_width(plot::HEAVY)),
+            PathElement::new(
+                vec![side(1.0), b, side(-1.0)],
+                colour.stroke_width(plot::HEAVY),
+            ),
         ])
         .map_err(perr)?;
     Ok(())

@@ -31,6 +31,7 @@ type CurvePanel = (String, Vec<(f64, f64)>, bool, GaitKind);
 /// Small multiples of the learning curves (running average), one panel per run.
 pub struct CurvesFigure {
     title: String,
+    key: String,
     panels: Vec<CurvePanel>,
     cols: usize,
     episodes: usize,
@@ -66,9 +67,17 @@ impl CurvesFigure {
         }
         CurvesFigure {
             title: format!(
-                "{}: running average of the episode reward, {} runs, {conv} converged (green; grey: not converged); after the colon: the greedy gait; disc. = discount factor",
+                "{}: running average of the episode reward, {} runs, {conv} converged",
                 study.name(),
                 runs.len()
+            ),
+            key: format!(
+                "green: converged, grey: not; after the colon: the greedy gait at the end{}",
+                if study == Study::Hyperparameters {
+                    "; disc. = discount factor"
+                } else {
+                    ""
+                }
             ),
             panels,
             cols: cols.max(1),
@@ -83,7 +92,7 @@ impl CurvesFigure {
     pub fn pixels(&self) -> (u32, u32) {
         (
             (self.cols as u32 * 300).max(900),
-            self.rows() as u32 * 170 + 40,
+            self.rows() as u32 * 170 + 60,
         )
     }
 }
@@ -93,15 +102,18 @@ impl Figure for CurvesFigure {
     where
         DB::ErrorType: 'static,
     {
-        let (top, rest) = root.split_vertically(40);
-        top.draw(&Text::new(self.title.clone(), (15, 12), plot::text_font()))
+        let (top, rest) = root.split_vertically(60);
+        top.draw(&Text::new(self.title.clone(), (15, 10), plot::text_font()))
+            .map_err(perr)?;
+        top.draw(&Text::new(self.key.clone(), (15, 32), plot::small_font()))
             .map_err(perr)?;
         let areas = rest.split_evenly((self.rows(), self.cols));
         let yr = plot::padded(self.y.0, self.y.1, 0.05);
         for (area, (label, pts, conv, gait)) in areas.iter().zip(&self.panels) {
             let colour = if *conv { CONVERGED } else { MUTED };
             let mut chart = ChartBuilder::on(area)
-                .margin(6)
+                .margin(plot::MARGIN_INSET)
+                .margin_right(plot::MARGIN)
                 .caption(
                     format!("{}: {}", run_label(label), gait_short(*gait)),
                     plot::small_font().color(if *conv { &CONVERGED } else { &STABLE }),
@@ -129,7 +141,7 @@ impl Figure for CurvesFigure {
             chart
                 .draw_series(LineSeries::new(
                     pts.iter().copied(),
-                    plot::line(colour, if *conv { 2 } else { 1 }),
+                    plot::line(colour, if *conv { plot::LINE } else { plot::THIN }),
                 ))
                 .map_err(perr)?;
         }
@@ -220,7 +232,7 @@ impl Figure for TableFigure<'_> {
                     let rect = [(xc, yc), (xc + cell_w, yc + cell_h)];
                     root.draw(&Rectangle::new(rect, cell_colour(run).filled()))
                         .map_err(perr)?;
-                    root.draw(&Rectangle::new(rect, STABLE.stroke_width(1)))
+                    root.draw(&Rectangle::new(rect, STABLE.stroke_width(plot::THIN)))
                         .map_err(perr)?;
                     let lines = match run {
                         Some(r) => vec![
@@ -268,7 +280,7 @@ impl Figure for TableFigure<'_> {
                 .map_err(perr)?;
             root.draw(&Rectangle::new(
                 [(lx, ly), (lx + 22, ly + 18)],
-                STABLE.stroke_width(1),
+                STABLE.stroke_width(plot::THIN),
             ))
             .map_err(perr)?;
             root.draw(&Text::new(

@@ -103,18 +103,24 @@ pub const SMALL: f64 = 12.0;
 pub const SIZE: (u32, u32) = (900, 640);
 /// PNGs are rasterised at this multiple of the 1x size.
 pub const PNG_SCALE: f32 = 2.0;
-/// Line widths (px at 1x): data, thin secondary lines, markers' radius.
+/// Line width of data (px at 1x).
 pub const LINE: u32 = 2;
-/// Thin lines.
+/// Thin secondary lines: guides, reference lines, frames.
 pub const THIN: u32 = 1;
+/// Heavy lines: the legs and arrows of the walker sketches, key marks.
+pub const HEAVY: u32 = 3;
 /// Marker radius.
 pub const MARKER: i32 = 5;
 /// Small marker radius.
 pub const MARKER_SMALL: i32 = 3;
+/// Large marker radius: the walker's body mass, the chosen point of a map.
+pub const MARKER_LARGE: i32 = 9;
 /// Dash and gap of unstable branches (px).
 pub const DASH: (u32, u32) = (7, 5);
 /// Margin around a chart.
 pub const MARGIN: u32 = 14;
+/// Margin around an inset or a small multiple.
+pub const MARGIN_INSET: u32 = 6;
 /// Height of a legend strip with one row.
 pub const LEGEND_ROW: u32 = 26;
 /// Room for tick labels and axis label below a chart.

@@ -175,10 +175,10 @@ impl Figure for RegimeFigure {
         let (w, _) = root.dim_in_pixel();
         let (left, right) = root.split_horizontally(w.saturating_sub(270));
         let mut chart = ChartBuilder::on(&left)
-            .margin(20)
+            .margin(plot::MARGIN)
             .caption(&self.title, plot::axis_font())
-            .x_label_area_size(55)
-            .y_label_area_size(70)
+            .x_label_area_size(plot::X_AREA)
+            .y_label_area_size(plot::Y_AREA)
             .build_cartesian_2d(
                 plot::axis(h.x_range.0..h.x_range.1)?,
                 plot::axis(h.y_range.0..h.y_range.1)?,
@@ -211,7 +211,10 @@ impl Figure for RegimeFigure {
             ("period-doubling (PD) curves", ACCENT),
         ] {
             right
-                .draw(&PathElement::new(vec![(5, y), (23, y)], c.stroke_width(3)))
+                .draw(&PathElement::new(
+                    vec![(5, y), (23, y)],
+                    c.stroke_width(plot::HEAVY),
+                ))
                 .map_err(perr)?;
             right
                 .draw(&Text::new(name, (30, y - 8), plot::text_font()))
@@ -220,7 +223,7 @@ impl Figure for RegimeFigure {
         }
         if !self.cusps.is_empty() {
             right
-                .draw(&Circle::new((14, y), 5, STABLE.filled()))
+                .draw(&Circle::new((14, y), plot::MARKER, STABLE.filled()))
                 .map_err(perr)?;
             right
                 .draw(&Text::new(
@@ -236,7 +239,10 @@ impl Figure for RegimeFigure {
                 CurveKind::PeriodDoubling => ACCENT,
             };
             chart
-                .draw_series(LineSeries::new(pts.iter().copied(), plot::line(color, 2)))
+                .draw_series(LineSeries::new(
+                    pts.iter().copied(),
+                    plot::line(color, plot::LINE),
+                ))
                 .map_err(perr)?;
         }
         if !self.cusps.is_empty() {
@@ -244,7 +250,7 @@ impl Figure for RegimeFigure {
                 .draw_series(
                     self.cusps
                         .iter()
-                        .map(|&p| Circle::new(p, 6, STABLE.filled())),
+                        .map(|&p| Circle::new(p, plot::MARKER, STABLE.filled())),
                 )
                 .map_err(perr)?;
             for &(x, y) in &self.cusps {
@@ -262,7 +268,11 @@ impl Figure for RegimeFigure {
         }
         if let Some(p) = self.marker {
             chart
-                .draw_series(std::iter::once(Cross::new(p, 9, ACCENT.stroke_width(3))))
+                .draw_series(std::iter::once(Cross::new(
+                    p,
+                    plot::MARKER_LARGE,
+                    ACCENT.stroke_width(plot::HEAVY),
+                )))
                 .map_err(perr)?;
         }
         Ok(())

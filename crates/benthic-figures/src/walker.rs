@@ -170,11 +170,11 @@ impl WalkerScene {
             chart
                 .draw_series(std::iter::once(PathElement::new(
                     vec![self.body, foot],
-                    c.stroke_width(3),
+                    c.stroke_width(plot::HEAVY),
                 )))
                 .map_err(perr)?;
             chart
-                .draw_series(std::iter::once(Circle::new(foot, 5, c.filled())))
+                .draw_series(std::iter::once(Circle::new(foot, plot::MARKER, c.filled())))
                 .map_err(perr)?;
         }
         if let Some((leg, tip)) = self.swing {
@@ -189,12 +189,16 @@ impl WalkerScene {
         }
         let head = Vec2::new(0.0, 0.35).rotated(self.heading);
         chart
-            .draw_series(std::iter::once(Circle::new(self.body, 9, STABLE.filled())))
+            .draw_series(std::iter::once(Circle::new(
+                self.body,
+                plot::MARKER_LARGE,
+                STABLE.filled(),
+            )))
             .map_err(perr)?;
         chart
             .draw_series(std::iter::once(PathElement::new(
                 vec![self.body, (self.body.0 + head.x, self.body.1 + head.y)],
-                STABLE.stroke_width(3),
+                STABLE.stroke_width(plot::HEAVY),
             )))
             .map_err(perr)?;
         Ok(())
@@ -245,10 +249,10 @@ impl crate::Figure for WalkerFrame {
         DB::ErrorType: 'static,
     {
         let mut chart = ChartBuilder::on(root)
-            .margin(10)
+            .margin(plot::MARGIN)
             .caption(&self.title, plot::axis_font())
-            .x_label_area_size(30)
-            .y_label_area_size(40)
+            .x_label_area_size(plot::X_AREA_SMALL)
+            .y_label_area_size(plot::Y_AREA_SMALL)
             .build_cartesian_2d(
                 plot::axis(self.x_range.0..self.x_range.1)?,
                 plot::axis(self.y_range.0..self.y_range.1)?,

@@ -234,3 +234,37 @@ fn bad_options_and_tiny_frame_rates_are_refused() {
     let e = track::prepare(&raw, &o).unwrap_err().to_string();
     assert_eq!(e, "h.csv: frames: 1 found, at least 2 needed");
 }
+
+/// Inputs the fuzzers found (kept in tests/data/fuzz, also among the fuzz seeds): each must now
+/// give `Ok` or one line, with and without the options the fuzz targets add.
+#[test]
+fn inputs_the_fuzzers_found() {
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/fuzz");
+    let mut n = 0;
+    for entry in std::fs::read_dir(&dir).unwrap() {
+        let bytes = std::fs::read(entry.unwrap().path()).unwrap();
+        let text = String::from_utf8_lossy(&bytes);
+        all_entry_points(&text);
+        let opts = ReadOptions {
+            units: Some(track::LengthUnit::Cm),
+            individual: Some("track_0".into()),
+            ..ReadOptions::default()
+        };
+        for f in Format::ALL.into_iter().map(Some).chain([None]) {
+            if let Err(e) = track::read_str("h.csv", &text, f, &opts) {
+                assert_one_line(&e.to_string());
+            }
+        }
+        n += 1;
+    }
+    assert!(n >= 2, "the fuzz inputs are missing from {}", dir.display());
+}
+
+/// A quoted header cell with a line break (which no tracker writes) is named on one line.
+#[test]
+fn a_quoted_line_break_in_a_header_stays_on_one_line() {
+    let text = "\"Time\";\"pelvis/0/X\";\"pel\nvis/0/Y\"\n\"0\";\"1,0\";\"2,0\"\n";
+    let e = read(text, Some(Format::Kinovea)).unwrap_err();
+    assert_one_line(&e);
+    assert!(e.contains("pel\\nvis"), "{e}");
+}

@@ -85,10 +85,12 @@ pub const ITEMS: &[PaperItem] = &[
     },
     PaperItem {
         id: "study",
-        title: "Methods: the hyperparameter study",
+        title: "Methods: the hyperparameter and reward-weight studies",
         numbers: &[
             "hyperparameter_converged",
             "hyperparameter_runs",
+            "weights_best_converged",
+            "weights_runs",
             "alternating_fraction",
         ],
         make: crate::study::entries,
@@ -178,6 +180,10 @@ pub const CAPTIONS: &[(&str, &str)] = &[
     (
         "study-hyperparameters",
         "To test the effects of learning parameters on the converged solution we ran combinations of values for noise variance {0.1,0.2,0.3}, discount factor {0.8,0.9,0.99} and learning rates {5e-2,5e-3,5e-4}. We ran the RL routine for 5000 episodes ... and found convergence to the optimal bipedal gait in 17 of 27 cases ... (all routines with learning rates of 5e-2 did not converge).",
+    ),
+    (
+        "study-reward-weights",
+        "We further asked, whether changing the relative weight of the two terms in the reward function (eq:reward) had an effect on the optimal solution of the gait. We ran 20 learning routines of 5000 episodes each and weighted the terms 1:3, 1:1, and 3:1. The solution yielding the highest reward was again of the type shown in Fig. 5 (left-right alternating strategy) and was found in 16 of 20 cases.",
     ),
     (
         "fig6c",

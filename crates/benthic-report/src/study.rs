@@ -308,44 +308,78 @@ pub fn markdown(r: &Report) -> String {
     s
 }
 
-/// `benthic reproduce`: the hyperparameter study at reduced scale (500 episodes per run; with
-/// `quick`, 20 episodes, which only checks the machinery: no run can converge that early).
+/// Runs per reward weighting in `benthic reproduce`: 7, the literal reading of the paper's "20
+/// learning routines" over three weightings (docs/studies.md); the paper-scale study is
+/// `benthic study --study all`.
+const REPRODUCE_RUNS_PER_WEIGHTING: usize = 7;
+
+/// `benthic reproduce`: both learning studies of the Methods, the hyperparameter study (27 runs)
+/// and the reward-weight study (3 x 7 runs), in one `all` sweep at reduced scale (500 episodes
+/// per run; with `quick`, 20 episodes and 2 runs per weighting, which only checks the machinery:
+/// no run can converge that early). A run's seed and settings do not depend on the study it was
+/// planned in, so the hyperparameter rows equal those of `--study hyperparameters`.
 pub fn entries(out: &Path, quick: bool) -> Result<Vec<Entry>> {
     // Separate folders: a sweep directory holds one plan.
     let dir = out.join(if quick { "sweep-quick" } else { "sweep" });
     let episodes = if quick { 20 } else { 500 };
     let settings = StudySettings {
-        study: Study::Hyperparameters,
+        study: Study::All,
         episodes: Some(episodes),
+        runs_per_weighting: if quick {
+            2
+        } else {
+            REPRODUCE_RUNS_PER_WEIGHTING
+        },
         ..StudySettings::default()
     };
     let sweep = benthic_tasks::study::open(&dir, StudyStart::New(Box::new(settings)))?;
     let threads = std::thread::available_parallelism().map_or(1, |n| n.get());
     let r = benthic_tasks::study::run(sweep, Shard::ALL, threads, &|_| {})?;
+    let k = r.sweep.plan.runs_per_weighting;
     let w = write_outputs(&r)?;
     let report = &r.report;
     let rel = |p: &Path| p.strip_prefix(out).unwrap_or(p).to_path_buf();
     let data = data_files(out, &w);
     let md = markdown(report);
-    // The index shows the comparison and the by-value table; the per-run table is in report.md.
-    let body = md
-        .split("## Runs")
-        .next()
-        .unwrap_or("")
-        .replace("# Learning study", "### Learning study")
-        .replace("\n## ", "\n#### ");
-    Ok(vec![Entry {
-        title: "Methods: the hyperparameter study (noise x discount x learning rate)".into(),
-        paper: crate::paper::caption("study-hyperparameters").into(),
-        images: vec![
-            rel(&dir.join("table_hyperparameters.png")),
-            rel(&dir.join("curves_hyperparameters.png")),
-        ],
-        body: format!(
-            "Reduced scale: {episodes} episodes per run (paper: 5000); the full study is `benthic sweep --study hyperparameters`.\n\n{body}"
-        ),
-        data,
-    }])
+    // The index shows the comparison and the grouped tables; the per-run table is in report.md.
+    let section = |from: &str, to: &str| -> String {
+        let start = md.find(from).unwrap_or(md.len());
+        let rest = &md[start..];
+        let end = rest.find(to).unwrap_or(rest.len());
+        let body = rest[..end].replace("\n## ", "\n#### ");
+        match body.strip_prefix("## ") {
+            Some(tail) => format!("#### {tail}"),
+            None => body.replace("# Learning study", "### Learning study"),
+        }
+    };
+    let comparison = section("# Learning study", "## By hyperparameter value");
+    let by_hyperparameter = section("## By hyperparameter value", "## By reward weighting");
+    let by_weighting = section("## By reward weighting", "## Runs");
+    let scale = format!(
+        "Reduced scale: {episodes} episodes per run (paper: 5000), {k} runs per reward weighting; the paper-scale study is `benthic study --study all`."
+    );
+    Ok(vec![
+        Entry {
+            title: "Methods: the hyperparameter study (noise x discount x learning rate)".into(),
+            paper: crate::paper::caption("study-hyperparameters").into(),
+            images: vec![
+                rel(&dir.join("table_hyperparameters.png")),
+                rel(&dir.join("curves_hyperparameters.png")),
+            ],
+            body: format!("{scale}\n\n{comparison}{}", by_hyperparameter.trim_end()),
+            data: data.clone(),
+        },
+        Entry {
+            title: "Methods: the reward-weight study (speed : progress = 1:3, 1:1, 3:1)".into(),
+            paper: crate::paper::caption("study-reward-weights").into(),
+            images: vec![rel(&dir.join("curves_reward_weights.png"))],
+            body: format!(
+                "{scale} The comparison with the paper's 16 of 20 is in the table of the hyperparameter study above (same sweep).\n\n{}",
+                by_weighting.trim_end()
+            ),
+            data,
+        },
+    ])
 }
 
 #[cfg(test)]

@@ -47,13 +47,31 @@ pub(super) fn split_rows(text: &str) -> (char, Vec<(usize, Vec<String>)>) {
             counted.0 = start;
         }
         let line = 1 + counted.1;
-        let cells: Vec<String> = record.iter().map(|c| c.trim().to_string()).collect();
+        // A quoted cell may hold a line break, which no tracker writes: escaped, so that a
+        // message that quotes the cell stays one line and the cell matches no name.
+        let cells: Vec<String> = record.iter().map(|c| escape_controls(c.trim())).collect();
         if cells.iter().all(String::is_empty) || cells[0].starts_with('#') {
             continue;
         }
         rows.push((line, cells));
     }
     (sep, rows)
+}
+
+/// `s` with its control characters (line breaks inside quotes) escaped as `\n`, `\u{..}`.
+fn escape_controls(s: &str) -> String {
+    if !s.chars().any(char::is_control) {
+        return s.to_string();
+    }
+    s.chars()
+        .flat_map(|c| {
+            if c.is_control() {
+                c.escape_default().collect::<Vec<_>>()
+            } else {
+                vec![c]
+            }
+        })
+        .collect()
 }
 
 /// Refuses a data row with more or fewer cells than the header (one line: file, row, column).
