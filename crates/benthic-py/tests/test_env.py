@@ -102,7 +102,7 @@ def test_observation_scale_is_the_agents():
         assert o_raw[1] > 0.0 and np.array_equal(env.engine.state, o_raw)
         for e, obs in ((env, o), (raw, o_raw), (half, o_half)):
             assert e.observation_space.contains(obs) and np.array_equal(e.engine.observation, obs)
-    no_warnings(check_env, SkateWalkEnv(obs_scale=(1, 1, 1, 1)))
+    no_warnings(check_env, gym.make("benthic/SkateWalk-v0", obs_scale=(1, 1, 1, 1)).unwrapped)
     # The vector environment scales alike.
     venv = SkateWalkVectorEnv(num_envs=2, obs_scale=(1, 1, 1, 1))
     venv.reset()
@@ -254,7 +254,8 @@ def test_render_rgb_array():
 
     # The walker scene of benthic-figures: left leg Okabe-Ito blue, right leg orange
     # (style::leg_colour), the body a black disc.
-    assert count((0, 114, 178)) > 20 and count((230, 159, 0)) > 20  # left, right feet and legs
+    # At 300 x 200 px a leg is a few dozen pixels, fewer at exactly its colour (anti-aliasing).
+    assert count((0, 114, 178)) > 10 and count((230, 159, 0)) > 10  # left, right feet and legs
     assert count((0, 0, 0)) > 200  # the body
     assert SkateWalkEnv().render() is None
     venv = SkateWalkVectorEnv(num_envs=2, render_mode="rgb_array", render_size=(64, 48))
