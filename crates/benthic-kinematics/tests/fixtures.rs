@@ -190,3 +190,52 @@ fn deeplabcuts_own_multi_animal_output() {
     assert_eq!(r.parts[3].points[0], Some([135.268, 139.63]));
     assert_eq!(r.rows[0], 5);
 }
+
+/// Table 1's numbers of a file (pixels at 40 px/cm, 27.5 frames/s where the file does not say).
+fn table1(file: &std::path::Path, o: &ReadOptions) -> TableRow {
+    let raw = read_file(file, None, o).unwrap_or_else(|e| panic!("{e}"));
+    let prep = PrepareOptions {
+        px_per_cm: Some(40.0),
+        fps: Some(27.5),
+        ..Default::default()
+    };
+    let tr = prepare(&raw, &prep).unwrap_or_else(|e| panic!("{e}"));
+    analyze(&tr, &Default::default())
+        .unwrap_or_else(|e| panic!("{e}"))
+        .table
+}
+
+/// Files written by sleap-io itself (`make_sleap_io.py`: `sleap_io.io.csv.write_labels`, the
+/// SLEAP analysis CSV and the DeepLabCut labelled-data CSV, image paths as the index) from the
+/// synthetic skate 1 reduce to the plain file's Table 1 numbers: the same points, y flipped.
+#[test]
+fn files_written_by_sleap_io_reduce_to_the_plain_numbers() {
+    let plain_file = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../../data/synthetic/skate1_plain.csv");
+    let plain = table1(&plain_file, &Default::default());
+    let sleap = table1(
+        &path("sleap_io_skate1.csv"),
+        &ReadOptions {
+            individual: Some("skate1".into()),
+            ..Default::default()
+        },
+    );
+    let dlc = table1(&path("sleap_io_skate1_dlc.csv"), &Default::default());
+    for (what, t) in [("SLEAP", &sleap), ("DeepLabCut labelled data", &dlc)] {
+        // The same points (2 decimals of a pixel); the plain file's times are its rounded
+        // `time_s` column, the others' are frame / fps: agreement to about 1e-8.
+        for (a, b, name) in [
+            (t.v_m.mean, plain.v_m.mean, "v_m"),
+            (t.v_m.sd, plain.v_m.sd, "v_m sd"),
+            (t.phi.mean, plain.phi.mean, "phi"),
+            (t.alpha_p.mean, plain.alpha_p.mean, "alpha_p"),
+            (t.alpha_p.sd, plain.alpha_p.sd, "alpha_p sd"),
+            (t.slip_per_step.mean, plain.slip_per_step.mean, "slip"),
+        ] {
+            assert!((a - b).abs() <= 1e-6 * b.abs().max(1.0), "{what} {name}: {a} vs {b}");
+        }
+    }
+    let raw = read("sleap_io_skate1_dlc.csv", &Default::default()).unwrap();
+    assert_eq!(raw.format, Format::Dlc);
+    assert_eq!(&raw.time[..3], &[0.0, 1.0, 2.0]);
+}

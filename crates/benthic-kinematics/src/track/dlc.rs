@@ -6,6 +6,12 @@
 //! The scorer row is not read beyond its first cell, so pandas' `.1`, `.2` suffixes there do not
 //! matter.
 //!
+//! Labelled-data files (DeepLabCut's `CollectedData_<scorer>.csv` of the labelling GUI, and the
+//! DeepLabCut CSV sleap-io writes) have the image path as the index
+//! (`labeled-data/<video>/img0042.png`): the frame is the number at the end of the file name. Their
+//! likelihood cells, when present, are empty: a point with x and y and no likelihood is a labelled
+//! point. The three-column index of DeepLabCut 2.3's labelled data is not read.
+//!
 //! Multi-animal files (maDLC) have four header rows: `scorer`, `individuals`, `bodyparts`,
 //! `coords`. [`ReadOptions::individual`] picks the animal (needed when there are several; the
 //! error lists them); the unique body parts of the `single` individual are added to its parts
@@ -189,8 +195,11 @@ fn read_dlc(file: &str, text: &str, opts: &ReadOptions) -> Result<RawTrack, Kine
     for (row, cells) in &rows[3 + first..] {
         check_width(file, *row, cells, &coords)?;
         let cell = |j: usize| cells.get(j).map(String::as_str).unwrap_or("");
-        let f = number(file, *row, "frame", cell(0), false)?
-            .ok_or_else(|| KinematicsError::cell(file, *row, "frame", "missing frame index"))?;
+        let f = match number(file, *row, "frame", cell(0), false) {
+            Ok(f) => f,
+            Err(e) => Some(frame_of_image(cell(0)).ok_or(e)?),
+        }
+        .ok_or_else(|| KinematicsError::cell(file, *row, "frame", "missing frame index"))?;
         time.push(f);
         line_rows.push(*row);
         for (k, c) in cols.iter().enumerate() {
@@ -199,7 +208,8 @@ fn read_dlc(file: &str, text: &str, opts: &ReadOptions) -> Result<RawTrack, Kine
             let p = match c.p {
                 Some(j) => {
                     let column = format!("{} likelihood", c.name);
-                    let p = number(file, *row, &column, cell(j), false)?;
+                    // Empty in labelled data: a labelled point (missing if x or y is).
+                    let p = number(file, *row, &column, cell(j), false)?.or(Some(1.0));
                     if let Some(p) = p.filter(|p| !(0.0..=1.0).contains(p)) {
                         return Err(KinematicsError::cell(
                             file,
@@ -242,4 +252,31 @@ fn read_dlc(file: &str, text: &str, opts: &ReadOptions) -> Result<RawTrack, Kine
             ..Meta::default()
         },
     })
+}
+
+/// The frame of a labelled image, `labeled-data/<video>/img0042.png` -> 42: the digits that end
+/// its file stem (`None` if there are none, or they overflow an exact `f64`).
+fn frame_of_image(path: &str) -> Option<f64> {
+    let name = path.rsplit(['/', '\\']).next()?;
+    let stem = name.rsplit_once('.').map_or(name, |(s, _)| s);
+    let digits = &stem[stem.trim_end_matches(|c: char| c.is_ascii_digit()).len()..];
+    if digits.is_empty() || digits.len() > 15 {
+        return None;
+    }
+    digits.parse::<u64>().ok().map(|n| n as f64)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::frame_of_image;
+
+    #[test]
+    fn frames_of_labelled_images() {
+        assert_eq!(frame_of_image("labeled-data/video/img0042.png"), Some(42.0));
+        assert_eq!(frame_of_image("labeled-data\\v1\\img7.jpg"), Some(7.0));
+        assert_eq!(frame_of_image("img0000.png"), Some(0.0));
+        assert_eq!(frame_of_image("labeled-data/video/img.png"), None);
+        assert_eq!(frame_of_image("labeled-data/video3/"), None);
+        assert_eq!(frame_of_image("x/img1234567890123456.png"), None);
+    }
 }
