@@ -231,7 +231,10 @@ def run(b, url, work):
     b.wait("!!document.getElementById('policy-steps').dataset.json")
     got = json.loads(b.eval("document.getElementById('policy-steps').dataset.json"))
     worst = max_difference(got["steps"], want["steps"])
-    check(len(got["steps"]) == len(want["steps"]) and worst <= 1e-9,
+    # The actor is f32: the browser's WebAssembly sums its products in another order than the
+    # native SIMD kernels (and without FMA), so the steps agree to f32 rounding, not bit for bit
+    # (measured: 7.4e-7 over 30 steps).
+    check(len(got["steps"]) == len(want["steps"]) and worst <= 1e-5,
           f"the page replays the {len(want['steps'])} steps of `benthic rollout --policy` "
           f"(largest difference {worst:.1e})")
     check(got["gait"] == want["gait"], f"the same gait: {got['gait']} / {want['gait']}")

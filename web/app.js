@@ -36,7 +36,9 @@ function controlsQuery() {
 }
 
 function fmt(x, digits = 6) {
-  return Number(x).toFixed(digits);
+  const v = Number(x);
+  // A value that rounds to zero is shown as 0, not "-0.000000" (SN0 sits at gamma ~ -1e-17).
+  return (Math.abs(v) < 0.5 * 10 ** -digits ? 0 : v).toFixed(digits);
 }
 
 function showDiagramFacts(info) {

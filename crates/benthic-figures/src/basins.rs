@@ -158,9 +158,11 @@ impl Figure for BasinFigure<'_> {
                 .y_label_area_size(plot::Y_AREA)
                 .build_cartesian_2d(plot::axis(g0..g1)?, plot::axis(v0..v1)?)
                 .map_err(perr)?;
+            let x_ticks = plot::ticks_for(chart.plotting_area().dim_in_pixel().0);
             chart
                 .configure_mesh()
                 .disable_mesh()
+                .x_labels(x_ticks)
                 .x_label_formatter(&plot::tick)
                 .y_label_formatter(&plot::tick)
                 .x_desc("γ = T / (ω² L² m)")

@@ -78,7 +78,7 @@ impl Figure for CobwebFigure {
         let path_colour = |k: usize| PALETTE[2 + k % (PALETTE.len() - 2)];
         let mut legend = Legend::new()
             .add(Mark::Line(STABLE), "step map P(v)")
-            .add(Mark::Line(MUTED), "v_(i+1) = v_i");
+            .add(Mark::Line(MUTED), "vᵢ₊₁ = vᵢ (diagonal)");
         for (k, (label, _)) in self.paths.iter().enumerate() {
             legend.push(Mark::Line(path_colour(k)), label.as_str());
         }
@@ -100,8 +100,8 @@ impl Figure for CobwebFigure {
             .map_err(perr)?;
         plot::axes(
             &mut chart,
-            "post-impact speed v_i / (ωL)",
-            "next speed v_(i+1) / (ωL)",
+            "post-impact speed vᵢ / (ω L)",
+            "next speed vᵢ₊₁ / (ω L)",
         )?;
         chart
             .draw_series(LineSeries::new(

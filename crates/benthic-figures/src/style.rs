@@ -212,6 +212,12 @@ pub fn tick(x: &f64) -> String {
     num(*x, 4)
 }
 
+/// How many tick labels an axis `px` pixels long has room for: about one per 100 px, 3 to 10
+/// (plotters' default of 10 crowds narrow panels, such as the explorer's, with long labels).
+pub fn ticks_for(px: u32) -> usize {
+    (px / 100).clamp(3, 10) as usize
+}
+
 /// An integer tick label (for integer axes such as episodes and steps).
 pub fn tick_int(x: &f64) -> String {
     num(x.round(), 0)

@@ -173,7 +173,17 @@ impl Figure for RegimeFigure {
     {
         let h = &self.heat;
         let (w, _) = root.dim_in_pixel();
-        let (left, right) = root.split_horizontally(w.saturating_sub(270));
+        // The legend column as wide as its longest label in this backend's font.
+        let widest = self
+            .legend
+            .iter()
+            .map(|(n, _)| n.as_str())
+            .chain(["period-doubling (PD) curves", "cusp (two folds meet)"])
+            .filter_map(|n| root.estimate_text_size(n, &plot::text_font()).ok())
+            .map(|(tw, _)| tw)
+            .max()
+            .unwrap_or(240);
+        let (left, right) = root.split_horizontally(w.saturating_sub(widest + 44).max(w / 2));
         let mut chart = ChartBuilder::on(&left)
             .margin(plot::MARGIN)
             .caption(&self.title, plot::axis_font())

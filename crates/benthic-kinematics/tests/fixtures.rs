@@ -232,7 +232,10 @@ fn files_written_by_sleap_io_reduce_to_the_plain_numbers() {
             (t.alpha_p.sd, plain.alpha_p.sd, "alpha_p sd"),
             (t.slip_per_step.mean, plain.slip_per_step.mean, "slip"),
         ] {
-            assert!((a - b).abs() <= 1e-6 * b.abs().max(1.0), "{what} {name}: {a} vs {b}");
+            assert!(
+                (a - b).abs() <= 1e-6 * b.abs().max(1.0),
+                "{what} {name}: {a} vs {b}"
+            );
         }
     }
     let raw = read("sleap_io_skate1_dlc.csv", &Default::default()).unwrap();
