@@ -812,21 +812,12 @@ impl Agent {
         if self.state.replay.len() < b {
             return None;
         }
+        self.sample_minibatch(rng);
         let st = &mut self.state;
         let sc = &mut self.scratch;
         let od = st.actor.shape.inputs();
         let ad = st.actor.shape.outputs();
         let cd = od + ad;
-        // Minibatch.
-        let rp = &st.replay;
-        for k in 0..b {
-            let i = rng.random_range(0..rp.len);
-            sc.s[k * od..(k + 1) * od].copy_from_slice(&rp.obs[i * od..(i + 1) * od]);
-            sc.a[k * ad..(k + 1) * ad].copy_from_slice(&rp.act[i * ad..(i + 1) * ad]);
-            sc.s2[k * od..(k + 1) * od].copy_from_slice(&rp.next[i * od..(i + 1) * od]);
-            sc.r[k] = rp.reward[i];
-            sc.done[k] = rp.done[i];
-        }
         // Targets y = r + gamma (1 - done) Q'(s', mu'(s')).
         let a2 = st.actor_target.forward(&sc.s2, b, &mut sc.actor_ws);
         for k in 0..b {
@@ -865,32 +856,43 @@ impl Agent {
             Some((&mut st.critic_target.params, tau)),
         );
         // Actor: maximise mean Q(s, mu(s)) through the updated critic.
-        let mu = st.actor.forward(&sc.s, b, &mut sc.actor_ws);
-        for k in 0..b {
-            sc.sa[k * cd + od..(k + 1) * cd].copy_from_slice(&mu[k * ad..(k + 1) * ad]);
-        }
-        st.critic.forward(&sc.sa, b, &mut sc.critic_ws);
-        sc.dq.iter_mut().for_each(|d| *d = -1.0 / b as f32);
-        st.critic
-            .backward(&sc.sa, b, &mut sc.critic_ws, &sc.dq, None, true);
-        for k in 0..b {
-            sc.da[k * ad..(k + 1) * ad]
-                .copy_from_slice(&sc.critic_ws.d_input[k * cd + od..(k + 1) * cd]);
-        }
-        st.actor.backward(
-            &sc.s,
-            b,
-            &mut sc.actor_ws,
-            &sc.da,
-            Some(&mut sc.actor_grad),
-            false,
-        );
-        st.actor_opt.step_tracked(
-            &mut st.actor.params,
-            &sc.actor_grad,
-            Some((&mut st.actor_target.params, tau)),
-        );
+        actor_step_through_critic(st, sc, b, tau);
         st.updates += 1;
         Some(loss / b as f64)
     }
+}
+
+/// The deterministic actor's step of DDPG and TD3: the gradient of `-mean Q1(s, mu(s))` through
+/// the (first) critic just updated, one Adam step, and the actor target's soft update by `tau`.
+/// `sc.s` holds the minibatch's states and `sc.sa` its `(s, a)` rows, whose action part is
+/// overwritten with `mu(s)`.
+pub(crate) fn actor_step_through_critic(st: &mut AgentState, sc: &mut Scratch, b: usize, tau: f32) {
+    let od = st.actor.shape.inputs();
+    let ad = st.actor.shape.outputs();
+    let cd = od + ad;
+    let mu = st.actor.forward(&sc.s, b, &mut sc.actor_ws);
+    for k in 0..b {
+        sc.sa[k * cd + od..(k + 1) * cd].copy_from_slice(&mu[k * ad..(k + 1) * ad]);
+    }
+    st.critic.forward(&sc.sa, b, &mut sc.critic_ws);
+    sc.dq.iter_mut().for_each(|d| *d = -1.0 / b as f32);
+    st.critic
+        .backward(&sc.sa, b, &mut sc.critic_ws, &sc.dq, None, true);
+    for k in 0..b {
+        sc.da[k * ad..(k + 1) * ad]
+            .copy_from_slice(&sc.critic_ws.d_input[k * cd + od..(k + 1) * cd]);
+    }
+    st.actor.backward(
+        &sc.s,
+        b,
+        &mut sc.actor_ws,
+        &sc.da,
+        Some(&mut sc.actor_grad),
+        false,
+    );
+    st.actor_opt.step_tracked(
+        &mut st.actor.params,
+        &sc.actor_grad,
+        Some((&mut st.actor_target.params, tau)),
+    );
 }

@@ -105,31 +105,7 @@ impl Agent {
             Some((&mut twin.target.params, tau)),
         );
         // Actor: maximise mean Q1(s, mu(s)) through the updated first critic.
-        let mu = st.actor.forward(&sc.s, b, &mut sc.actor_ws);
-        for k in 0..b {
-            sc.sa[k * cd + od..(k + 1) * cd].copy_from_slice(&mu[k * ad..(k + 1) * ad]);
-        }
-        st.critic.forward(&sc.sa, b, &mut sc.critic_ws);
-        sc.dq.iter_mut().for_each(|d| *d = -1.0 / b as f32);
-        st.critic
-            .backward(&sc.sa, b, &mut sc.critic_ws, &sc.dq, None, true);
-        for k in 0..b {
-            sc.da[k * ad..(k + 1) * ad]
-                .copy_from_slice(&sc.critic_ws.d_input[k * cd + od..(k + 1) * cd]);
-        }
-        st.actor.backward(
-            &sc.s,
-            b,
-            &mut sc.actor_ws,
-            &sc.da,
-            Some(&mut sc.actor_grad),
-            false,
-        );
-        st.actor_opt.step_tracked(
-            &mut st.actor.params,
-            &sc.actor_grad,
-            Some((&mut st.actor_target.params, tau)),
-        );
+        crate::ddpg::actor_step_through_critic(st, sc, b, tau);
         loss / (2 * b) as f64
     }
 }
