@@ -146,18 +146,7 @@ impl Figure for DiagramFigure {
             plot::Mark::Dot(ACCENT),
             "SN fold, SN₀ zero-cost fold, PD period doubling",
         );
-        let area = if self.title.is_empty() {
-            root.clone()
-        } else {
-            let (t, rest) = root.split_vertically(30);
-            t.draw(&Text::new(
-                self.title.clone(),
-                (plot::Y_AREA as i32, 6),
-                plot::title_font(),
-            ))
-            .map_err(perr)?;
-            rest
-        };
+        let area = plot::title_strip(root, &self.title)?;
         let area = plot::legend_strip(&area, &legend)?;
         let mut chart = ChartBuilder::on(&area)
             .margin_left(plot::MARGIN)

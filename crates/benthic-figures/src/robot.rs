@@ -153,16 +153,9 @@ impl Figure for Fig6c {
     where
         DB::ErrorType: 'static,
     {
-        let (_, h) = root.dim_in_pixel();
-        let (title, rest) = root.split_vertically(30);
-        title
-            .draw(&Text::new(
-                self.title.clone(),
-                (plot::Y_AREA as i32, 6),
-                plot::title_font(),
-            ))
-            .map_err(perr)?;
-        let (top, bottom) = rest.split_vertically((h - 30) * 64 / 100);
+        let rest = plot::title_strip(root, &self.title)?;
+        let (_, h) = rest.dim_in_pixel();
+        let (top, bottom) = rest.split_vertically(h * 64 / 100);
         let mut legend = plot::Legend::new();
         legend.push(
             plot::Mark::Patch(plot::BAND),

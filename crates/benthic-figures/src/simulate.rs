@@ -107,18 +107,7 @@ impl Figure for TrajectoryFigure {
         legend.push(plot::Mark::Line(STABLE), "centre of mass");
         legend.push(plot::Mark::Ring(plot::LEFT), "left footfall");
         legend.push(plot::Mark::Ring(plot::RIGHT), "right footfall");
-        let area = if self.title.is_empty() {
-            root.clone()
-        } else {
-            let (t, rest) = root.split_vertically(30);
-            t.draw(&Text::new(
-                self.title.clone(),
-                (plot::Y_AREA as i32, 6),
-                plot::title_font(),
-            ))
-            .map_err(perr)?;
-            rest
-        };
+        let area = plot::title_strip(root, &self.title)?;
         let area = plot::legend_strip(&area, &legend)?;
         // Panels as tall as each path needs, in proportion.
         let (aw, ah) = area.dim_in_pixel();
@@ -582,13 +571,7 @@ impl Figure for ImpactFigure {
                 plot::Mark::Dashed(plot::leg_colour(self.old_foot.2)),
                 "leg lifting off",
             );
-        let (t, rest) = root.split_vertically(30);
-        t.draw(&Text::new(
-            self.title.clone(),
-            (plot::Y_AREA as i32, 6),
-            plot::title_font(),
-        ))
-        .map_err(perr)?;
+        let rest = plot::title_strip(root, &self.title)?;
         let area = plot::legend_strip(&rest, &legend)?;
         let pts = [
             b,

@@ -394,6 +394,31 @@ where
     .map_err(perr)
 }
 
+/// Height of a title strip.
+pub const TITLE_ROW: u32 = 30;
+
+/// Splits `area` into a title strip on top, with `title` drawn left-aligned over the plot, and the
+/// rest; an empty title takes no room.
+pub fn title_strip<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    title: &str,
+) -> Result<DrawingArea<DB, Shift>>
+where
+    DB::ErrorType: 'static,
+{
+    if title.is_empty() {
+        return Ok(area.clone());
+    }
+    let (top, rest) = area.split_vertically(TITLE_ROW);
+    top.draw(&Text::new(
+        title.to_string(),
+        (Y_AREA as i32, 6),
+        title_font(),
+    ))
+    .map_err(perr)?;
+    Ok(rest)
+}
+
 /// Splits `area` into a legend strip on top (as many rows as `legend` needs) and the rest, and
 /// draws the legend there.
 pub fn legend_strip<DB: DrawingBackend>(

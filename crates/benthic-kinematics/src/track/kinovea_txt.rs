@@ -60,22 +60,7 @@ struct Block {
 
 /// A number as Kinovea wrote it: a comma is a decimal comma; NaN is missing.
 fn number(file: &str, row: usize, column: &str, c: &str) -> Result<Option<f64>, KinematicsError> {
-    match c.replace(',', ".").parse::<f64>() {
-        Ok(v) if v.is_nan() => Ok(None),
-        Ok(v) if v.is_finite() => Ok(Some(v)),
-        Ok(v) => Err(KinematicsError::cell(
-            file,
-            row,
-            column,
-            format!("{v} is not a finite number"),
-        )),
-        Err(_) => Err(KinematicsError::cell(
-            file,
-            row,
-            column,
-            format!("{:?} is not a number", short(c)),
-        )),
-    }
+    super::fields::number(file, row, column, c, true)
 }
 
 fn read_txt(file: &str, text: &str, opts: &ReadOptions) -> Result<RawTrack, KinematicsError> {
