@@ -107,7 +107,7 @@ function regimeLoop(page) {
     }
     window.benthic.regimeProgress = p;
     $('regime-status').textContent = p >= 1
-      ? `Regime map done (${regimeGrid} grid); + marks the current (γ, α0).`
+      ? `Regime map done (${regimeGrid} grid); × marks the current (γ, α₀).`
       : `Computing the regime map: ${Math.round(p * 100)}% (showing the ${regimeGrid || 'first'} grid)...`;
     if (p < 1) setTimeout(slice, 0); else regimeRunning = false;
   };
@@ -182,7 +182,7 @@ async function main() {
       page.draw_policy($('policy'));
       policyTable(out);
       $('policy-status').textContent = `${file.name}: ${out.steps.length} steps, gait ${out.gait}, ` +
-        `total reward ${fmt(out.total_reward, 4)}; its steps are the circles on the diagram at its median α0.`;
+        `total reward ${fmt(out.total_reward, 4)}; its steps are the circles on the diagram at its median α₀.`;
       clearError();
     } catch (e) {
       showError(String(e));

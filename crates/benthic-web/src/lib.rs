@@ -352,7 +352,7 @@ impl Explorer {
     pub fn policy_figure(&self) -> Option<DiagramFigure> {
         let (r, alpha0, d) = self.policy.as_ref()?;
         let mut fig = DiagramFigure::new(d, V_MAX);
-        fig.title = format!("α0 = {alpha0:.4} (median of the policy's episode)");
+        fig.title = format!("α₀ = {alpha0:.4} (median of the policy's episode)");
         fig.overlay = Some((
             format!("policy's steps ({}, {} steps)", r.gait.name(), r.rows.len()),
             r.rows.iter().map(|s| (s.gamma, s.v)).collect(),
