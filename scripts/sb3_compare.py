@@ -5,24 +5,36 @@ Runs each algorithm over several seeds, in SB3 and in the Rust trainer (``benthi
 --algorithm``), with the same settings: the environment's defaults (``obs_scale = (1, 0, 1, 1)``,
 as ``[agent]``), networks 400/300 ReLU, Adam at 5e-4 for actor and critic with L2 1e-4, discount
 0.99, minibatch 64, buffer 10^4, tau 1e-3, one update per step from the first minibatch on;
-DDPG and TD3 explore with Ornstein-Uhlenbeck noise (theta 0.15, sigma 0.2, dt 1); TD3 with
-policy_delay 2, target_policy_noise 0.2, target_noise_clip 0.5; SAC with ent_coef "auto" and
-target_entropy "auto" (-4). Every ``--eval-every`` episodes the greedy (deterministic) policy
-walks one episode, classified by benthic's gait rules (``benthic.rollout``).
+DDPG and TD3 explore with Ornstein-Uhlenbeck noise (theta 0.15, sigma 0.2, dt 1, reset at the
+start of every episode); TD3 with policy_delay 2, target_policy_noise 0.2, target_noise_clip 0.5;
+SAC with ent_coef "auto" and target_entropy "auto" (-4). Every ``--eval-every`` episodes the
+greedy (deterministic) policy walks one episode, classified by benthic's gait rules
+(``benthic.rollout`` replays its commands), as ``benthic train`` evaluates its own.
 
 Differences that remain: SB3 takes uniformly random actions for its first ``learning_starts``
 (here 64) steps, benthic explores with the policy from the start; SB3's OU noise does not decay
-(benthic's ``noise_decay`` is set to 0 here for both); SB3 initialises with PyTorch's defaults,
-benthic as Lillicrap et al. (2015); SB3 writes SAC's squashing term ``ln(1 - a^2 + 1e-6)``,
-benthic the exact form. The seeds seed different generators, so runs pair by seed number only.
+(benthic's ``noise_decay`` is set to 0 here, so this is not benthic's default of 2e-5: see
+docs/learning.md); SB3 initialises with PyTorch's defaults, benthic as Lillicrap et al. (2015);
+SB3 writes SAC's squashing term ``ln(1 - a^2 + 1e-6)``, benthic the exact form. The seeds seed
+different generators, so runs pair by seed number only. Torch runs on ``--torch-threads`` (1)
+threads, as benthic's trainer runs on one.
 
-Writes ``OUT/runs.csv`` (one row per run: implementation, algorithm, seed, episodes, the first
-episode whose greedy evaluation alternated, the final greedy reward and gait, seconds) and prints
-per implementation and algorithm the share of runs that alternate at the end, the median first
-alternating evaluation and the median final greedy reward.
+Writes into OUT:
 
-Not run in CI (it needs torch; a run of 1000 episodes takes minutes for benthic and about an hour
-for SB3 on one core). Example, a few seeds briefly:
+* ``runs.csv``: one row per finished run (columns in ``FIELDS``, described in
+  docs/sb3-comparison.md), rewritten atomically after every run, so a run cut off loses only
+  itself; a restart skips the runs already there (same implementation, algorithm, seed,
+  episodes and eval_every);
+* ``summary.json`` and ``summary.csv``: per implementation, algorithm and episodes, the runs,
+  those alternating at the end, the first alternating evaluation (median, range) and the final
+  greedy reward (median), seconds and environment steps per second;
+* ``sb3-ALG-SEED/evaluations.csv`` (``episode, reward, steps, gait``) for SB3, and benthic's own
+  run folders ``benthic-ALG-SEED/`` (``evaluations.csv``, ``summary.json``, figures, ...).
+
+Not run in CI (it needs torch). Measured on a shared 2-core Xeon (docs/sb3-comparison.md): SB3
+trains at about 210-230 environment steps per second on one torch thread (DDPG; TD3 and SAC
+slower), benthic at about 600-800, so a run of 600 episodes (about 17 000 stances) takes about
+1.5 minutes in SB3 and under half a minute in benthic. Example:
 
     pip install stable-baselines3 gymnasium   # and the benthic wheel (.ci/python-test builds one)
     python scripts/sb3_compare.py --episodes 600 --seeds 0 1 2 --out sb3-compare \\
@@ -34,6 +46,8 @@ from __future__ import annotations
 import argparse
 import csv
 import json
+import math
+import os
 import pathlib
 import statistics
 import subprocess
@@ -43,6 +57,28 @@ import time
 import numpy as np
 
 ALGORITHMS = ("ddpg", "td3", "sac")
+IMPLEMENTATIONS = ("benthic", "sb3")
+ALTERNATING = "alternating-periodic"
+
+#: runs.csv columns.
+FIELDS = [
+    "implementation",  # benthic or sb3
+    "algorithm",  # ddpg, td3 or sac
+    "seed",
+    "episodes",  # training episodes
+    "eval_every",  # greedy evaluation every this many episodes
+    "evaluations",  # greedy evaluations made
+    "alternating_evaluations",  # of which alternating periodic
+    "first_alternating",  # first episode whose greedy evaluation alternated (empty: never)
+    "greedy_reward",  # reward of the last greedy evaluation (the final policy)
+    "greedy_gait",  # its gait
+    "best_greedy_reward",  # highest greedy evaluation reward
+    "env_steps",  # training environment steps (stances)
+    "train_seconds",  # wall time of training, greedy evaluations included
+    "steps_per_second",  # env_steps / train_seconds
+    "seconds",  # wall time of the whole run (benthic: also its figures and files)
+]
+KEY = ("implementation", "algorithm", "seed", "episodes", "eval_every")
 
 
 def parse_args(argv=None):
@@ -55,11 +91,68 @@ def parse_args(argv=None):
     p.add_argument("--benthic", default="benthic", help="the benthic CLI (skip with --no-benthic)")
     p.add_argument("--no-benthic", action="store_true")
     p.add_argument("--no-sb3", action="store_true")
-    return p.parse_args(argv)
+    p.add_argument("--torch-threads", type=int, default=1, help="torch.set_num_threads (default 1)")
+    a = p.parse_args(argv)
+    if a.episodes < 1 or a.eval_every < 1:
+        p.error("--episodes and --eval-every must be at least 1")
+    return a
 
 
-def greedy_gait(model, env):
-    """One deterministic episode: its reward and gait (benthic's classifier)."""
+def write_atomic(path: pathlib.Path, text: str) -> None:
+    tmp = path.with_name(path.name + ".tmp")
+    with open(tmp, "w", newline="") as f:
+        f.write(text)
+        f.flush()
+        os.fsync(f.fileno())
+    os.replace(tmp, path)
+
+
+def csv_text(rows, fields) -> str:
+    import io
+
+    buf = io.StringIO()
+    w = csv.DictWriter(buf, fieldnames=fields, lineterminator="\n")
+    w.writeheader()
+    for r in rows:
+        w.writerow({k: "" if r.get(k) is None else r.get(k) for k in fields})
+    return buf.getvalue()
+
+
+def read_runs(path: pathlib.Path) -> list:
+    """The rows of an existing runs.csv, typed."""
+    if not path.exists():
+        return []
+    rows = []
+    for r in csv.DictReader(open(path, newline="")):
+        t = dict(r)
+        for k in ("seed", "episodes", "eval_every", "evaluations", "alternating_evaluations", "env_steps"):
+            t[k] = int(t[k])
+        t["first_alternating"] = int(t["first_alternating"]) if t["first_alternating"] else None
+        for k in ("greedy_reward", "best_greedy_reward", "train_seconds", "steps_per_second", "seconds"):
+            t[k] = float(t[k]) if t[k] else float("nan")
+        rows.append(t)
+    return rows
+
+
+def key(r) -> tuple:
+    return tuple(str(r[k]) for k in KEY)
+
+
+def from_evaluations(evals) -> dict:
+    """Run fields from its greedy evaluations, a list of (episode, reward, gait)."""
+    first = next((e for e, _, g in evals if g == ALTERNATING), None)
+    return dict(
+        evaluations=len(evals),
+        alternating_evaluations=sum(g == ALTERNATING for _, _, g in evals),
+        first_alternating=first,
+        greedy_reward=evals[-1][1] if evals else float("nan"),
+        greedy_gait=evals[-1][2] if evals else "",
+        best_greedy_reward=max((r for _, r, _ in evals), default=float("nan")),
+    )
+
+
+def greedy_episode(model, env):
+    """One deterministic episode: its reward, stances and gait (benthic's classifier)."""
     import benthic
 
     obs, _ = env.reset(seed=0)
@@ -70,17 +163,21 @@ def greedy_gait(model, env):
         cmds.append([info["torque"], info["omega"], info["alpha0"], info["leg"]])
         total += r
         done = term or trunc
-    return total, benthic.rollout(actions=np.array(cmds, dtype=np.float64)).to_dict()["gait"]
+    gait = benthic.rollout(actions=np.array(cmds, dtype=np.float64)).to_dict()["gait"]
+    return total, len(cmds), gait
 
 
 def run_sb3(algorithm: str, seed: int, a) -> dict:
     import gymnasium as gym
+    import torch
     from stable_baselines3 import DDPG, SAC, TD3
     from stable_baselines3.common.callbacks import BaseCallback
     from stable_baselines3.common.noise import OrnsteinUhlenbeckActionNoise
 
     import benthic.envs  # noqa: F401  (registers benthic/SkateWalk-v0)
 
+    torch.set_num_threads(a.torch_threads)
+    t_start = time.time()
     env = gym.make("benthic/SkateWalk-v0")
     eval_env = gym.make("benthic/SkateWalk-v0")
     common = dict(
@@ -97,7 +194,8 @@ def run_sb3(algorithm: str, seed: int, a) -> dict:
         verbose=0,
     )
     arch = dict(net_arch=dict(pi=[400, 300], qf=[400, 300]), optimizer_kwargs=dict(weight_decay=1e-4))
-    noise = OrnsteinUhlenbeckActionNoise(mean=np.zeros(4), sigma=0.2 * np.ones(4), theta=0.15, dt=1.0)
+    n = env.action_space.shape[0]
+    noise = OrnsteinUhlenbeckActionNoise(mean=np.zeros(n), sigma=0.2 * np.ones(n), theta=0.15, dt=1.0)
     if algorithm == "ddpg":
         model = DDPG("MlpPolicy", env, action_noise=noise, policy_kwargs=arch, **common)
     elif algorithm == "td3":
@@ -109,69 +207,140 @@ def run_sb3(algorithm: str, seed: int, a) -> dict:
     class Evaluate(BaseCallback):
         def __init__(self):
             super().__init__()
-            self.episodes, self.first_alternating, self.last = 0, None, (float("nan"), "")
+            self.episodes, self.evals = 0, []
 
         def _on_step(self) -> bool:
             if self.locals["dones"][0]:
                 self.episodes += 1
                 if self.episodes % a.eval_every == 0 or self.episodes == a.episodes:
-                    self.last = greedy_gait(self.model, eval_env)
-                    if self.first_alternating is None and self.last[1] == "alternating-periodic":
-                        self.first_alternating = self.episodes
+                    reward, steps, gait = greedy_episode(self.model, eval_env)
+                    self.evals.append((self.episodes, reward, steps, gait))
                 return self.episodes < a.episodes
             return True
 
     cb = Evaluate()
     t0 = time.time()
-    model.learn(total_timesteps=30 * a.episodes, callback=cb)
-    return dict(first_alternating=cb.first_alternating, greedy_reward=cb.last[0],
-                greedy_gait=cb.last[1], seconds=time.time() - t0)
+    # An episode has at most max_steps (30) stances: 30 * episodes steps always reach the limit.
+    model.learn(total_timesteps=env.unwrapped.settings["max_steps"] * a.episodes, callback=cb)
+    train_seconds = time.time() - t0
+    if cb.episodes != a.episodes:
+        raise RuntimeError(f"sb3 {algorithm} seed {seed}: stopped after {cb.episodes} episodes")
+    run_dir = a.out / f"sb3-{algorithm}-{seed}"
+    run_dir.mkdir(parents=True, exist_ok=True)
+    write_atomic(run_dir / "evaluations.csv", csv_text(
+        [dict(episode=e, reward=r, steps=s, gait=g) for e, r, s, g in cb.evals],
+        ["episode", "reward", "steps", "gait"]))
+    env_steps = int(model.num_timesteps)
+    return dict(**from_evaluations([(e, r, g) for e, r, _, g in cb.evals]), env_steps=env_steps,
+                train_seconds=train_seconds, steps_per_second=env_steps / train_seconds,
+                seconds=time.time() - t_start)
 
 
 def run_benthic(algorithm: str, seed: int, a) -> dict:
     out = a.out / f"benthic-{algorithm}-{seed}"
-    config = out.parent / f"benthic-{algorithm}.toml"
-    config.write_text(f'eval_every = {a.eval_every}\n[agent]\nnoise_decay = 0.0\n')
+    config = a.out / f"benthic-{algorithm}-eval{a.eval_every}.toml"
+    write_atomic(config, f"eval_every = {a.eval_every}\n[agent]\nnoise_decay = 0.0\n")
+    env = dict(os.environ, RAYON_NUM_THREADS="1")
     t0 = time.time()
-    subprocess.run([a.benthic, "train", "--config", str(config), "--algorithm", algorithm,
-                    "--seed", str(seed), "--episodes", str(a.episodes), "--out", str(out)],
-                   check=True, capture_output=True)
+    p = subprocess.run([a.benthic, "train", "--config", str(config), "--algorithm", algorithm,
+                        "--seed", str(seed), "--episodes", str(a.episodes), "--out", str(out)],
+                       capture_output=True, text=True, env=env)
     seconds = time.time() - t0
-    evals = list(csv.DictReader(open(out / "evaluations.csv")))
-    first = next((int(e["episode"]) for e in evals if e["gait"] == "alternating-periodic"), None)
-    last = evals[-1]
-    return dict(first_alternating=first, greedy_reward=float(last["reward"]),
-                greedy_gait=last["gait"], seconds=seconds)
+    if p.returncode != 0:
+        raise RuntimeError(f"benthic train exited with {p.returncode}:\n{p.stderr[-2000:]}")
+    evals = [(int(e["episode"]), float(e["reward"]), e["gait"])
+             for e in csv.DictReader(open(out / "evaluations.csv", newline=""))]
+    summary = json.load(open(out / "summary.json"))
+    env_steps = int(summary["env_steps"])
+    train_seconds = float(summary.get("seconds_this_invocation", seconds))
+    return dict(**from_evaluations(evals), env_steps=env_steps, train_seconds=train_seconds,
+                steps_per_second=env_steps / train_seconds, seconds=seconds)
+
+
+def finite(xs):
+    return [x for x in xs if x is not None and not (isinstance(x, float) and math.isnan(x))]
+
+
+def summarise(rows) -> list:
+    groups = {}
+    for r in rows:
+        groups.setdefault((r["implementation"], r["algorithm"], int(r["episodes"]), int(r["eval_every"])), []).append(r)
+    order = {k: i for i, k in enumerate(IMPLEMENTATIONS + ALGORITHMS)}
+    out = []
+    for (impl, alg, episodes, every), sel in sorted(
+            groups.items(), key=lambda kv: (kv[0][2], order[kv[0][1]], order[kv[0][0]])):
+        firsts = finite(r["first_alternating"] for r in sel)
+        rewards = finite(r["greedy_reward"] for r in sel)
+        out.append(dict(
+            implementation=impl, algorithm=alg, episodes=episodes, eval_every=every,
+            runs=len(sel), seeds=" ".join(str(r["seed"]) for r in sorted(sel, key=lambda r: int(r["seed"]))),
+            alternating_at_end=sum(r["greedy_gait"] == ALTERNATING for r in sel),
+            ever_alternating=len(firsts),
+            median_first_alternating=statistics.median(firsts) if firsts else None,
+            min_first_alternating=min(firsts) if firsts else None,
+            max_first_alternating=max(firsts) if firsts else None,
+            median_greedy_reward=statistics.median(rewards) if rewards else None,
+            min_greedy_reward=min(rewards) if rewards else None,
+            max_greedy_reward=max(rewards) if rewards else None,
+            mean_alternating_share=statistics.mean(
+                r["alternating_evaluations"] / r["evaluations"] for r in sel if r["evaluations"]),
+            mean_train_seconds=statistics.mean(r["train_seconds"] for r in sel),
+            mean_seconds=statistics.mean(r["seconds"] for r in sel),
+            mean_steps_per_second=statistics.mean(r["steps_per_second"] for r in sel),
+        ))
+    return out
+
+
+SUMMARY_FIELDS = ["implementation", "algorithm", "episodes", "eval_every", "runs", "seeds",
+                  "alternating_at_end", "ever_alternating", "median_first_alternating",
+                  "min_first_alternating", "max_first_alternating", "median_greedy_reward",
+                  "min_greedy_reward", "max_greedy_reward", "mean_alternating_share",
+                  "mean_train_seconds", "mean_seconds", "mean_steps_per_second"]
+
+
+def write_summary(out: pathlib.Path, rows) -> list:
+    s = summarise(rows)
+    write_atomic(out / "summary.json", json.dumps(s, indent=1) + "\n")
+    write_atomic(out / "summary.csv", csv_text(
+        [{k: (round(v, 4) if isinstance(v, float) else v) for k, v in r.items()} for r in s],
+        SUMMARY_FIELDS))
+    return s
 
 
 def main(argv=None) -> int:
     a = parse_args(argv)
     a.out.mkdir(parents=True, exist_ok=True)
-    rows = []
+    runs_csv = a.out / "runs.csv"
+    rows = read_runs(runs_csv)
+    done = {key(r) for r in rows}
     for algorithm in a.algorithms:
         for seed in a.seeds:
             for impl, run, skip in (("benthic", run_benthic, a.no_benthic), ("sb3", run_sb3, a.no_sb3)):
                 if skip:
                     continue
-                r = run(algorithm, seed, a)
-                rows.append(dict(implementation=impl, algorithm=algorithm, seed=seed, episodes=a.episodes, **r))
-                print(json.dumps(rows[-1]), flush=True)
-    with open(a.out / "runs.csv", "w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=list(rows[0]))
-        w.writeheader()
-        w.writerows(rows)
-    print("\nimplementation algorithm runs alternating_at_end median_first_alternating median_greedy_reward")
-    for impl in ("benthic", "sb3"):
-        for algorithm in a.algorithms:
-            sel = [r for r in rows if r["implementation"] == impl and r["algorithm"] == algorithm]
-            if not sel:
-                continue
-            alt = sum(r["greedy_gait"] == "alternating-periodic" for r in sel)
-            firsts = [r["first_alternating"] for r in sel if r["first_alternating"] is not None]
-            med_first = statistics.median(firsts) if firsts else None
-            print(impl, algorithm, len(sel), f"{alt}/{len(sel)}", med_first,
-                  round(statistics.median(r["greedy_reward"] for r in sel), 3))
-    print(f"wrote {a.out / 'runs.csv'}")
+                row = dict(implementation=impl, algorithm=algorithm, seed=seed, episodes=a.episodes,
+                           eval_every=a.eval_every)
+                if key(row) in done:
+                    print(f"skip {impl} {algorithm} seed {seed}: already in {runs_csv}", flush=True)
+                    continue
+                row.update(run(algorithm, seed, a))
+                rows.append(row)
+                done.add(key(row))
+                write_atomic(runs_csv, csv_text(rows, FIELDS))
+                write_summary(a.out, rows)
+                print(json.dumps(row), flush=True)
+    if not rows:
+        print("no runs", file=sys.stderr)
+        return 1
+    s = write_summary(a.out, rows)
+    print("\nimplementation algorithm episodes runs alternating_at_end median_first_alternating "
+          "median_greedy_reward steps_per_second")
+    for r in s:
+        print(r["implementation"], r["algorithm"], r["episodes"], r["runs"],
+              f"{r['alternating_at_end']}/{r['runs']}", r["median_first_alternating"],
+              None if r["median_greedy_reward"] is None else round(r["median_greedy_reward"], 3),
+              round(r["mean_steps_per_second"], 1))
+    print(f"wrote {runs_csv}, {a.out / 'summary.json'} and {a.out / 'summary.csv'}")
     return 0
 
 
