@@ -16,7 +16,7 @@ Not run in CI. Install and run (CPU is fine; an episode is at most 30 steps):
     python crates/benthic-py/examples/sb3_ddpg.py --episodes 5000 --seed 0 --out sb3-ddpg
 
 Prints the running episode reward every 100 episodes, saves the model to ``OUT/model.zip`` and
-the greedy episode (one row per stance: leg, T, omega, alpha0, x, y, vx, vy, reward) to
+the greedy episode (one row per stance: leg, T, omega, alpha0, the state x, y, vx, vy, reward) to
 ``OUT/greedy.csv``. Exploration noise: MATLAB's OU step is
 ``x += theta (mu - x) dt + sigma sqrt(dt) N(0, 1)`` with the agent's sample time ``dt = 1``.
 """
@@ -111,7 +111,8 @@ def main(argv=None) -> int:
     while not done:
         action, _ = model.predict(obs, deterministic=True)
         obs, r, term, trunc, info = env.step(action)
-        rows.append([info["leg"], info["torque"], info["omega"], info["alpha0"], *obs.tolist(), r])
+        # info["state"] is the raw (x, y, vx, vy): the observation has y scaled by obs_scale (0 by default).
+        rows.append([info["leg"], info["torque"], info["omega"], info["alpha0"], *list(info["state"]), r])
         done = term or trunc
     with open(a.out / "greedy.csv", "w", newline="") as f:
         w = csv.writer(f)
