@@ -28,7 +28,8 @@ Writes into OUT:
 * ``summary.json`` and ``summary.csv``: per implementation, algorithm and episodes, the runs,
   those alternating at the end, the first alternating evaluation (median, range) and the final
   greedy reward (median), seconds and environment steps per second;
-* ``sb3-ALG-SEED/evaluations.csv`` (``episode, reward, steps, gait``) for SB3, and benthic's own
+* ``sb3-ALG-SEED/evaluations.csv`` (``episode, reward, steps, gait``) for SB3 (``sb3-noflush-...``
+  with ``--flush-denormal 0``), and benthic's own
   run folders ``benthic-ALG-SEED/`` (``evaluations.csv``, ``summary.json``, figures, ...).
 
 Not run in CI (it needs torch). Measured on a shared 2-core Xeon (docs/sb3-comparison.md): SB3
@@ -67,6 +68,7 @@ FIELDS = [
     "seed",
     "episodes",  # training episodes
     "eval_every",  # greedy evaluation every this many episodes
+    "flush_denormal",  # sb3: torch.set_flush_denormal(True) (1) or not (0); benthic: empty
     "evaluations",  # greedy evaluations made
     "alternating_evaluations",  # of which alternating periodic
     "first_alternating",  # first episode whose greedy evaluation alternated (empty: never)
@@ -78,7 +80,7 @@ FIELDS = [
     "steps_per_second",  # env_steps / train_seconds
     "seconds",  # wall time of the whole run (benthic: also its figures and files)
 ]
-KEY = ("implementation", "algorithm", "seed", "episodes", "eval_every")
+KEY = ("implementation", "algorithm", "seed", "episodes", "eval_every", "flush_denormal")
 
 
 def parse_args(argv=None):
@@ -92,6 +94,9 @@ def parse_args(argv=None):
     p.add_argument("--no-benthic", action="store_true")
     p.add_argument("--no-sb3", action="store_true")
     p.add_argument("--torch-threads", type=int, default=1, help="torch.set_num_threads (default 1)")
+    p.add_argument("--flush-denormal", type=int, choices=(0, 1), default=1,
+                   help="torch.set_flush_denormal: 1 (default) flushes subnormal floats to zero, as "
+                        "benthic's Adam does; 0 is torch's default, several times slower here")
     a = p.parse_args(argv)
     if a.episodes < 1 or a.eval_every < 1:
         p.error("--episodes and --eval-every must be at least 1")
@@ -177,6 +182,8 @@ def run_sb3(algorithm: str, seed: int, a) -> dict:
     import benthic.envs  # noqa: F401  (registers benthic/SkateWalk-v0)
 
     torch.set_num_threads(a.torch_threads)
+    if not torch.set_flush_denormal(bool(a.flush_denormal)) and a.flush_denormal:
+        raise RuntimeError("torch.set_flush_denormal(True) is not supported on this CPU")
     t_start = time.time()
     env = gym.make("benthic/SkateWalk-v0")
     eval_env = gym.make("benthic/SkateWalk-v0")
@@ -225,7 +232,7 @@ def run_sb3(algorithm: str, seed: int, a) -> dict:
     train_seconds = time.time() - t0
     if cb.episodes != a.episodes:
         raise RuntimeError(f"sb3 {algorithm} seed {seed}: stopped after {cb.episodes} episodes")
-    run_dir = a.out / f"sb3-{algorithm}-{seed}"
+    run_dir = a.out / (f"sb3-{algorithm}-{seed}" if a.flush_denormal else f"sb3-noflush-{algorithm}-{seed}")
     run_dir.mkdir(parents=True, exist_ok=True)
     write_atomic(run_dir / "evaluations.csv", csv_text(
         [dict(episode=e, reward=r, steps=s, gait=g) for e, r, s, g in cb.evals],
@@ -264,15 +271,16 @@ def finite(xs):
 def summarise(rows) -> list:
     groups = {}
     for r in rows:
-        groups.setdefault((r["implementation"], r["algorithm"], int(r["episodes"]), int(r["eval_every"])), []).append(r)
+        groups.setdefault((r["implementation"], r["algorithm"], int(r["episodes"]), int(r["eval_every"]),
+                           str(r.get("flush_denormal", ""))), []).append(r)
     order = {k: i for i, k in enumerate(IMPLEMENTATIONS + ALGORITHMS)}
     out = []
-    for (impl, alg, episodes, every), sel in sorted(
-            groups.items(), key=lambda kv: (kv[0][2], order[kv[0][1]], order[kv[0][0]])):
+    for (impl, alg, episodes, every, ftz), sel in sorted(
+            groups.items(), key=lambda kv: (kv[0][2], order[kv[0][1]], order[kv[0][0]], kv[0][4])):
         firsts = finite(r["first_alternating"] for r in sel)
         rewards = finite(r["greedy_reward"] for r in sel)
         out.append(dict(
-            implementation=impl, algorithm=alg, episodes=episodes, eval_every=every,
+            implementation=impl, algorithm=alg, episodes=episodes, eval_every=every, flush_denormal=ftz,
             runs=len(sel), seeds=" ".join(str(r["seed"]) for r in sorted(sel, key=lambda r: int(r["seed"]))),
             alternating_at_end=sum(r["greedy_gait"] == ALTERNATING for r in sel),
             ever_alternating=len(firsts),
@@ -291,7 +299,7 @@ def summarise(rows) -> list:
     return out
 
 
-SUMMARY_FIELDS = ["implementation", "algorithm", "episodes", "eval_every", "runs", "seeds",
+SUMMARY_FIELDS = ["implementation", "algorithm", "episodes", "eval_every", "flush_denormal", "runs", "seeds",
                   "alternating_at_end", "ever_alternating", "median_first_alternating",
                   "min_first_alternating", "max_first_alternating", "median_greedy_reward",
                   "min_greedy_reward", "max_greedy_reward", "mean_alternating_share",
@@ -319,7 +327,7 @@ def main(argv=None) -> int:
                 if skip:
                     continue
                 row = dict(implementation=impl, algorithm=algorithm, seed=seed, episodes=a.episodes,
-                           eval_every=a.eval_every)
+                           eval_every=a.eval_every, flush_denormal=a.flush_denormal if impl == "sb3" else "")
                 if key(row) in done:
                     print(f"skip {impl} {algorithm} seed {seed}: already in {runs_csv}", flush=True)
                     continue
@@ -333,10 +341,10 @@ def main(argv=None) -> int:
         print("no runs", file=sys.stderr)
         return 1
     s = write_summary(a.out, rows)
-    print("\nimplementation algorithm episodes runs alternating_at_end median_first_alternating "
-          "median_greedy_reward steps_per_second")
+    print("\nimplementation algorithm episodes flush_denormal runs alternating_at_end "
+          "median_first_alternating median_greedy_reward steps_per_second")
     for r in s:
-        print(r["implementation"], r["algorithm"], r["episodes"], r["runs"],
+        print(r["implementation"], r["algorithm"], r["episodes"], r["flush_denormal"] or "-", r["runs"],
               f"{r['alternating_at_end']}/{r['runs']}", r["median_first_alternating"],
               None if r["median_greedy_reward"] is None else round(r["median_greedy_reward"], 3),
               round(r["mean_steps_per_second"], 1))
