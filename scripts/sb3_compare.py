@@ -17,7 +17,9 @@ Differences that remain: SB3 takes uniformly random actions for its first ``lear
 docs/learning.md); SB3 initialises with PyTorch's defaults, benthic as Lillicrap et al. (2015);
 SB3 writes SAC's squashing term ``ln(1 - a^2 + 1e-6)``, benthic the exact form. The seeds seed
 different generators, so runs pair by seed number only. Torch runs on ``--torch-threads`` (1)
-threads, as benthic's trainer runs on one.
+threads, as benthic's trainer runs on one, and with ``--flush-denormal 1`` (the default) flushes
+subnormal floats to zero (``torch.set_flush_denormal``), as benthic's Adam and target updates do
+explicitly; torch's default (``--flush-denormal 0``) gives slightly different numbers, several times slower.
 
 Writes into OUT:
 
@@ -32,10 +34,11 @@ Writes into OUT:
   with ``--flush-denormal 0``), and benthic's own
   run folders ``benthic-ALG-SEED/`` (``evaluations.csv``, ``summary.json``, figures, ...).
 
-Not run in CI (it needs torch). Measured on a shared 2-core Xeon (docs/sb3-comparison.md): SB3
-trains at about 210-230 environment steps per second on one torch thread (DDPG; TD3 and SAC
-slower), benthic at about 600-800, so a run of 600 episodes (about 17 000 stances) takes about
-1.5 minutes in SB3 and under half a minute in benthic. Example:
+Not run in CI (it needs torch). Measured on a shared 2-core Xeon at nice 19 (docs/sb3-comparison.md,
+600 episodes, 7 000 to 14 000 stances a run): SB3 trained at about 160 environment steps per second
+(DDPG), 170 (TD3) and 100 (SAC) on one torch thread with subnormals flushed, benthic at about 490,
+460 and 270; a 600-episode run took about 70, 50 and 140 s in SB3 and 23, 22 and 53 s in benthic.
+Without flushing (``--flush-denormal 0``) SB3's DDPG slowed to 28 steps per second (452 s). Example:
 
     pip install stable-baselines3 gymnasium   # and the benthic wheel (.ci/python-test builds one)
     python scripts/sb3_compare.py --episodes 600 --seeds 0 1 2 --out sb3-compare \\
