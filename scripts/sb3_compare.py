@@ -19,7 +19,8 @@ SB3 writes SAC's squashing term ``ln(1 - a^2 + 1e-6)``, benthic the exact form. 
 different generators, so runs pair by seed number only. Torch runs on ``--torch-threads`` (1)
 threads, as benthic's trainer runs on one, and with ``--flush-denormal 1`` (the default) flushes
 subnormal floats to zero (``torch.set_flush_denormal``), as benthic's Adam and target updates do
-explicitly; torch's default (``--flush-denormal 0``) gives slightly different numbers, several times slower.
+explicitly; torch's default (``--flush-denormal 0``) gives slightly different numbers, several
+times slower.
 
 Writes into OUT:
 
