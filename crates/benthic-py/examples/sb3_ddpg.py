@@ -61,6 +61,10 @@ def main(argv=None) -> int:
     except ImportError:
         print("this example needs stable-baselines3: pip install stable-baselines3", file=sys.stderr)
         return 2
+    import torch
+
+    # Subnormal floats made torch's DDPG 5.7 times slower on this model (docs/sb3-comparison.md).
+    torch.set_flush_denormal(True)
 
     env = gym.make("benthic/SkateWalk-v0", speed_weight=a.speed_weight, progress_weight=a.progress_weight,
                    obs_scale=tuple(a.obs_scale))
