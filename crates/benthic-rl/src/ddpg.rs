@@ -835,12 +835,7 @@ impl Agent {
             sc.sa[k * cd + od..(k + 1) * cd].copy_from_slice(&sc.a[k * ad..(k + 1) * ad]);
         }
         let q = st.critic.forward(&sc.sa, b, &mut sc.critic_ws);
-        let mut loss = 0.0f64;
-        for k in 0..b {
-            let e = q[k] - sc.y[k];
-            loss += (e as f64) * (e as f64);
-            sc.dq[k] = 2.0 * e / b as f32;
-        }
+        let loss = td_errors(q, &sc.y, &mut sc.dq, b, 2.0, 0.0);
         st.critic.backward(
             &sc.sa,
             b,
@@ -860,6 +855,25 @@ impl Agent {
         st.updates += 1;
         Some(loss / b as f64)
     }
+}
+
+/// `loss` plus the squared TD errors `(q - y)^2` of a minibatch of `b` (in f64, added in order),
+/// with their gradient `factor (q - y) / b` written to `dq`: `factor` 2 for the loss
+/// `mean (Q - y)^2`, 1 for SB3's SAC, which halves it.
+pub(crate) fn td_errors(
+    q: &[f32],
+    y: &[f32],
+    dq: &mut [f32],
+    b: usize,
+    factor: f32,
+    mut loss: f64,
+) -> f64 {
+    for k in 0..b {
+        let e = q[k] - y[k];
+        loss += (e as f64) * (e as f64);
+        dq[k] = factor * e / b as f32;
+    }
+    loss
 }
 
 /// The deterministic actor's step of DDPG and TD3: the gradient of `-mean Q1(s, mu(s))` through

@@ -16,7 +16,7 @@
 //! * actor loss `mean(alpha log pi(a~|s) - min(Q1, Q2)(s, a~))` through the updated critics;
 //! * soft updates of both critics' targets (there is no target actor).
 
-use crate::ddpg::Agent;
+use crate::ddpg::{td_errors, Agent};
 use rand::Rng;
 use rand_chacha::ChaCha8Rng;
 use rand_distr::StandardNormal;
@@ -140,19 +140,10 @@ impl Agent {
             sc.sa[k * cd..k * cd + od].copy_from_slice(&sc.s[k * od..(k + 1) * od]);
             sc.sa[k * cd + od..(k + 1) * cd].copy_from_slice(&sc.a[k * ad..(k + 1) * ad]);
         }
-        let mut loss = 0.0f64;
         let q = st.critic.forward(&sc.sa, b, &mut sc.critic_ws);
-        for k in 0..b {
-            let e = q[k] - sc.y[k];
-            loss += (e as f64) * (e as f64);
-            sc.dq[k] = e / b as f32;
-        }
+        let loss = td_errors(q, &sc.y, &mut sc.dq, b, 1.0, 0.0);
         let q = twin.critic.forward(&sc.sa, b, &mut sc.critic2_ws);
-        for k in 0..b {
-            let e = q[k] - sc.y[k];
-            loss += (e as f64) * (e as f64);
-            sc.dq2[k] = e / b as f32;
-        }
+        let loss = td_errors(q, &sc.y, &mut sc.dq2, b, 1.0, loss);
         st.critic.backward(
             &sc.sa,
             b,

@@ -8,7 +8,7 @@
 //! update (counting from 1) the actor step on `-mean Q1(s, mu(s))` and the soft updates of all three
 //! targets. Between delayed updates the targets do not move.
 
-use crate::ddpg::Agent;
+use crate::ddpg::{td_errors, Agent};
 use rand::Rng;
 use rand_chacha::ChaCha8Rng;
 use rand_distr::StandardNormal;
@@ -55,19 +55,10 @@ impl Agent {
             sc.sa[k * cd..k * cd + od].copy_from_slice(&sc.s[k * od..(k + 1) * od]);
             sc.sa[k * cd + od..(k + 1) * cd].copy_from_slice(&sc.a[k * ad..(k + 1) * ad]);
         }
-        let mut loss = 0.0f64;
         let q = st.critic.forward(&sc.sa, b, &mut sc.critic_ws);
-        for k in 0..b {
-            let e = q[k] - sc.y[k];
-            loss += (e as f64) * (e as f64);
-            sc.dq[k] = 2.0 * e / b as f32;
-        }
+        let loss = td_errors(q, &sc.y, &mut sc.dq, b, 2.0, 0.0);
         let q = twin.critic.forward(&sc.sa, b, &mut sc.critic2_ws);
-        for k in 0..b {
-            let e = q[k] - sc.y[k];
-            loss += (e as f64) * (e as f64);
-            sc.dq2[k] = 2.0 * e / b as f32;
-        }
+        let loss = td_errors(q, &sc.y, &mut sc.dq2, b, 2.0, loss);
         st.critic.backward(
             &sc.sa,
             b,
