@@ -317,6 +317,17 @@ impl ControlsFigure {
     }
 }
 
+/// The greedy episode's steps `(γ, v)` with their legend, the overlay of both diagrams below.
+fn learned_steps(a: &TrainAnalysis) -> (String, Vec<(f64, f64)>) {
+    (
+        format!(
+            "learned policy, episode {}: one circle a step",
+            a.evaluated_at
+        ),
+        a.greedy.iter().map(|r| (r.gamma, r.v)).collect(),
+    )
+}
+
 /// The learned steps as circles on the diagram at the policy's median placement angle.
 pub fn learned_on_diagram(a: &TrainAnalysis) -> Option<DiagramFigure> {
     let (d, gmax, vmax) = a.diagram.as_ref().ok()?;
@@ -326,13 +337,7 @@ pub fn learned_on_diagram(a: &TrainAnalysis) -> Option<DiagramFigure> {
         "Learned steps on the diagram at the policy's own α₀ = {} (median, second half)",
         plot::num(a.median_alpha0, 3)
     );
-    fig.overlay = Some((
-        format!(
-            "learned policy, episode {}: one circle a step",
-            a.evaluated_at
-        ),
-        a.greedy.iter().map(|r| (r.gamma, r.v)).collect(),
-    ));
+    fig.overlay = Some(learned_steps(a));
     Some(fig)
 }
 
@@ -351,12 +356,6 @@ pub fn learned_on_paper_diagram(
         plot::num(d.map.alpha0, 3),
         plot::num(a.median_alpha0, 3)
     );
-    fig.overlay = Some((
-        format!(
-            "learned policy, episode {}: one circle a step",
-            a.evaluated_at
-        ),
-        a.greedy.iter().map(|r| (r.gamma, r.v)).collect(),
-    ));
+    fig.overlay = Some(learned_steps(a));
     fig
 }

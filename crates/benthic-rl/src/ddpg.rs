@@ -876,6 +876,34 @@ pub(crate) fn td_errors(
     loss
 }
 
+/// The two critics' TD gradients of TD3 and SAC on the minibatch `(s, a)` against the targets in
+/// `sc.y` (into `sc.critic_grad` and `sc.critic2_grad`; `ad` the action size, `factor` as in
+/// [`td_errors`]); returns the sum of both critics' squared TD errors.
+pub(crate) fn twin_critic_gradients(
+    critic: &Mlp<f32>,
+    critic2: &Mlp<f32>,
+    sc: &mut Scratch,
+    b: usize,
+    ad: usize,
+    factor: f32,
+) -> f64 {
+    let cd = critic.shape.inputs();
+    let od = cd - ad;
+    for k in 0..b {
+        sc.sa[k * cd..k * cd + od].copy_from_slice(&sc.s[k * od..(k + 1) * od]);
+        sc.sa[k * cd + od..(k + 1) * cd].copy_from_slice(&sc.a[k * ad..(k + 1) * ad]);
+    }
+    let q = critic.forward(&sc.sa, b, &mut sc.critic_ws);
+    let loss = td_errors(q, &sc.y, &mut sc.dq, b, factor, 0.0);
+    let q = critic2.forward(&sc.sa, b, &mut sc.critic2_ws);
+    let loss = td_errors(q, &sc.y, &mut sc.dq2, b, factor, loss);
+    let grad = Some(&mut sc.critic_grad[..]);
+    critic.backward(&sc.sa, b, &mut sc.critic_ws, &sc.dq, grad, false);
+    let grad = Some(&mut sc.critic2_grad[..]);
+    critic2.backward(&sc.sa, b, &mut sc.critic2_ws, &sc.dq2, grad, false);
+    loss
+}
+
 /// The deterministic actor's step of DDPG and TD3: the gradient of `-mean Q1(s, mu(s))` through
 /// the (first) critic just updated, one Adam step, and the actor target's soft update by `tau`.
 /// `sc.s` holds the minibatch's states and `sc.sa` its `(s, a)` rows, whose action part is

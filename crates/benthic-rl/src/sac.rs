@@ -16,7 +16,7 @@
 //! * actor loss `mean(alpha log pi(a~|s) - min(Q1, Q2)(s, a~))` through the updated critics;
 //! * soft updates of both critics' targets (there is no target actor).
 
-use crate::ddpg::{td_errors, Agent};
+use crate::ddpg::{twin_critic_gradients, Agent};
 use rand::Rng;
 use rand_chacha::ChaCha8Rng;
 use rand_distr::StandardNormal;
@@ -136,30 +136,7 @@ impl Agent {
             sc.y[k] = sc.r[k] + g * (1.0 - sc.done[k]) * soft;
         }
         // Critics on (s, a): loss 0.5 (mse1 + mse2).
-        for k in 0..b {
-            sc.sa[k * cd..k * cd + od].copy_from_slice(&sc.s[k * od..(k + 1) * od]);
-            sc.sa[k * cd + od..(k + 1) * cd].copy_from_slice(&sc.a[k * ad..(k + 1) * ad]);
-        }
-        let q = st.critic.forward(&sc.sa, b, &mut sc.critic_ws);
-        let loss = td_errors(q, &sc.y, &mut sc.dq, b, 1.0, 0.0);
-        let q = twin.critic.forward(&sc.sa, b, &mut sc.critic2_ws);
-        let loss = td_errors(q, &sc.y, &mut sc.dq2, b, 1.0, loss);
-        st.critic.backward(
-            &sc.sa,
-            b,
-            &mut sc.critic_ws,
-            &sc.dq,
-            Some(&mut sc.critic_grad),
-            false,
-        );
-        twin.critic.backward(
-            &sc.sa,
-            b,
-            &mut sc.critic2_ws,
-            &sc.dq2,
-            Some(&mut sc.critic2_grad),
-            false,
-        );
+        let loss = twin_critic_gradients(&st.critic, &twin.critic, sc, b, ad, 1.0);
         let tau = self.config.tau as f32;
         st.critic_opt.step_tracked(
             &mut st.critic.params,

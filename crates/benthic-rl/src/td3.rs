@@ -8,7 +8,7 @@
 //! update (counting from 1) the actor step on `-mean Q1(s, mu(s))` and the soft updates of all three
 //! targets. Between delayed updates the targets do not move.
 
-use crate::ddpg::{td_errors, Agent};
+use crate::ddpg::{twin_critic_gradients, Agent};
 use rand::Rng;
 use rand_chacha::ChaCha8Rng;
 use rand_distr::StandardNormal;
@@ -51,30 +51,7 @@ impl Agent {
             sc.y[k] = sc.r[k] + g * (1.0 - sc.done[k]) * q1t[k].min(q2t[k]);
         }
         // Both critics on (s, a).
-        for k in 0..b {
-            sc.sa[k * cd..k * cd + od].copy_from_slice(&sc.s[k * od..(k + 1) * od]);
-            sc.sa[k * cd + od..(k + 1) * cd].copy_from_slice(&sc.a[k * ad..(k + 1) * ad]);
-        }
-        let q = st.critic.forward(&sc.sa, b, &mut sc.critic_ws);
-        let loss = td_errors(q, &sc.y, &mut sc.dq, b, 2.0, 0.0);
-        let q = twin.critic.forward(&sc.sa, b, &mut sc.critic2_ws);
-        let loss = td_errors(q, &sc.y, &mut sc.dq2, b, 2.0, loss);
-        st.critic.backward(
-            &sc.sa,
-            b,
-            &mut sc.critic_ws,
-            &sc.dq,
-            Some(&mut sc.critic_grad),
-            false,
-        );
-        twin.critic.backward(
-            &sc.sa,
-            b,
-            &mut sc.critic2_ws,
-            &sc.dq2,
-            Some(&mut sc.critic2_grad),
-            false,
-        );
+        let loss = twin_critic_gradients(&st.critic, &twin.critic, sc, b, ad, 2.0);
         st.updates += 1;
         let delayed = st.updates.is_multiple_of(self.config.policy_delay as u64);
         let tau = self.config.tau as f32;
