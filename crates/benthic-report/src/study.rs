@@ -6,10 +6,11 @@ use crate::{save_figure, Result, Written};
 use benthic_figures::study::{CurvesFigure, TableFigure};
 use benthic_io::{write_csv, write_json, write_text};
 use benthic_rl::gait::GaitKind;
-use benthic_rl::study::{Group, Report, RunResult, Shard, Study};
+use benthic_rl::study::{Group, Plan, Report, RunResult, Shard, Study, Sweep};
+use benthic_rl::train::TrainConfig;
 use benthic_tasks::study::{StudyResult, StudySettings, StudyStart};
 use serde::Serialize;
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
 /// A row of `runs.csv`.
 #[derive(Serialize)]
@@ -92,10 +93,19 @@ fn csv_row(r: &RunResult) -> CsvRow<'_> {
     }
 }
 
-/// Writes `runs.csv`, `report.json`, `report.md` and the figures of the results present.
+/// Writes `runs.csv`, `report.json`, `report.md` and the figures of the results present into
+/// the study directory.
 pub fn write_outputs(r: &StudyResult) -> Result<Written> {
-    let (sweep, results, report) = (&r.sweep, &r.results, &r.report);
-    let dir = &sweep.dir;
+    write_outputs_to(&r.sweep.dir, &r.sweep.plan, &r.results, &r.report)
+}
+
+/// The same files into `dir` (which may be other than the study directory).
+pub fn write_outputs_to(
+    dir: &Path,
+    plan: &Plan,
+    results: &[RunResult],
+    report: &Report,
+) -> Result<Written> {
     let mut w = Written::default();
     let csv = dir.join("runs.csv");
     write_csv(&csv, results.iter().map(csv_row))?;
@@ -110,7 +120,7 @@ pub fn write_outputs(r: &StudyResult) -> Result<Written> {
         (Study::Hyperparameters, 9, "curves_hyperparameters"),
         (
             Study::RewardWeights,
-            sweep.plan.runs_per_weighting.min(10),
+            plan.runs_per_weighting.min(10),
             "curves_reward_weights",
         ),
     ] {
@@ -118,7 +128,7 @@ pub fn write_outputs(r: &StudyResult) -> Result<Written> {
         if runs.is_empty() {
             continue;
         }
-        let fig = CurvesFigure::new(study, &runs, cols, sweep.plan.episodes);
+        let fig = CurvesFigure::new(study, &runs, cols, plan.episodes);
         let size = fig.pixels();
         save_figure(&mut w, &fig, &dir.join(name), size)?;
     }
@@ -134,7 +144,7 @@ pub fn write_outputs(r: &StudyResult) -> Result<Written> {
                 .filter(|g| g.parameter == "learning_rate")
                 .cloned()
                 .collect(),
-            episodes: sweep.plan.episodes,
+            episodes: plan.episodes,
         };
         save_figure(
             &mut w,
@@ -241,6 +251,29 @@ pub fn markdown(r: &Report) -> String {
             count("weights_runs"),
             count("weights_runs")
         );
+        if let Some(f) = &rw.first_repeats {
+            s += &format!(
+                "| the ~{} runs reading: reward runs converged, first {} repeats of each weighting | {} | {} of {} |\n",
+                count("total_runs"),
+                f.repeats,
+                frac(f.total.converged, f.total.runs),
+                count("weights_best_converged"),
+                count("weights_runs")
+            );
+            if let Some(hp) = &r.hyperparameters {
+                s += &format!(
+                    "| the ~{} runs reading: greedy policy alternating, 27 + 3 x {} runs | {} | {:.0} % of ~{} |\n",
+                    count("total_runs"),
+                    f.repeats,
+                    frac(
+                        hp.total.alternating + f.total.alternating,
+                        hp.total.runs + f.total.runs
+                    ),
+                    100.0 * paper("alternating_fraction"),
+                    count("total_runs")
+                );
+            }
+        }
     }
     s += &format!(
         "| greedy policy alternating, all runs | {} | {:.0} % of ~{} |\n| runs converged, all | {} | - |\n",
@@ -281,6 +314,17 @@ pub fn markdown(r: &Report) -> String {
         for g in &rw.by_weighting {
             s += &(group_row(g) + "\n");
         }
+        if let Some(f) = &rw.first_repeats {
+            s += &format!(
+                "\nThe first {} repeats of each weighting (the runs of a study with K = {}: seeds are per repeat):\n\n",
+                f.repeats, f.repeats
+            );
+            s += GROUP_HEAD;
+            s += &(group_row(&f.total) + "\n");
+            for g in &f.by_weighting {
+                s += &(group_row(g) + "\n");
+            }
+        }
         s += "\n";
     }
     s += "## Runs\n\n| id | settings | seed | greedy gait | greedy reward | final running average | best running average | first one-legged | first two-legged irregular | first alternating periodic | converged |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
@@ -306,6 +350,97 @@ pub fn markdown(r: &Report) -> String {
         );
     }
     s
+}
+
+/// The part of the report Markdown `md` from heading `from` to heading `to`, its headings moved
+/// down to fit under an index entry.
+fn section_of(md: &str, from: &str, to: &str) -> String {
+    let start = md.find(from).unwrap_or(md.len());
+    let rest = &md[start..];
+    let end = rest.find(to).unwrap_or(rest.len());
+    let body = rest[..end].replace("\n## ", "\n#### ");
+    match body.strip_prefix("## ") {
+        Some(tail) => format!("#### {tail}"),
+        None => body.replace("# Learning study", "### Learning study"),
+    }
+}
+
+/// The paper-scale study kept with the repository: `benthic study --study all` (27 + 3 x 20 runs
+/// of 5000 episodes) at the default settings; its `README.md` says how and where it was made.
+pub fn stored_dir() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../../data/study-paper-scale")
+}
+
+/// The plan the stored study must have: `all`, 20 runs per weighting, the current defaults.
+pub fn paper_scale_plan() -> Plan {
+    Plan::new(Study::All, TrainConfig::default(), None, 20).expect("the default plan is valid")
+}
+
+/// The index entry of the stored paper-scale study: its counts beside the paper's and its
+/// figures, drawn into `out/study-paper-scale` from the stored result files (nothing is trained;
+/// retraining takes about 2 hours on 2 cores).
+fn stored_entry(out: &Path) -> Result<Entry> {
+    let title = "Methods: both learning studies at paper scale (5000 episodes; stored results)";
+    let paper_text = format!(
+        "{} {}",
+        crate::paper::caption("study-hyperparameters"),
+        crate::paper::caption("study-reward-weights")
+    );
+    let src = stored_dir();
+    let missing = |why: String| {
+        Entry {
+        title: title.into(),
+        paper: paper_text.clone(),
+        images: vec![],
+        body: format!(
+            "{why} Make it with `benthic study --study all --out data/study-paper-scale` (about 2 h on 2 cores; docs/studies.md)."
+        ),
+        data: vec![],
+    }
+    };
+    if !src.join("sweep.json").exists() {
+        return Ok(missing(
+            "The stored paper-scale study is not in this checkout (data/study-paper-scale).".into(),
+        ));
+    }
+    // A damaged stored folder is the repository's fault, not the user's input.
+    let unreadable = |e: benthic_rl::study::SweepError| {
+        crate::ReportError::Read(format!("the stored study in {}: {e}", src.display()))
+    };
+    let sweep = Sweep::open(&src).map_err(unreadable)?;
+    if sweep.plan != paper_scale_plan() {
+        return Ok(missing(
+            "The stored study (data/study-paper-scale) was planned with other settings than the current defaults, so its counts are not this version's.".into(),
+        ));
+    }
+    let results = sweep.results().map_err(unreadable)?;
+    let report = benthic_rl::study::report(&sweep.plan, &results);
+    let dir = out.join("study-paper-scale");
+    let w = write_outputs_to(&dir, &sweep.plan, &results, &report)?;
+    let rel = |p: &Path| p.strip_prefix(out).unwrap_or(p).to_path_buf();
+    let md = markdown(&report);
+    let made = std::fs::read_to_string(src.join("README.md")).unwrap_or_default();
+    let made = made
+        .lines()
+        .find(|l| l.starts_with("Made "))
+        .unwrap_or("")
+        .to_string();
+    Ok(Entry {
+        title: title.into(),
+        paper: paper_text,
+        images: vec![
+            rel(&dir.join("table_hyperparameters.png")),
+            rel(&dir.join("curves_hyperparameters.png")),
+            rel(&dir.join("curves_reward_weights.png")),
+        ],
+        body: format!(
+            "Read from the result files in data/study-paper-scale (drawn here, not retrained). {made}\n\n{}{}{}",
+            section_of(&md, "# Learning study", "## By hyperparameter value"),
+            section_of(&md, "## By hyperparameter value", "## By reward weighting"),
+            section_of(&md, "## By reward weighting", "## Runs").trim_end()
+        ),
+        data: data_files(out, &w),
+    })
 }
 
 /// Runs per reward weighting in `benthic reproduce`: 7, the literal reading of the paper's "20
@@ -342,23 +477,16 @@ pub fn entries(out: &Path, quick: bool) -> Result<Vec<Entry>> {
     let data = data_files(out, &w);
     let md = markdown(report);
     // The index shows the comparison and the grouped tables; the per-run table is in report.md.
-    let section = |from: &str, to: &str| -> String {
-        let start = md.find(from).unwrap_or(md.len());
-        let rest = &md[start..];
-        let end = rest.find(to).unwrap_or(rest.len());
-        let body = rest[..end].replace("\n## ", "\n#### ");
-        match body.strip_prefix("## ") {
-            Some(tail) => format!("#### {tail}"),
-            None => body.replace("# Learning study", "### Learning study"),
-        }
-    };
+    let section = |from: &str, to: &str| section_of(&md, from, to);
     let comparison = section("# Learning study", "## By hyperparameter value");
     let by_hyperparameter = section("## By hyperparameter value", "## By reward weighting");
     let by_weighting = section("## By reward weighting", "## Runs");
     let scale = format!(
         "Reduced scale: {episodes} episodes per run (paper: 5000), {k} runs per reward weighting; the paper-scale study is `benthic study --study all`."
     );
+    let stored = stored_entry(out)?;
     Ok(vec![
+        stored,
         Entry {
             title: "Methods: the hyperparameter study (noise x discount x learning rate)".into(),
             paper: crate::paper::caption("study-hyperparameters").into(),

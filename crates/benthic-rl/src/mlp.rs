@@ -505,7 +505,6 @@ impl<F: Real> Adam<F> {
 
     /// One step, and then the soft update `target <- tau p + (1 - tau) target` of a target
     /// network in the same pass (DDPG's target networks; one pass over memory instead of two).
-    #[allow(clippy::needless_range_loop)]
     pub fn step_tracked(&mut self, params: &mut [F], grad: &[F], target: Option<(&mut [F], F)>) {
         self.t += 1;
         let t = self.t as i32;
@@ -518,10 +517,8 @@ impl<F: Real> Adam<F> {
             F::from_f64(self.weight_decay),
         );
         let (one_b1, one_b2) = (F::ONE - b1, F::ONE - b2);
-        // Indexed loop over equal-length slices: LLVM vectorises it (sqrt and division included).
         let (tiny, tiny_grad) = (F::from_f64(TINY), F::from_f64(TINY_GRAD));
-        let n = params.len();
-        let (g, m, v) = (&grad[..n], &mut self.m[..n], &mut self.v[..n]);
+        let (g, m, v) = (grad, &mut self.m[..], &mut self.v[..]);
         let k = AdamCoefficients {
             b1,
             b2,
@@ -535,20 +532,62 @@ impl<F: Real> Adam<F> {
             tiny,
             tiny_grad,
         };
-        vectorized(|| match target {
+        pulp::Arch::new().dispatch(AdamPass {
+            k: &k,
+            params,
+            g,
+            m,
+            v,
+            target,
+        })
+    }
+}
+
+/// The loops of [`Adam::step_tracked`], as a `pulp` operation. A closure holding these loops is
+/// too big for LLVM to inline into the dispatcher's AVX2 function, and then compiles for the
+/// baseline target (SSE, 4 lanes, and SSE right after faer's AVX-512 code pays a transition
+/// penalty; the profile in BENCHMARKS.md); `with_simd` is forced inline, so the loops get the
+/// dispatcher's target features.
+struct AdamPass<'a, F> {
+    k: &'a AdamCoefficients<F>,
+    params: &'a mut [F],
+    g: &'a [F],
+    m: &'a mut [F],
+    v: &'a mut [F],
+    target: Option<(&'a mut [F], F)>,
+}
+
+impl<F: Real> pulp::WithSimd for AdamPass<'_, F> {
+    type Output = ();
+
+    #[inline(always)]
+    #[allow(clippy::needless_range_loop)]
+    fn with_simd<S: pulp::Simd>(self, _simd: S) {
+        let AdamPass {
+            k,
+            params,
+            g,
+            m,
+            v,
+            target,
+        } = self;
+        // Indexed loop over equal-length slices: LLVM vectorises it (sqrt and division included).
+        let n = params.len();
+        let (g, m, v) = (&g[..n], &mut m[..n], &mut v[..n]);
+        match target {
             None => {
                 for i in 0..n {
-                    params[i] = adam_element(&k, params[i], g[i], &mut m[i], &mut v[i]);
+                    params[i] = adam_element(k, params[i], g[i], &mut m[i], &mut v[i]);
                 }
             }
             Some((target, tau)) => {
                 let target = &mut target[..n];
                 for i in 0..n {
-                    params[i] = adam_element(&k, params[i], g[i], &mut m[i], &mut v[i]);
-                    target[i] = soft_step(target[i], params[i], tau, tiny);
+                    params[i] = adam_element(k, params[i], g[i], &mut m[i], &mut v[i]);
+                    target[i] = soft_step(target[i], params[i], tau, k.tiny);
                 }
             }
-        })
+        }
     }
 }
 

@@ -2,7 +2,9 @@
 //! recomputing finished runs and ends with the same report; shards merged equal one local run.
 
 use benthic_rl::gait::GaitKind;
-use benthic_rl::sweep::{merge, ConvergenceRule, Event, Plan, Shard, Study, Sweep, SweepError};
+use benthic_rl::sweep::{
+    merge, ConvergenceRule, Event, Plan, Shard, Study, Sweep, SweepError, FIFTY_RUN_READING_REPEATS,
+};
 use benthic_rl::train::{TrainConfig, Trainer};
 use std::collections::BTreeMap;
 use std::path::Path;
@@ -263,4 +265,43 @@ fn report_counts_match_the_runs() {
         assert_eq!(c.agent.noise_sigma, x.spec.settings.noise_sigma);
     }
     assert_eq!(r.paper.hyperparameters_converged, (17, 27));
+}
+
+#[test]
+fn the_fifty_run_reading_is_the_study_with_seven_repeats() {
+    // Seeds are per repeat, so the first 7 repeats of a larger reward study are the K = 7 study:
+    // the report's `first_repeats` has that study's own counts (run ids differ: they number the
+    // plan).
+    let tmp = tempfile::tempdir().unwrap();
+    let mut base = tiny_base();
+    base.episodes = 4;
+    let k = FIFTY_RUN_READING_REPEATS;
+    let run = |name: &str, repeats: usize| {
+        let plan = Plan::new(Study::RewardWeights, base.clone(), None, repeats).unwrap();
+        let s = Sweep::create(&tmp.path().join(name), plan).unwrap();
+        s.run(Shard::ALL, 2, &|_| {}).unwrap();
+        s.report().unwrap().reward_weights.unwrap()
+    };
+    let short = run("short", k);
+    let long = run("long", k + 1);
+    assert!(short.first_repeats.is_none());
+    assert_eq!((long.repeats, long.total.runs), (k + 1, 3 * (k + 1)));
+    let first = long.first_repeats.expect("K > 7 has the 50-run reading");
+    let counts = |g: &benthic_rl::sweep::Group| {
+        (
+            g.planned,
+            g.runs,
+            g.converged,
+            g.alternating,
+            g.gaits.clone(),
+            g.mean_final_average.to_bits(),
+            g.median_first_seen.clone(),
+            g.best_greedy.as_ref().map(|b| b.0.to_bits()),
+        )
+    };
+    assert_eq!(counts(&first.total), counts(&short.total));
+    for (a, b) in first.by_weighting.iter().zip(&short.by_weighting) {
+        assert_eq!(counts(a), counts(b));
+    }
+    assert_eq!(first.total.runs, 3 * k);
 }

@@ -182,10 +182,11 @@ pub fn run(a: &Args) -> Result<()> {
     })?;
     pb.finish_and_clear();
     eprintln!(
-        "{} runs of {} ({planned} planned, shard {shard}) in {:.1} s on {threads} threads",
+        "{} runs of {} ({planned} planned, shard {shard}) in {:.1} s on {threads} thread{}",
         r.runs_done,
         study.name(),
-        r.seconds
+        r.seconds,
+        if threads == 1 { "" } else { "s" }
     );
     let w = benthic_report::study::write_outputs(&r)?;
     report(&w);

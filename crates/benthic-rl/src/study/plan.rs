@@ -8,7 +8,9 @@
 //!   5e-2. The reward weights are the base configuration's (1:1 by default).
 //! * **reward-weights**: the two reward terms weighted speed : progress = 1:3, 1:1, 3:1 (that is
 //!   `speed_weight : progress_weight`; "1:3" weights the distance-times-saving term three times),
-//!   `runs_per_weighting` runs each (default 20), index `K i_weighting + repeat`. The other
+//!   `runs_per_weighting` runs each (default 20), index `K i_weighting + repeat`; repeat `r` has
+//!   the same seed for the three weightings, so they are compared paired and a study with fewer
+//!   repeats is the first repeats of one with more (K = 7 is the first 7 of K = 20). The other
 //!   settings are the base configuration's (discount 0.99, noise 0.2, learning rate 5e-4 by
 //!   default). Paper: "We ran 20 learning routines ... and weighted the terms 1:3, 1:1, and 3:1.
 //!   The solution yielding the highest reward was again of the \[alternating\] type ... and was found
@@ -26,8 +28,8 @@
 //!
 //! # Seeds
 //! Run `i` of study `s` has seed `splitmix64(splitmix64(base_seed ^ tag(s)) ^ i)` ([`run_seed`]),
-//! `tag` = 1 for hyperparameters, 2 for reward weights and 4 for algorithms (where `i` is the
-//! repeat, shared by the algorithms), `base_seed` the base configuration's
+//! `tag` = 1 for hyperparameters, 2 for reward weights and 4 for algorithms (for the last two `i`
+//! is the repeat, shared by the weightings or the algorithms), `base_seed` the base configuration's
 //! `seed` (0 by default). Each run is single-threaded, so a run gives the same numbers bit for bit
 //! whatever the number of runs in parallel, the shard it ran in, or whether it was resumed.
 //!
@@ -269,7 +271,7 @@ impl Plan {
                         study: Study::RewardWeights,
                         study_index: k,
                         label: format!("{}:{} #{rep}", sw, pw),
-                        seed: run_seed(base.seed, Study::RewardWeights, k),
+                        seed: run_seed(base.seed, Study::RewardWeights, rep),
                         settings: RunSettings {
                             noise_sigma: a.noise_sigma,
                             discount: a.discount,
@@ -409,13 +411,36 @@ mod tests {
         let mut seeds: Vec<u64> = plan.runs.iter().map(|r| r.seed).collect();
         seeds.sort();
         seeds.dedup();
-        assert_eq!(seeds.len(), 87);
+        // Repeat r of the three weightings shares a seed (paired comparison).
+        assert_eq!(seeds.len(), 27 + 20);
         // `all` repeats the runs of the two studies exactly.
         let hp = Plan::new(Study::Hyperparameters, TrainConfig::default(), Some(10), 20).unwrap();
         let rw = Plan::new(Study::RewardWeights, TrainConfig::default(), Some(10), 20).unwrap();
         for (a, b) in plan.runs.iter().zip(hp.runs.iter().chain(&rw.runs)) {
             assert_eq!((&a.id, a.seed, &a.settings), (&b.id, b.seed, &b.settings));
         }
+    }
+
+    #[test]
+    fn fewer_repeats_are_the_first_repeats_of_more() {
+        // The paper's "~50 runs" reading (K = 7) is nested in its "20 per weighting" one.
+        let short = Plan::new(Study::RewardWeights, TrainConfig::default(), Some(10), 7).unwrap();
+        let long = Plan::new(Study::RewardWeights, TrainConfig::default(), Some(10), 20).unwrap();
+        for s in &short.runs {
+            let l = long
+                .runs
+                .iter()
+                .find(|l| l.settings == s.settings)
+                .expect("same weighting and repeat");
+            assert_eq!(l.seed, s.seed);
+        }
+        for w in long.runs.chunks(20) {
+            for (a, b) in w.iter().zip(&long.runs[..20]) {
+                assert_eq!(a.seed, b.seed);
+                assert_eq!(a.settings.repeat, b.settings.repeat);
+            }
+        }
+        assert_ne!(long.runs[0].seed, long.runs[1].seed);
     }
 
     #[test]

@@ -323,12 +323,19 @@ pub struct HyperparameterReport {
 /// The reward-weight study's counts.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct RewardWeightReport {
+    /// Repeats per weighting counted, K.
+    pub repeats: usize,
     /// All `3 K` runs.
     pub total: Group,
     /// Per weighting (1:3, 1:1, 3:1).
     pub by_weighting: Vec<Group>,
     /// The weighting with the most converged runs (ties: the first), with its count out of K.
     pub best_weighting: Option<Group>,
+    /// With K > 7: the same counts over the first 7 repeats of each weighting, the paper's "about
+    /// 50 runs" reading ([`FIFTY_RUN_READING_REPEATS`]). Seeds are per repeat, so these are the
+    /// runs of the K = 7 study.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub first_repeats: Option<Box<RewardWeightReport>>,
 }
 
 /// One algorithm's runs in the algorithms study: counts and the distributions of the first greedy
@@ -393,6 +400,40 @@ fn fmt_value(x: f64) -> String {
         lr_label(x)
     } else {
         format!("{x}")
+    }
+}
+
+/// Repeats per weighting in the paper's "about 50 runs in all" reading of the reward study
+/// (27 + 3 x 7 = 48; docs/studies.md).
+pub const FIFTY_RUN_READING_REPEATS: usize = 7;
+
+/// Counts of the reward-weight runs `rw` (each weighting planned `k` times).
+fn reward_weight_report(rw: &[&RunRow], k: usize) -> RewardWeightReport {
+    let by_weighting: Vec<Group> = WEIGHTINGS
+        .iter()
+        .map(|&(sw, pw)| {
+            let sel: Vec<&RunRow> = rw
+                .iter()
+                .copied()
+                .filter(|r| r.settings.speed_weight == sw && r.settings.progress_weight == pw)
+                .collect();
+            group("weighting", format!("{sw}:{pw}"), k, &sel)
+        })
+        .collect();
+    let best_weighting = by_weighting
+        .iter()
+        .filter(|g| g.runs > 0)
+        .fold(None::<&Group>, |best, g| match best {
+            Some(b) if b.converged >= g.converged => Some(b),
+            _ => Some(g),
+        })
+        .cloned();
+    RewardWeightReport {
+        repeats: k,
+        total: group("all", "all".into(), 3 * k, rw),
+        by_weighting,
+        best_weighting,
+        first_repeats: None,
     }
 }
 
@@ -500,30 +541,20 @@ pub fn report(plan: &Plan, results: &[RunResult]) -> Report {
     });
     let reward_weights = (planned_rw > 0).then(|| {
         let k = plan.runs_per_weighting;
-        let by_weighting: Vec<Group> = WEIGHTINGS
-            .iter()
-            .map(|&(sw, pw)| {
-                let sel: Vec<&RunRow> = rw
-                    .iter()
-                    .copied()
-                    .filter(|r| r.settings.speed_weight == sw && r.settings.progress_weight == pw)
-                    .collect();
-                group("weighting", format!("{sw}:{pw}"), k, &sel)
-            })
-            .collect();
-        let best_weighting = by_weighting
-            .iter()
-            .filter(|g| g.runs > 0)
-            .fold(None::<&Group>, |best, g| match best {
-                Some(b) if b.converged >= g.converged => Some(b),
-                _ => Some(g),
-            })
-            .cloned();
-        RewardWeightReport {
-            total: group("all", "all".into(), planned_rw, &rw),
-            by_weighting,
-            best_weighting,
+        let mut r = reward_weight_report(&rw, k);
+        // Seeds are per repeat, so the first repeats are exactly the runs of a smaller study.
+        if k > FIFTY_RUN_READING_REPEATS {
+            let first: Vec<&RunRow> = rw
+                .iter()
+                .copied()
+                .filter(|r| r.settings.repeat < FIFTY_RUN_READING_REPEATS)
+                .collect();
+            r.first_repeats = Some(Box::new(reward_weight_report(
+                &first,
+                FIFTY_RUN_READING_REPEATS,
+            )));
         }
+        r
     });
     let all: Vec<&RunRow> = rows.iter().collect();
     Report {
