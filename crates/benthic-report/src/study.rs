@@ -6,7 +6,9 @@ use crate::{save_figure, Result, Written};
 use benthic_figures::study::{CurvesFigure, TableFigure};
 use benthic_io::{write_csv, write_json, write_text};
 use benthic_rl::gait::GaitKind;
-use benthic_rl::study::{Group, Plan, Report, RunResult, Shard, Study, Sweep};
+use benthic_rl::study::{
+    Group, Plan, Report, RunResult, Shard, Study, Sweep, FIFTY_RUN_READING_REPEATS,
+};
 use benthic_rl::train::TrainConfig;
 use benthic_tasks::study::{StudyResult, StudySettings, StudyStart};
 use serde::Serialize;
@@ -184,13 +186,15 @@ fn first_in(m: &std::collections::BTreeMap<GaitKind, (f64, usize)>, k: GaitKind)
 fn group_row(g: &Group) -> String {
     let c = |k| g.gaits.get(&k).copied().unwrap_or(0);
     format!(
-        "| {} | {} | {}/{} | {} | {} | {} | {} | {} | {} | {} |",
+        "| {} | {} | {}/{} | {} | {} | {} | {} | {} | {} | {} | {} | {} |",
         g.parameter,
         g.value,
         g.runs,
         g.planned,
         g.converged,
         g.alternating,
+        g.found_alternating,
+        g.lost_alternating,
         c(GaitKind::TwoLeggedIrregular),
         c(GaitKind::OneLegged),
         c(GaitKind::NoLocomotion),
@@ -201,7 +205,7 @@ fn group_row(g: &Group) -> String {
     )
 }
 
-const GROUP_HEAD: &str = "| parameter | value | runs | converged | alternating | two-legged irregular | one-legged | no locomotion | mean final running average | best greedy reward (run) |\n|---|---|---|---|---|---|---|---|---|---|\n";
+const GROUP_HEAD: &str = "| parameter | value | runs | converged | alternating | found alternating | found, then lost | two-legged irregular | one-legged | no locomotion | mean final running average | best greedy reward (run) |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n";
 
 /// The paper's typical first episodes, "~4 / ~200 / ~600".
 fn typical_first() -> String {
@@ -235,44 +239,66 @@ pub fn markdown(r: &Report) -> String {
             count("lr_5e-2_runs")
         );
     }
-    if let Some(rw) = &r.reward_weights {
-        if let Some(b) = &rw.best_weighting {
-            s += &format!(
-                "| runs converged, best weighting ({}) | {} | {} |\n",
-                b.value,
-                frac(b.converged, b.runs),
-                frac(count("weights_best_converged"), count("weights_runs"))
-            );
+    // "found at some evaluation" means nothing without evaluations.
+    let found = |g: &Group| {
+        if r.base.eval_every == 0 {
+            "-".to_string()
+        } else {
+            frac(g.found_alternating, g.runs)
         }
-        s += &format!(
-            "| runs converged, all weightings | {} | {} of {} if the {} are the whole reward study |\n",
-            frac(rw.total.converged, rw.total.runs),
-            count("weights_best_converged"),
-            count("weights_runs"),
-            count("weights_runs")
-        );
-        if let Some(f) = &rw.first_repeats {
-            s += &format!(
-                "| the ~{} runs reading: reward runs converged, first {} repeats of each weighting | {} | {} of {} |\n",
-                count("total_runs"),
-                f.repeats,
-                frac(f.total.converged, f.total.runs),
+    };
+    if let Some(rw) = &r.reward_weights {
+        // The paper's "16 of 20": one weighting's 20 runs, or the whole reward study's ~20
+        // (docs/studies.md). Each group is shown beside the reading it matches.
+        let paper_16 = |reading: &str| {
+            format!(
+                "{} of {} ({reading})",
                 count("weights_best_converged"),
                 count("weights_runs")
+            )
+        };
+        let mut beside = |what: &str, g: &Group, theirs: &str| {
+            s += &format!(
+                "| reward runs converged, {what} | {} | {theirs} |\n| reward runs whose final greedy gait is alternating, {what} | {} | {theirs} |\n| reward runs whose greedy policy walked it at some evaluation, {what} | {} | {theirs} |\n",
+                frac(g.converged, g.runs),
+                frac(g.alternating, g.runs),
+                found(g),
             );
-            if let Some(hp) = &r.hyperparameters {
-                s += &format!(
-                    "| the ~{} runs reading: greedy policy alternating, 27 + 3 x {} runs | {} | {:.0} % of ~{} |\n",
-                    count("total_runs"),
-                    f.repeats,
-                    frac(
-                        hp.total.alternating + f.total.alternating,
-                        hp.total.runs + f.total.runs
-                    ),
-                    100.0 * paper("alternating_fraction"),
-                    count("total_runs")
+        };
+        if rw.repeats > FIFTY_RUN_READING_REPEATS {
+            if let Some(b) = &rw.best_weighting {
+                beside(
+                    &format!("best weighting ({}, {} runs)", b.value, b.planned),
+                    b,
+                    &paper_16(&format!("{} per weighting", count("weights_runs"))),
                 );
             }
+            if let Some(f) = &rw.first_repeats {
+                beside(
+                    &format!("first {} repeats of each weighting", f.repeats),
+                    &f.total,
+                    &paper_16("the whole reward study"),
+                );
+                if let Some(hp) = &r.hyperparameters {
+                    s += &format!(
+                        "| greedy policy alternating, the 27 + 3 x {} runs of the ~{}-run reading | {} | {:.0} % of ~{} |\n",
+                        f.repeats,
+                        count("total_runs"),
+                        frac(
+                            hp.total.alternating + f.total.alternating,
+                            hp.total.runs + f.total.runs
+                        ),
+                        100.0 * paper("alternating_fraction"),
+                        count("total_runs")
+                    );
+                }
+            }
+        } else {
+            beside(
+                &format!("all weightings ({} runs)", rw.total.planned),
+                &rw.total,
+                &paper_16("the whole reward study"),
+            );
         }
     }
     s += &format!(
@@ -281,6 +307,11 @@ pub fn markdown(r: &Report) -> String {
         100.0 * paper("alternating_fraction"),
         count("total_runs"),
         frac(r.overall.converged, r.overall.runs)
+    );
+    s += &format!(
+        "| greedy policy walked the alternating gait at some evaluation, all runs | {} | - |\n| of them, lost it by the end | {} | - |\n",
+        found(&r.overall),
+        frac(r.overall.lost_alternating, r.overall.found_alternating)
     );
     s += &format!(
         "| median first episode: one-legged / two-legged irregular / alternating periodic | {} / {} / {} | {} (typical run) |\n\n",
@@ -365,20 +396,28 @@ fn section_of(md: &str, from: &str, to: &str) -> String {
     }
 }
 
-/// The paper-scale study kept with the repository: `benthic study --study all` (27 + 3 x 20 runs
-/// of 5000 episodes) at the default settings; its `README.md` says how and where it was made.
+/// The paper-scale study kept with the repository: `benthic study --study all
+/// --runs-per-weighting 7` (27 + 3 x 7 runs of 5000 episodes, the paper's "about 50 runs") at the
+/// default settings; its `README.md` says how and where it was made.
 pub fn stored_dir() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../../data/study-paper-scale")
 }
 
-/// The plan the stored study must have: `all`, 20 runs per weighting, the current defaults.
+/// The plan the stored study must have: `all`, 7 runs per weighting, 5000 episodes, the current
+/// defaults.
 pub fn paper_scale_plan() -> Plan {
-    Plan::new(Study::All, TrainConfig::default(), None, 20).expect("the default plan is valid")
+    Plan::new(
+        Study::All,
+        TrainConfig::default(),
+        None,
+        benthic_rl::study::FIFTY_RUN_READING_REPEATS,
+    )
+    .expect("the default plan is valid")
 }
 
 /// The index entry of the stored paper-scale study: its counts beside the paper's and its
 /// figures, drawn into `out/study-paper-scale` from the stored result files (nothing is trained;
-/// retraining takes about 2 hours on 2 cores).
+/// retraining takes about 1.5 hours on 2 cores).
 fn stored_entry(out: &Path) -> Result<Entry> {
     let title = "Methods: both learning studies at paper scale (5000 episodes; stored results)";
     let paper_text = format!(
@@ -393,7 +432,7 @@ fn stored_entry(out: &Path) -> Result<Entry> {
         paper: paper_text.clone(),
         images: vec![],
         body: format!(
-            "{why} Make it with `benthic study --study all --out data/study-paper-scale` (about 2 h on 2 cores; docs/studies.md)."
+            "{why} Make it with `benthic study --study all --runs-per-weighting 7 --out data/study-paper-scale` (about 1.5 h on 2 cores; docs/studies.md)."
         ),
         data: vec![],
     }
@@ -407,7 +446,15 @@ fn stored_entry(out: &Path) -> Result<Entry> {
     let unreadable = |e: benthic_rl::study::SweepError| {
         crate::ReportError::Read(format!("the stored study in {}: {e}", src.display()))
     };
-    let sweep = Sweep::open(&src).map_err(unreadable)?;
+    let sweep = match Sweep::open(&src) {
+        Ok(s) => s,
+        // A folder of another version: say so in the index and go on with the rest.
+        Err(e) => {
+            return Ok(missing(format!(
+                "This version cannot read the stored study (data/study-paper-scale): {e}."
+            )))
+        }
+    };
     if sweep.plan != paper_scale_plan() {
         return Ok(missing(
             "The stored study (data/study-paper-scale) was planned with other settings than the current defaults, so its counts are not this version's.".into(),
@@ -420,11 +467,14 @@ fn stored_entry(out: &Path) -> Result<Entry> {
     let rel = |p: &Path| p.strip_prefix(out).unwrap_or(p).to_path_buf();
     let md = markdown(&report);
     let made = std::fs::read_to_string(src.join("README.md")).unwrap_or_default();
+    // The README's paragraph that starts "Made with", as one line.
     let made = made
-        .lines()
-        .find(|l| l.starts_with("Made "))
+        .split("\n\n")
+        .find(|p| p.starts_with("Made "))
         .unwrap_or("")
-        .to_string();
+        .split_whitespace()
+        .collect::<Vec<_>>()
+        .join(" ");
     Ok(Entry {
         title: title.into(),
         paper: paper_text,
@@ -444,8 +494,8 @@ fn stored_entry(out: &Path) -> Result<Entry> {
 }
 
 /// Runs per reward weighting in `benthic reproduce`: 7, the literal reading of the paper's "20
-/// learning routines" over three weightings (docs/studies.md); the paper-scale study is
-/// `benthic study --study all`.
+/// learning routines" over three weightings (docs/studies.md); the study at paper scale is
+/// stored (`stored_entry`).
 const REPRODUCE_RUNS_PER_WEIGHTING: usize = 7;
 
 /// `benthic reproduce`: both learning studies of the Methods, the hyperparameter study (27 runs)
@@ -482,7 +532,7 @@ pub fn entries(out: &Path, quick: bool) -> Result<Vec<Entry>> {
     let by_hyperparameter = section("## By hyperparameter value", "## By reward weighting");
     let by_weighting = section("## By reward weighting", "## Runs");
     let scale = format!(
-        "Reduced scale: {episodes} episodes per run (paper: 5000), {k} runs per reward weighting; the paper-scale study is `benthic study --study all`."
+        "Reduced scale: {episodes} episodes per run (paper: 5000), {k} runs per reward weighting; the study at 5000 episodes is the entry \"at paper scale\" (stored results; `benthic study --study all --runs-per-weighting 7` makes it again)."
     );
     let stored = stored_entry(out)?;
     Ok(vec![
@@ -513,6 +563,76 @@ pub fn entries(out: &Path, quick: bool) -> Result<Vec<Entry>> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    fn tiny_study(repeats: usize, eval_every: usize) -> (Report, Vec<RunResult>) {
+        let mut base = TrainConfig {
+            episodes: 4,
+            checkpoint_every: 2,
+            average_window: 3,
+            eval_every,
+            ..TrainConfig::default()
+        };
+        base.agent.hidden = vec![8, 8];
+        base.agent.batch_size = 8;
+        base.agent.buffer_size = 200;
+        let tmp = tempfile::tempdir().unwrap();
+        let plan = Plan::new(Study::RewardWeights, base, None, repeats).unwrap();
+        let s = Sweep::create(tmp.path(), plan).unwrap();
+        s.run(Shard::ALL, 2, &|_| {}).unwrap();
+        (s.report().unwrap(), s.results().unwrap())
+    }
+
+    #[test]
+    fn the_comparison_puts_each_count_beside_the_reading_it_matches() {
+        // K = 8 > 7: the best weighting beside "20 per weighting", the first 7 repeats beside "the
+        // whole reward study"; the counts recomputed here from the result files.
+        let (r, results) = tiny_study(8, 2);
+        let md = markdown(&r);
+        let first: Vec<&RunResult> = results
+            .iter()
+            .filter(|x| x.spec.settings.repeat < 7)
+            .collect();
+        let alternating = first
+            .iter()
+            .filter(|x| x.greedy.gait == GaitKind::AlternatingPeriodic)
+            .count();
+        let found = first
+            .iter()
+            .filter(|x| {
+                x.first_seen_greedy
+                    .contains_key(&GaitKind::AlternatingPeriodic)
+            })
+            .count();
+        assert!(md.contains(&format!(
+            "| reward runs whose final greedy gait is alternating, first 7 repeats of each weighting | {} | 16 of 20 (the whole reward study) |",
+            frac(alternating, 21)
+        )));
+        assert!(md.contains(&format!(
+            "| reward runs whose greedy policy walked it at some evaluation, first 7 repeats of each weighting | {} |",
+            frac(found, 21)
+        )));
+        let b = r
+            .reward_weights
+            .as_ref()
+            .unwrap()
+            .best_weighting
+            .as_ref()
+            .unwrap();
+        assert!(md.contains(&format!(
+            "| reward runs converged, best weighting ({}, 8 runs) | {} | 16 of 20 (20 per weighting) |",
+            b.value,
+            frac(b.converged, 8)
+        )));
+        // K <= 7: only the whole reward study is beside the paper's 16 of 20; without
+        // evaluations "found" is not a count.
+        let (r, _) = tiny_study(2, 0);
+        let md = markdown(&r);
+        assert!(!md.contains("best weighting ("));
+        assert!(md.contains("| reward runs converged, all weightings (6 runs) |"));
+        assert!(md.contains(
+            "| reward runs whose greedy policy walked it at some evaluation, all weightings (6 runs) | - |"
+        ));
+    }
 
     #[test]
     fn fractions_and_numbers() {

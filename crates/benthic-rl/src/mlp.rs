@@ -199,6 +199,11 @@ impl<F: Real> Workspace<F> {
 /// code does not pay it, and is twice as wide besides. The arithmetic is the same IEEE operations
 /// element by element (no fused multiply-add is introduced), so results are identical bit for bit
 /// on every instruction set.
+///
+/// The closure must be small enough for LLVM to inline into the dispatcher's AVX2 function: one
+/// that is not inlined compiles for the baseline target after all (Adam's loop did; it is now a
+/// `pulp::WithSimd` operation, `AdamPass`). The release binary has no standalone closure of this
+/// module (`nm -C target/release/examples/prof_update | grep 'mlp.*closure'` is empty).
 #[inline(always)]
 pub fn vectorized<R>(f: impl FnOnce() -> R) -> R {
     pulp::Arch::new().dispatch(f)

@@ -275,6 +275,7 @@ fn the_fifty_run_reading_is_the_study_with_seven_repeats() {
     let tmp = tempfile::tempdir().unwrap();
     let mut base = tiny_base();
     base.episodes = 4;
+    base.eval_every = 2;
     let k = FIFTY_RUN_READING_REPEATS;
     let run = |name: &str, repeats: usize| {
         let plan = Plan::new(Study::RewardWeights, base.clone(), None, repeats).unwrap();
@@ -293,9 +294,12 @@ fn the_fifty_run_reading_is_the_study_with_seven_repeats() {
             g.runs,
             g.converged,
             g.alternating,
+            g.found_alternating,
+            g.lost_alternating,
             g.gaits.clone(),
             g.mean_final_average.to_bits(),
             g.median_first_seen.clone(),
+            g.median_first_seen_greedy.clone(),
             g.best_greedy.as_ref().map(|b| b.0.to_bits()),
         )
     };
@@ -304,4 +308,10 @@ fn the_fifty_run_reading_is_the_study_with_seven_repeats() {
         assert_eq!(counts(a), counts(b));
     }
     assert_eq!(first.total.runs, 3 * k);
+    // Evaluations ran (every 2nd episode), so "found" is counted from them.
+    assert!(first
+        .total
+        .median_first_seen_greedy
+        .values()
+        .any(|&(_, n)| n > 0));
 }

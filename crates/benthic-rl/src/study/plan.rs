@@ -17,8 +17,9 @@
 //!   in 16 of 20 cases". Read literally with "about 50 runs in all" (27 + 20 = 47) the 20 are the
 //!   whole reward study, about 7 per weighting (`runs_per_weighting = 7` comes closest); read as 20
 //!   per weighting (the default here, 60 runs) the 16 of 20 belong to the best weighting. The
-//!   report gives both: converged runs of the best weighting out of K, and of the whole reward
-//!   study out of 3 K.
+//!   report gives both: with K > 7 the runs of the best weighting out of K, and the counts over
+//!   the first 7 repeats (`first_repeats`, the runs of a K = 7 study); with K <= 7 those of the
+//!   whole reward study out of 3 K.
 //! * **all**: both, hyperparameter runs first. A run's seed and settings do not depend on which
 //!   study it was planned in, so `all` repeats exactly the runs of the two studies.
 //! * **algorithms** (not in `all`; a question the paper could not ask): DDPG, TD3 and SAC
@@ -53,8 +54,9 @@ pub const DISCOUNT: [f64; 3] = [0.8, 0.9, 0.99];
 pub const LEARNING_RATE: [f64; 3] = [5e-2, 5e-3, 5e-4];
 /// Reward weightings `(speed_weight, progress_weight)`: 1:3, 1:1, 3:1.
 pub const WEIGHTINGS: [(f64, f64); 3] = [(1.0, 3.0), (1.0, 1.0), (3.0, 1.0)];
-/// Version of the files of a study directory ([`super::store`]).
-pub const FORMAT: u32 = 1;
+/// Version of the files of a study directory ([`super::store`]). 2: the reward-weight runs'
+/// seeds are per repeat (version 1 numbered them through the weightings).
+pub const FORMAT: u32 = 2;
 
 /// Which study.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize, Deserialize)]
@@ -434,10 +436,14 @@ mod tests {
                 .expect("same weighting and repeat");
             assert_eq!(l.seed, s.seed);
         }
-        for w in long.runs.chunks(20) {
+        // Repeat r of weightings 1:1 and 3:1 has the seed of repeat r of 1:3.
+        for w in long.runs[20..].chunks(20) {
             for (a, b) in w.iter().zip(&long.runs[..20]) {
-                assert_eq!(a.seed, b.seed);
-                assert_eq!(a.settings.repeat, b.settings.repeat);
+                assert_eq!((a.seed, a.settings.repeat), (b.seed, b.settings.repeat));
+                assert_ne!(
+                    (a.settings.speed_weight, a.settings.progress_weight),
+                    (b.settings.speed_weight, b.settings.progress_weight)
+                );
             }
         }
         assert_ne!(long.runs[0].seed, long.runs[1].seed);

@@ -193,6 +193,13 @@ pub struct Group {
     pub converged: usize,
     /// Runs whose greedy policy walks the alternating periodic gait.
     pub alternating: usize,
+    /// Runs whose greedy policy walked the alternating periodic gait at some evaluation during
+    /// training (the paper's "found in 16 of 20 cases" may count these).
+    #[serde(default)]
+    pub found_alternating: usize,
+    /// Of them, runs whose final greedy policy no longer walks it (learnt, then lost).
+    #[serde(default)]
+    pub lost_alternating: usize,
     /// Greedy gait counts by kind.
     pub gaits: BTreeMap<GaitKind, usize>,
     /// Mean final running average (NaN if no run).
@@ -216,6 +223,12 @@ fn median(mut xs: Vec<f64>) -> f64 {
     } else {
         0.5 * (xs[n / 2 - 1] + xs[n / 2])
     }
+}
+
+/// Whether a greedy evaluation of the run walked the alternating periodic gait.
+fn found(r: &RunRow) -> bool {
+    r.first_seen_greedy
+        .contains_key(&GaitKind::AlternatingPeriodic)
 }
 
 fn group(parameter: &str, value: String, planned: usize, rows: &[&RunRow]) -> Group {
@@ -253,6 +266,11 @@ fn group(parameter: &str, value: String, planned: usize, rows: &[&RunRow]) -> Gr
         alternating: rows
             .iter()
             .filter(|r| r.greedy_gait == GaitKind::AlternatingPeriodic)
+            .count(),
+        found_alternating: rows.iter().filter(|r| found(r)).count(),
+        lost_alternating: rows
+            .iter()
+            .filter(|r| found(r) && r.greedy_gait != GaitKind::AlternatingPeriodic)
             .count(),
         gaits,
         mean_final_average: if rows.is_empty() {
@@ -324,6 +342,7 @@ pub struct HyperparameterReport {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct RewardWeightReport {
     /// Repeats per weighting counted, K.
+    #[serde(default)]
     pub repeats: usize,
     /// All `3 K` runs.
     pub total: Group,

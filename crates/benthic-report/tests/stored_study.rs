@@ -1,0 +1,58 @@
+//! The paper-scale study kept in `data/study-paper-scale` is this version's: its plan is the one
+//! the current defaults give, every run is there and whole, and runs retrained now give the
+//! stored rewards bit for bit over their first episodes (the trainer's numbers do not depend on
+//! how many episodes follow). When the defaults or the trainer change, this test fails until the
+//! study is made again (`benthic study --study all --runs-per-weighting 7 --out
+//! data/study-paper-scale`, about 1.5 h on 2 cores).
+
+use benthic_report::study::{paper_scale_plan, stored_dir};
+use benthic_rl::study::{Study, Sweep};
+use benthic_rl::train::Trainer;
+
+/// Episodes retrained per checked run (a few seconds in all).
+const PREFIX: usize = 40;
+
+#[test]
+fn the_stored_paper_scale_study_is_this_versions() {
+    let s = Sweep::open(&stored_dir()).expect("data/study-paper-scale opens as a study");
+    assert!(
+        s.plan == paper_scale_plan(),
+        "data/study-paper-scale was planned with other settings than the current defaults: make it again"
+    );
+    // `results` checks each file is whole (5000 rewards, finite numbers, the greedy episode).
+    let results = s.results().unwrap();
+    assert_eq!(results.len(), s.plan.runs.len());
+    assert_eq!(results.len(), 27 + 3 * 7);
+    // One run of each study, and a paired repeat of another weighting.
+    let picks = [
+        ("hyperparameters", 22usize), // σ 0.3 γ 0.9 lr 5e-3
+        ("reward-weights", 0),        // 1:3 #0
+        ("reward-weights", 19),       // 3:1 #5
+    ];
+    for (study, k) in picks {
+        let r = results
+            .iter()
+            .find(|r| r.spec.study.name() == study && r.spec.study_index == k)
+            .unwrap();
+        let mut cfg = s.plan.config(&r.spec);
+        cfg.episodes = PREFIX;
+        let mut t = Trainer::new(cfg).unwrap();
+        let mut rewards = Vec::new();
+        t.run(None, |rec, _| rewards.push(rec.reward)).unwrap();
+        let stored: Vec<u64> = r.rewards[..PREFIX].iter().map(|x| x.to_bits()).collect();
+        let now: Vec<u64> = rewards.iter().map(|x| x.to_bits()).collect();
+        assert_eq!(
+            now, stored,
+            "{}: retrained rewards differ from the stored ones",
+            r.spec.id
+        );
+    }
+    // The weightings' repeat r shares its seed.
+    let rw: Vec<_> = s
+        .plan
+        .runs
+        .iter()
+        .filter(|r| r.study == Study::RewardWeights)
+        .collect();
+    assert_eq!(rw[5].seed, rw[19].seed);
+}
