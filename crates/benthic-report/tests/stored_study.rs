@@ -23,11 +23,13 @@ fn the_stored_paper_scale_study_is_this_versions() {
     let results = s.results().unwrap();
     assert_eq!(results.len(), s.plan.runs.len());
     assert_eq!(results.len(), 27 + 3 * 7);
-    // One run of each study, and a paired repeat of another weighting.
+    // One run of each study, a paired repeat of another weighting, and one of the runs made by the
+    // first launch (data/study-paper-scale/README.md).
     let picks = [
-        ("hyperparameters", 22usize), // σ 0.3 γ 0.9 lr 5e-3
-        ("reward-weights", 0),        // 1:3 #0
-        ("reward-weights", 19),       // 3:1 #5
+        ("hyperparameters", 1usize), // σ 0.1 γ 0.8 lr 5e-3
+        ("hyperparameters", 22),     // σ 0.3 γ 0.9 lr 5e-3
+        ("reward-weights", 0),       // 1:3 #0
+        ("reward-weights", 19),      // 3:1 #5
     ];
     for (study, k) in picks {
         let r = results
