@@ -426,16 +426,13 @@ fn stored_entry(out: &Path) -> Result<Entry> {
         crate::paper::caption("study-reward-weights")
     );
     let src = stored_dir();
-    let missing = |why: String| {
-        Entry {
+    const REMAKE: &str = "Make it with `benthic study --study all --runs-per-weighting 7 --out data/study-paper-scale` (about 1.5 h on 2 cores; docs/studies.md).";
+    let missing = |why: String| Entry {
         title: title.into(),
         paper: paper_text.clone(),
         images: vec![],
-        body: format!(
-            "{why} Make it with `benthic study --study all --runs-per-weighting 7 --out data/study-paper-scale` (about 1.5 h on 2 cores; docs/studies.md)."
-        ),
+        body: format!("{why} {REMAKE}"),
         data: vec![],
-    }
     };
     if !src.join("sweep.json").exists() {
         return Ok(missing(
