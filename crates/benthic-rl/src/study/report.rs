@@ -422,6 +422,17 @@ fn fmt_value(x: f64) -> String {
     }
 }
 
+/// The item whose group has the most converged runs (ties: the first), among those with runs.
+fn most_converged<T>(items: &[T], group: impl Fn(&T) -> &Group) -> Option<&T> {
+    items
+        .iter()
+        .filter(|x| group(x).runs > 0)
+        .fold(None, |best: Option<&T>, x| match best {
+            Some(b) if group(b).converged >= group(x).converged => Some(b),
+            _ => Some(x),
+        })
+}
+
 /// Repeats per weighting in the paper's "about 50 runs in all" reading of the reward study
 /// (27 + 3 x 7 = 48; docs/studies.md).
 pub const FIFTY_RUN_READING_REPEATS: usize = 7;
@@ -439,17 +450,10 @@ fn reward_weight_report(rw: &[&RunRow], k: usize) -> RewardWeightReport {
             group("weighting", format!("{sw}:{pw}"), k, &sel)
         })
         .collect();
-    let best_weighting = by_weighting
-        .iter()
-        .filter(|g| g.runs > 0)
-        .fold(None::<&Group>, |best, g| match best {
-            Some(b) if b.converged >= g.converged => Some(b),
-            _ => Some(g),
-        })
-        .cloned();
+    let best_weighting = most_converged(&by_weighting, |g| g).cloned();
     RewardWeightReport {
         repeats: k,
-        total: group("all", "all".into(), 3 * k, rw),
+        total: group("all", "all".into(), WEIGHTINGS.len() * k, rw),
         by_weighting,
         best_weighting,
         first_repeats: None,
@@ -511,14 +515,8 @@ pub fn report(plan: &Plan, results: &[RunResult]) -> Report {
                     }
                 })
                 .collect();
-            let most_reliable = by_algorithm
-                .iter()
-                .filter(|g| g.group.runs > 0)
-                .fold(None::<&AlgorithmGroup>, |best, g| match best {
-                    Some(b) if b.group.converged >= g.group.converged => Some(b),
-                    _ => Some(g),
-                })
-                .map(|g| g.group.value.clone());
+            let most_reliable =
+                most_converged(&by_algorithm, |g| &g.group).map(|g| g.group.value.clone());
             AlgorithmReport {
                 by_algorithm,
                 most_reliable,
