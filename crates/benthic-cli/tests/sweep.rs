@@ -137,6 +137,37 @@ fn sweep_writes_every_output_and_shards_merge_to_the_local_report() {
         std::fs::read(merged.join("report.md")).unwrap(),
         std::fs::read(local.join("report.md")).unwrap()
     );
+
+    // Grown to 3 repeats per weighting from the local study: its 33 runs are taken (the
+    // reward-weight ones under this plan's ids) and only the 3 third repeats run.
+    let grown = d.path().join("grown");
+    let common3 = [&common[..3], &["3"], &common[4..]].concat();
+    let out = benthic()
+        .arg("sweep")
+        .args(&common3)
+        .args(["--reuse", s(&local), "--json", "--out", s(&grown)])
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(out.status.success(), "{err}");
+    assert!(err.contains("took 33 finished runs from"), "{err}");
+    assert!(err.contains("3 runs of all"), "{err}");
+    let g: Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(
+        (g["planned"].as_u64(), g["complete"].as_bool()),
+        (Some(36), Some(true))
+    );
+    let rewards = |dir: &Path, id: &str| {
+        let r: Value =
+            serde_json::from_str(&std::fs::read_to_string(dir.join("runs").join(id)).unwrap())
+                .unwrap();
+        r["rewards"].clone()
+    };
+    // Repeat 1 of weighting 1:1 is run 3 of the K = 2 study and run 4 of the K = 3 study.
+    assert_eq!(
+        rewards(&grown, "reward-weights-004.json"),
+        rewards(&local, "reward-weights-003.json")
+    );
 }
 
 fn mtimes(dir: &Path) -> BTreeMap<String, SystemTime> {
@@ -265,6 +296,10 @@ fn bad_input_exits_2_with_one_line() {
             "cannot read config",
         ),
         (vec!["merge", o, "--out", o], "not a sweep directory"),
+        (
+            vec!["--study", "all", "--reuse", "/nonexistent", "--out", o],
+            "cannot reuse /nonexistent",
+        ),
     ];
     for (args, want) in cases {
         let r = benthic().arg("sweep").args(&args).output().unwrap();
@@ -300,6 +335,13 @@ fn bad_input_exits_2_with_one_line() {
         .unwrap();
     assert_eq!(r.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&r.stderr).contains("holds another sweep"));
+    // A study cannot reuse itself.
+    let r = benthic()
+        .args(["sweep", "--reuse", o, "--out", o])
+        .output()
+        .unwrap();
+    assert_eq!(r.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&r.stderr).contains("in itself"));
     let bad = config(d.path(), "episodes = 5\n[agent]\nnoise = 1\n");
     let r = benthic()
         .args([

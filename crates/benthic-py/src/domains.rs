@@ -515,13 +515,15 @@ pub fn rollout(
 /// `episodes`; `runs_per_weighting`; `base`, the train settings of every run as a dict), or
 /// `config` (a train TOML for `base`). With no `study` the study already in `out` is resumed.
 /// `shard="I/N"` runs one share of the runs; `threads` (default: all cores); `merge=[dirs]`
-/// joins finished shards into `out` instead (`benthic study merge`). `progress(event, run,
+/// joins finished shards into `out` instead (`benthic study merge`); `reuse=[dirs]` first takes
+/// the finished runs of those study folders that are runs of this plan too (same seed, settings
+/// and episodes), to grow a study from a smaller one (`benthic study --reuse`). `progress(event, run,
 /// info)` is called with the GIL held for every run started (`"started"`, info `from_episode`),
 /// episode (`"episode"`, info `episode`) and finished run (`"finished"`, info the run's result).
 /// Summary: the study's report (`benthic study --json`). Series: `runs` (one row per finished
 /// run, a dict of arrays) and `files`.
 #[pyfunction]
-#[pyo3(signature = (out, *, config = None, shard = None, threads = None, merge = None, progress = None, **settings))]
+#[pyo3(signature = (out, *, config = None, shard = None, threads = None, merge = None, reuse = None, progress = None, **settings))]
 #[allow(clippy::too_many_arguments)]
 pub fn study(
     py: Python<'_>,
@@ -530,6 +532,7 @@ pub fn study(
     shard: Option<String>,
     threads: Option<usize>,
     merge: Option<Vec<PathBuf>>,
+    reuse: Option<Vec<PathBuf>>,
     progress: Option<Bound<'_, PyAny>>,
     settings: Option<&Bound<'_, PyDict>>,
 ) -> PyResult<PyTaskResult> {
@@ -539,7 +542,7 @@ pub fn study(
     };
     let progress = PyProgress::new(progress)?;
     let (r, settings) = if let Some(dirs) = merge {
-        if !m.is_empty() || config.is_some() || shard.is_some() {
+        if !m.is_empty() || config.is_some() || shard.is_some() || reuse.is_some() {
             return Err(value_err(
                 "study: merge takes only the folders to merge and out",
             ));
@@ -579,8 +582,11 @@ pub fn study(
         };
         let threads =
             threads.unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()));
+        let reuse = reuse.unwrap_or_default();
+        let sources = t::study::reuse_sources(&reuse).map_err(task_err)?;
         let sweep = t::study::open(&out, start).map_err(task_err)?;
-        let settings = json!({"plan": sweep.plan, "shard": shard.to_string(), "threads": threads});
+        let reused = t::study::reuse(&sweep, &sources).map_err(task_err)?;
+        let settings = json!({"plan": sweep.plan, "shard": shard.to_string(), "threads": threads, "reuse": reuse, "reused": reused});
         let on_event = |e: Event| {
             progress.call_with(|py| {
                 let info = PyDict::new(py);

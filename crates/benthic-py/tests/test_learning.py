@@ -110,6 +110,18 @@ def test_study_equals_the_cli(tmp_path):
     again = benthic.study(tmp_path / "py")
     same(again.to_dict(), r.to_dict())
     assert again.runs_done == 0
+    # Grown to 2 repeats from it, as `--reuse`: the 3 runs are taken, 3 run.
+    p = subprocess.run([CLI, "study", *args[:5], "2", *args[6:], "--reuse", str(tmp_path / "cli"),
+                        "--out", str(tmp_path / "cli2"), "--json"],
+                       check=True, capture_output=True, text=True)
+    assert "took 3 finished runs" in p.stderr
+    grown = benthic.study(tmp_path / "py2", study="reward-weights", episodes=2,
+                          runs_per_weighting=2, threads=1, reuse=[tmp_path / "py"])
+    assert grown.runs_done == 3 and grown.settings["reused"] == 3
+    same(grown.to_dict(), json.loads(p.stdout))
+    with pytest.raises(ValueError, match="cannot reuse"):
+        benthic.study(tmp_path / "py3", study="all", reuse=[tmp_path / "nothing"])
+    assert not (tmp_path / "py3").exists()
 
 
 @needs_cli

@@ -315,3 +315,53 @@ fn the_fifty_run_reading_is_the_study_with_seven_repeats() {
         .values()
         .any(|&(_, n)| n > 0));
 }
+
+#[test]
+fn a_grown_study_reuses_the_smaller_ones_runs_and_equals_one_run_from_scratch() {
+    // `all` with 1 repeat per weighting (30 runs) grows to 2 repeats (33 runs): the 30 runs are
+    // taken, only the 3 second repeats run, and the result equals the 33-run study run anew.
+    let tmp = tempfile::tempdir().unwrap();
+    let small = local(&tmp.path().join("small"));
+    let plan2 = Plan::new(Study::All, tiny_base(), None, 2).unwrap();
+    let grown = Sweep::create(&tmp.path().join("grown"), plan2.clone()).unwrap();
+    // A study of other episodes has no run of this plan.
+    let other = Sweep::create(
+        &tmp.path().join("other"),
+        Plan::new(Study::All, tiny_base(), Some(4), 1).unwrap(),
+    )
+    .unwrap();
+    other.run(Shard::ALL, 2, &|_| {}).unwrap();
+    assert_eq!(grown.reuse(std::slice::from_ref(&other)).unwrap(), 0);
+    assert_eq!(grown.reuse(std::slice::from_ref(&small)).unwrap(), 30);
+    // Taken runs carry this plan's entries (the reward-weight ids are renumbered).
+    for r in grown.results().unwrap() {
+        assert_eq!(&r.spec, &plan2.runs[r.spec.index]);
+    }
+    assert_eq!(grown.reuse(std::slice::from_ref(&small)).unwrap(), 0);
+    assert_eq!(grown.run(Shard::ALL, 2, &|_| {}).unwrap(), 3);
+    let fresh = Sweep::create(&tmp.path().join("fresh"), plan2).unwrap();
+    assert_eq!(fresh.run(Shard::ALL, 2, &|_| {}).unwrap(), 33);
+    assert_eq!(report_json(&grown), report_json(&fresh));
+    for (a, b) in grown
+        .results()
+        .unwrap()
+        .into_iter()
+        .zip(fresh.results().unwrap())
+    {
+        assert_eq!(
+            (&a.spec, &a.rewards, &a.greedy),
+            (&b.spec, &b.rewards, &b.greedy)
+        );
+    }
+    // A damaged run of the source stops the reuse, naming its file.
+    let third = Sweep::create(
+        &tmp.path().join("third"),
+        Plan::new(Study::All, tiny_base(), None, 3).unwrap(),
+    )
+    .unwrap();
+    let victim = &small.plan.runs[0];
+    std::fs::write(small.result_path(victim), "{").unwrap();
+    let e = third.reuse(std::slice::from_ref(&small)).unwrap_err();
+    assert!(matches!(e, SweepError::Input(_)), "{e}");
+    assert!(e.to_string().contains(&victim.id), "{e}");
+}

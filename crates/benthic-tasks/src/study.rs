@@ -139,6 +139,34 @@ pub fn open(dir: &Path, start: StudyStart) -> Result<Sweep> {
     })
 }
 
+/// Opens the study directories whose finished runs a new or resumed study may take
+/// ([`reuse`]); checked before the study's own directory is touched.
+pub fn reuse_sources(dirs: &[PathBuf]) -> Result<Vec<Sweep>> {
+    dirs.iter()
+        .map(|d| Sweep::open(d).map_err(|e| input(format!("cannot reuse {}: {e}", d.display()))))
+        .collect()
+}
+
+/// Copies into `sweep` the finished runs of `from` that are runs of its plan too (same seed,
+/// settings and episodes; [`Sweep::reuse`]), so a study grows from a smaller one without
+/// rerunning what is done. Returns the number of runs taken.
+pub fn reuse(sweep: &Sweep, from: &[Sweep]) -> Result<usize> {
+    if let Some(same) = from.iter().find(|f| same_dir(&f.dir, &sweep.dir)) {
+        return Err(input(format!(
+            "cannot reuse {} in itself: give another study directory",
+            same.dir.display()
+        )));
+    }
+    Ok(sweep.reuse(from)?)
+}
+
+fn same_dir(a: &Path, b: &Path) -> bool {
+    match (a.canonicalize(), b.canonicalize()) {
+        (Ok(a), Ok(b)) => a == b,
+        _ => a == b,
+    }
+}
+
 /// Runs the shard's unfinished runs on `threads` threads, reporting every event.
 pub fn run(
     sweep: Sweep,

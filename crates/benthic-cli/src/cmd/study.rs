@@ -16,7 +16,7 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 #[command(
     allow_negative_numbers = true,
     args_conflicts_with_subcommands = true,
-    after_help = "Examples:\n  benthic study --study hyperparameters --out out/sweep-hp\n  benthic study --study all --episodes 1000 --threads 2 --out out/sweep\n  benthic study --out out/sweep                      (resume: the plan is DIR/sweep.json)\n  benthic study --study all --shard 3/8 --out shards/3   (one share of the runs)\n  benthic study merge shards/0 shards/1 --out out/sweep"
+    after_help = "Examples:\n  benthic study --study hyperparameters --out out/sweep-hp\n  benthic study --study all --episodes 1000 --threads 2 --out out/sweep\n  benthic study --out out/sweep                      (resume: the plan is DIR/sweep.json)\n  benthic study --study all --shard 3/8 --out shards/3   (one share of the runs)\n  benthic study --study all --runs-per-weighting 20 --reuse data/study-paper-scale --out out/k20   (grow a study)\n  benthic study merge shards/0 shards/1 --out out/sweep"
 )]
 pub struct Args {
     #[command(subcommand)]
@@ -44,6 +44,10 @@ pub struct Args {
     /// Sweep directory (results, checkpoints, report).
     #[arg(long)]
     pub out: Option<PathBuf>,
+    /// Take the finished runs of this study directory that are runs of this plan too (same seed,
+    /// settings and episodes), to grow a study from a smaller one; may be repeated.
+    #[arg(long, value_name = "DIR")]
+    pub reuse: Vec<PathBuf>,
     /// Print the report as JSON on stdout.
     #[arg(long)]
     pub json: bool,
@@ -149,7 +153,21 @@ pub fn run(a: &Args) -> Result<()> {
         Some(t) => count("threads", t, task::MAX_THREADS as i64)?,
         None => std::thread::available_parallelism().map_or(1, |n| n.get()),
     };
-    let sweep = task::open(&out, StudyStart::try_from(a)?)?;
+    let start = StudyStart::try_from(a)?;
+    let sources = task::reuse_sources(&a.reuse)?;
+    let sweep = task::open(&out, start)?;
+    if !sources.is_empty() {
+        let n = task::reuse(&sweep, &sources)?;
+        eprintln!(
+            "took {n} finished run{} from {}",
+            if n == 1 { "" } else { "s" },
+            a.reuse
+                .iter()
+                .map(|d| d.display().to_string())
+                .collect::<Vec<_>>()
+                .join(", ")
+        );
+    }
     let state = task::shard_state(&sweep, shard);
     if state.finished > 0 || state.resumed > 0 {
         eprintln!(

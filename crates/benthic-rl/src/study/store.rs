@@ -10,7 +10,8 @@
 //!   `checkpoint_every` episodes), removed once the result is written.
 //!
 //! A restarted study skips runs with a result and resumes the others from their checkpoints;
-//! [`merge`] joins the directories of shards ([`Shard`]) into one.
+//! [`merge`] joins the directories of shards ([`Shard`]) into one, and [`Sweep::reuse`] takes the
+//! finished runs of another plan that are runs of this one too (a study grown from a smaller one).
 //!
 //! # Damaged files
 //! * `sweep.json` that does not parse, is of another format, or whose runs are not the ones its
@@ -409,6 +410,52 @@ impl Sweep {
             )));
         }
         Ok(Some(r))
+    }
+
+    /// Takes the finished runs of other study directories that are runs of this plan too: a run
+    /// of `from` whose full training configuration (seed, varied settings, base, episodes) is
+    /// the one this plan gives a still unfinished run is that run, since training depends on
+    /// nothing else. Its result is copied with this plan's entry (id, index) and any checkpoint of
+    /// the run here is removed. So a study can grow (more repeats, or `all` after one study)
+    /// without rerunning what is done. Returns the number of runs taken.
+    ///
+    /// Every result taken must be whole ([`Sweep::results`]'s checks); a damaged one stops with
+    /// an error naming its file.
+    pub fn reuse(&self, from: &[Sweep]) -> Result<usize, SweepError> {
+        let mut taken = 0;
+        for spec in &self.plan.runs {
+            if self.is_finished(spec) {
+                continue;
+            }
+            let cfg = self.plan.config(spec);
+            let found = from.iter().find_map(|o| {
+                o.plan
+                    .runs
+                    .iter()
+                    .find(|s| o.plan.config(s) == cfg)
+                    .map(|s| (o, s))
+            });
+            let Some((o, s)) = found else { continue };
+            let Some(mut r) = o.read_result(s)? else {
+                continue;
+            };
+            r.spec = spec.clone();
+            r.converged =
+                self.plan
+                    .rule
+                    .converged(r.greedy.gait, &r.averages, self.plan.base.average_window);
+            let mut text = serde_json::to_string(&r)
+                .map_err(|e| SweepError::Io(format!("{}: {e}", spec.id)))?;
+            text.push('\n');
+            write_atomic(&self.result_path(spec), text.as_bytes())?;
+            let ck = self.checkpoint_path(spec);
+            match std::fs::remove_file(&ck) {
+                Err(e) if e.kind() != std::io::ErrorKind::NotFound => return Err(io_err(&ck)(e)),
+                _ => {}
+            }
+            taken += 1;
+        }
+        Ok(taken)
     }
 
     /// The study report of the results present.
