@@ -2,7 +2,9 @@
 //! the core's single-thread sgemm rate on the 64 x 400 x 300 product (faer, `Par::Seq`, the
 //! kernels the networks use), the floor of a DDPG step (the ten such products of an update at that
 //! rate), and the time of a whole training step (act, environment step, one update) of DDPG, TD3
-//! and SAC at the paper's size.
+//! and SAC at the paper's size. It also times the product in the two other forms an update uses
+//! (the delta to the layer below and the depth-64 weight gradient), and the ten products at their
+//! own forms' rates, to say how much of the gap is the GEMMs' and how much the rest.
 //!
 //! `cargo bench -p benthic-rl --bench floor` (`BENTHIC_BENCH_ROUNDS`, default 5). Times are the
 //! thread's own CPU time (`/proc/thread-self/schedstat`, in ns), not wall time, so that on a
@@ -26,6 +28,10 @@ const GEMM_FLOP: f64 = 2.0 * (B * K * N) as f64;
 /// the actor forward (1); the critic forward and its delta for the actor's action gradient (2); the
 /// actor's weight gradient and delta (2). The other layers have 4 or 8 inputs or 1 or 4 outputs.
 const GEMMS_PER_DDPG_UPDATE: f64 = 10.0;
+/// The same ten by [`Form`]: 5 forward (target actor, target critic, critic, actor, critic on the
+/// actor's action), 3 deltas (critic, critic for the action gradient, actor) and 2 weight
+/// gradients (critic, actor).
+const GEMMS_BY_FORM: [f64; 3] = [5.0, 3.0, 2.0];
 
 fn data(n: usize, seed: u32) -> Vec<f32> {
     (0..n)
@@ -49,19 +55,57 @@ fn now() -> f64 {
     }
 }
 
-/// Seconds per 64 x 400 x 300 product, over about `budget` of CPU time.
-fn gemm_seconds(budget: Duration) -> f64 {
-    let a = data(B * K, 1);
+/// The three forms the 400 -> 300 layer's product takes in an update (`mlp.rs`; every matrix is
+/// stored row-major): the forward pass `X W` (64 x 400 times 400 x 300), the delta to the layer
+/// below `D W^T` (64 x 300 times 300 x 400) and the weight gradient `X^T D` (400 x 64 times 64 x 300,
+/// depth 64). The same FLOPs; the floor is taken at the forward form's rate.
+#[derive(Clone, Copy)]
+enum Form {
+    Forward,
+    Delta,
+    WeightGradient,
+}
+
+impl Form {
+    const ALL: [Form; 3] = [Form::Forward, Form::Delta, Form::WeightGradient];
+    fn name(self) -> &'static str {
+        match self {
+            Form::Forward => "forward X W",
+            Form::Delta => "delta D W^T",
+            Form::WeightGradient => "weight gradient X^T D",
+        }
+    }
+}
+
+/// Seconds per product of `form`, over about `budget` of CPU time.
+fn gemm_seconds(form: Form, budget: Duration) -> f64 {
+    use faer::{MatMut, MatRef};
+    let x = data(B * K, 1);
     let w = data(K * N, 2);
-    let mut out = vec![0f32; B * N];
+    let d = data(B * N, 3);
+    let mut out = vec![0f32; K * N];
     let mut n = 0u32;
     let t = now();
     while now() - t < budget.as_secs_f64() {
         for _ in 0..20 {
-            let av = faer::MatRef::from_row_major_slice(&a, B, K);
-            let wv = faer::MatRef::from_row_major_slice(&w, K, N);
-            let ov = faer::MatMut::from_row_major_slice_mut(&mut out, B, N);
-            faer::linalg::matmul::matmul(ov, faer::Accum::Replace, av, wv, 1.0f32, faer::Par::Seq);
+            let (dst, a, b) = match form {
+                Form::Forward => (
+                    MatMut::from_row_major_slice_mut(&mut out[..B * N], B, N),
+                    MatRef::from_row_major_slice(&x, B, K),
+                    MatRef::from_row_major_slice(&w, K, N),
+                ),
+                Form::Delta => (
+                    MatMut::from_row_major_slice_mut(&mut out[..B * K], B, K),
+                    MatRef::from_row_major_slice(&d, B, N),
+                    MatRef::from_row_major_slice(&w, K, N).transpose(),
+                ),
+                Form::WeightGradient => (
+                    MatMut::from_row_major_slice_mut(&mut out, K, N),
+                    MatRef::from_row_major_slice(&x, B, K).transpose(),
+                    MatRef::from_row_major_slice(&d, B, N),
+                ),
+            };
+            faer::linalg::matmul::matmul(dst, faer::Accum::Replace, a, b, 1.0f32, faer::Par::Seq);
             black_box(&out);
         }
         n += 20;
@@ -122,12 +166,16 @@ fn main() {
             (alg, t)
         })
         .collect();
-    let mut gemm = f64::INFINITY;
+    let mut forms = [f64::INFINITY; 3];
     let mut best = vec![f64::INFINITY; trainers.len()];
     for r in 0..rounds {
-        let g = gemm_seconds(Duration::from_millis(500));
-        gemm = gemm.min(g);
-        let mut line = format!("round {r}: sgemm {:.1} GFLOP/s", GEMM_FLOP / g / 1e9);
+        let mut line = format!("round {r}: sgemm");
+        for (i, form) in Form::ALL.into_iter().enumerate() {
+            let g = gemm_seconds(form, Duration::from_millis(300));
+            forms[i] = forms[i].min(g);
+            line += &format!(" {:.1}", GEMM_FLOP / g / 1e9);
+        }
+        line += " GFLOP/s";
         for (i, (alg, t)) in trainers.iter_mut().enumerate() {
             let s = step_seconds(t, Duration::from_millis(1500));
             best[i] = best[i].min(s);
@@ -135,12 +183,21 @@ fn main() {
         }
         println!("{line}");
     }
-    let rate = GEMM_FLOP / gemm;
+    let gemm = forms[0];
     let floor = GEMMS_PER_DDPG_UPDATE * gemm;
+    for (form, g) in Form::ALL.into_iter().zip(forms) {
+        println!(
+            "sgemm 64x400x300 as {} (faer, one thread), best round: {:.1} GFLOP/s, {:.1} us a product",
+            form.name(),
+            GEMM_FLOP / g / 1e9,
+            g * 1e6
+        );
+    }
+    let at_own_rates: f64 = GEMMS_BY_FORM.iter().zip(forms).map(|(n, g)| n * g).sum();
     println!(
-        "sgemm 64x400x300 (faer, one thread), best round: {:.1} GFLOP/s, {:.1} us a product",
-        rate / 1e9,
-        gemm * 1e6
+        "the ten products at their own forms' rates: {:.3} ms a step, {:.0} steps/s",
+        at_own_rates * 1e3,
+        1.0 / at_own_rates
     );
     println!(
         "DDPG floor (10 products an update): {:.3} ms a step, {:.0} steps/s",
