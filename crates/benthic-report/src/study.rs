@@ -267,8 +267,20 @@ pub fn markdown(r: &Report) -> String {
         };
         if rw.repeats > FIFTY_RUN_READING_REPEATS {
             if let Some(b) = &rw.best_weighting {
+                // A tie is said: the first of the tied weightings is only the first.
+                let tied: Vec<&str> = rw
+                    .by_weighting
+                    .iter()
+                    .filter(|g| g.value != b.value && g.runs > 0 && g.converged == b.converged)
+                    .map(|g| g.value.as_str())
+                    .collect();
+                let tie = if tied.is_empty() {
+                    String::new()
+                } else {
+                    format!("; tied with {}", tied.join(" and "))
+                };
                 beside(
-                    &format!("best weighting ({}, {} runs)", b.value, b.planned),
+                    &format!("best weighting ({}, {} runs{tie})", b.value, b.planned),
                     b,
                     &paper_16(&format!("{} per weighting", count("weights_runs"))),
                 );
@@ -396,28 +408,37 @@ fn section_of(md: &str, from: &str, to: &str) -> String {
     }
 }
 
-/// The paper-scale study kept with the repository: `benthic study --study all
-/// --runs-per-weighting 7` (27 + 3 x 7 runs of 5000 episodes, the paper's "about 50 runs") at the
-/// default settings; its `README.md` says how and where it was made.
+/// Runs per reward weighting of the stored paper-scale study: 20, the paper's "16 of 20" read as
+/// one weighting's 20 runs. Its first 7 repeats are the K = 7 study of the "about 50 runs in all"
+/// reading (the report's `first_repeats`), so one stored study answers both readings.
+pub const STORED_RUNS_PER_WEIGHTING: usize = 20;
+
+/// The command that makes the stored study again (docs/studies.md; about 3.5 h on 2 cores, or
+/// less with `--reuse` of a smaller study of the same settings).
+pub const STORED_STUDY_COMMAND: &str =
+    "benthic study --study all --runs-per-weighting 20 --out data/study-paper-scale";
+
+/// The paper-scale study kept with the repository: [`STORED_STUDY_COMMAND`] (27 + 3 x 20 runs of
+/// 5000 episodes) at the default settings; its `README.md` says how and where it was made.
 pub fn stored_dir() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../../data/study-paper-scale")
 }
 
-/// The plan the stored study must have: `all`, 7 runs per weighting, 5000 episodes, the current
-/// defaults.
+/// The plan the stored study must have: `all`, [`STORED_RUNS_PER_WEIGHTING`] runs per weighting,
+/// 5000 episodes, the current defaults.
 pub fn paper_scale_plan() -> Plan {
     Plan::new(
         Study::All,
         TrainConfig::default(),
         None,
-        benthic_rl::study::FIFTY_RUN_READING_REPEATS,
+        STORED_RUNS_PER_WEIGHTING,
     )
     .expect("the default plan is valid")
 }
 
 /// The index entry of the stored paper-scale study: its counts beside the paper's and its
 /// figures, drawn into `out/study-paper-scale` from the stored result files (nothing is trained;
-/// retraining takes about 1.5 hours on 2 cores).
+/// retraining takes about 3.5 hours on 2 cores).
 fn stored_entry(out: &Path) -> Result<Entry> {
     let title = "Methods: both learning studies at paper scale (5000 episodes; stored results)";
     let paper_text = format!(
@@ -426,12 +447,13 @@ fn stored_entry(out: &Path) -> Result<Entry> {
         crate::paper::caption("study-reward-weights")
     );
     let src = stored_dir();
-    const REMAKE: &str = "Make it with `benthic study --study all --runs-per-weighting 7 --out data/study-paper-scale` (about 1.5 h on 2 cores; docs/studies.md).";
+    let remake =
+        format!("Make it with `{STORED_STUDY_COMMAND}` (about 3.5 h on 2 cores; docs/studies.md).");
     let missing = |why: String| Entry {
         title: title.into(),
         paper: paper_text.clone(),
         images: vec![],
-        body: format!("{why} {REMAKE}"),
+        body: format!("{why} {remake}"),
         data: vec![],
     };
     if !src.join("sweep.json").exists() {
@@ -529,7 +551,7 @@ pub fn entries(out: &Path, quick: bool) -> Result<Vec<Entry>> {
     let by_hyperparameter = section("## By hyperparameter value", "## By reward weighting");
     let by_weighting = section("## By reward weighting", "## Runs");
     let scale = format!(
-        "Reduced scale: {episodes} episodes per run (paper: 5000), {k} runs per reward weighting; the study at 5000 episodes is the entry \"at paper scale\" (stored results; `benthic study --study all --runs-per-weighting 7` makes it again)."
+        "Reduced scale: {episodes} episodes per run (paper: 5000), {k} runs per reward weighting; the study at 5000 episodes is the entry \"at paper scale\" (stored results; `{STORED_STUDY_COMMAND}` makes it again)."
     );
     let stored = stored_entry(out)?;
     Ok(vec![
@@ -615,8 +637,35 @@ mod tests {
             .best_weighting
             .as_ref()
             .unwrap();
+        // Converged per weighting, from the files, and the ones tied with the best.
+        let converged_of = |sw: f64, pw: f64| {
+            results
+                .iter()
+                .filter(|x| {
+                    x.converged
+                        && x.spec.settings.speed_weight == sw
+                        && x.spec.settings.progress_weight == pw
+                })
+                .count()
+        };
+        let counts: Vec<(String, usize)> = benthic_rl::study::WEIGHTINGS
+            .iter()
+            .map(|&(sw, pw)| (format!("{sw}:{pw}"), converged_of(sw, pw)))
+            .collect();
+        let most = counts.iter().map(|c| c.1).max().unwrap();
+        assert_eq!(b.converged, most);
+        let tied: Vec<&str> = counts
+            .iter()
+            .filter(|c| c.1 == most && c.0 != b.value)
+            .map(|c| c.0.as_str())
+            .collect();
+        let tie = if tied.is_empty() {
+            String::new()
+        } else {
+            format!("; tied with {}", tied.join(" and "))
+        };
         assert!(md.contains(&format!(
-            "| reward runs converged, best weighting ({}, 8 runs) | {} | 16 of 20 (20 per weighting) |",
+            "| reward runs converged, best weighting ({}, 8 runs{tie}) | {} | 16 of 20 (20 per weighting) |",
             b.value,
             frac(b.converged, 8)
         )));

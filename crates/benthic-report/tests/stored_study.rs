@@ -2,10 +2,11 @@
 //! the current defaults give, every run is there and whole, and runs retrained now give the
 //! stored rewards bit for bit over their first episodes (the trainer's numbers do not depend on
 //! how many episodes follow). When the defaults or the trainer change, this test fails until the
-//! study is made again (`benthic study --study all --runs-per-weighting 7 --out
-//! data/study-paper-scale`, about 1.5 h on 2 cores).
+//! study is made again ([`STORED_STUDY_COMMAND`], about 3.5 h on 2 cores).
 
-use benthic_report::study::{paper_scale_plan, stored_dir};
+use benthic_report::study::{
+    paper_scale_plan, stored_dir, STORED_RUNS_PER_WEIGHTING, STORED_STUDY_COMMAND,
+};
 use benthic_rl::study::{Study, Sweep};
 use benthic_rl::train::Trainer;
 
@@ -22,14 +23,17 @@ fn the_stored_paper_scale_study_is_this_versions() {
     // `results` checks each file is whole (5000 rewards, finite numbers, the greedy episode).
     let results = s.results().unwrap();
     assert_eq!(results.len(), s.plan.runs.len());
-    assert_eq!(results.len(), 27 + 3 * 7);
-    // One run of each study, a paired repeat of another weighting, and one of the runs made by the
-    // first launch (data/study-paper-scale/README.md).
+    let k = STORED_RUNS_PER_WEIGHTING;
+    assert_eq!(results.len(), 27 + 3 * k);
+    // One run of each study, a paired repeat of another weighting, one of the runs made by the
+    // first launch and one made when the study grew from 7 to 20 repeats
+    // (data/study-paper-scale/README.md).
     let picks = [
-        ("hyperparameters", 1usize), // σ 0.1 γ 0.8 lr 5e-3
-        ("hyperparameters", 22),     // σ 0.3 γ 0.9 lr 5e-3
-        ("reward-weights", 0),       // 1:3 #0
-        ("reward-weights", 19),      // 3:1 #5
+        ("hyperparameters", 1usize),   // σ 0.1 γ 0.8 lr 5e-3
+        ("hyperparameters", 22),       // σ 0.3 γ 0.9 lr 5e-3
+        ("reward-weights", 0),         // 1:3 #0
+        ("reward-weights", 2 * k + 5), // 3:1 #5
+        ("reward-weights", k + 12),    // 1:1 #12
     ];
     for (study, k) in picks {
         let r = results
@@ -56,5 +60,6 @@ fn the_stored_paper_scale_study_is_this_versions() {
         .iter()
         .filter(|r| r.study == Study::RewardWeights)
         .collect();
-    assert_eq!(rw[5].seed, rw[19].seed);
+    assert_eq!(rw[5].seed, rw[2 * k + 5].seed);
+    assert!(STORED_STUDY_COMMAND.contains(&format!("--runs-per-weighting {k} ")));
 }
