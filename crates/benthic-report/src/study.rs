@@ -413,7 +413,7 @@ fn section_of(md: &str, from: &str, to: &str) -> String {
 /// reading (the report's `first_repeats`), so one stored study answers both readings.
 pub const STORED_RUNS_PER_WEIGHTING: usize = 20;
 
-/// The command that makes the stored study again (docs/studies.md; about 3.5 h on 2 cores, or
+/// The command that makes the stored study again (docs/studies.md; about 2.7 h on 2 cores, or
 /// less with `--reuse` of a smaller study of the same settings).
 pub const STORED_STUDY_COMMAND: &str =
     "benthic study --study all --runs-per-weighting 20 --out data/study-paper-scale";
@@ -438,7 +438,7 @@ pub fn paper_scale_plan() -> Plan {
 
 /// The index entry of the stored paper-scale study: its counts beside the paper's and its
 /// figures, drawn into `out/study-paper-scale` from the stored result files (nothing is trained;
-/// retraining takes about 3.5 hours on 2 cores).
+/// retraining takes about 2.7 hours on 2 cores).
 fn stored_entry(out: &Path) -> Result<Entry> {
     let title = "Methods: both learning studies at paper scale (5000 episodes; stored results)";
     let paper_text = format!(
@@ -448,7 +448,7 @@ fn stored_entry(out: &Path) -> Result<Entry> {
     );
     let src = stored_dir();
     let remake =
-        format!("Make it with `{STORED_STUDY_COMMAND}` (about 3.5 h on 2 cores; docs/studies.md).");
+        format!("Make it with `{STORED_STUDY_COMMAND}` (about 2.7 h on 2 cores; docs/studies.md).");
     let missing = |why: String| Entry {
         title: title.into(),
         paper: paper_text.clone(),

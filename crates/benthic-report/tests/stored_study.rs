@@ -2,7 +2,7 @@
 //! the current defaults give, every run is there and whole, and runs retrained now give the
 //! stored rewards bit for bit over their first episodes (the trainer's numbers do not depend on
 //! how many episodes follow). When the defaults or the trainer change, this test fails until the
-//! study is made again ([`STORED_STUDY_COMMAND`], about 3.5 h on 2 cores).
+//! study is made again ([`STORED_STUDY_COMMAND`], about 2.7 h on 2 cores).
 
 use benthic_report::study::{
     paper_scale_plan, stored_dir, STORED_RUNS_PER_WEIGHTING, STORED_STUDY_COMMAND,
