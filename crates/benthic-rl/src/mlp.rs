@@ -169,6 +169,15 @@ pub struct Workspace<F> {
     deltas: Vec<Vec<F>>,
     /// Gradient with respect to the input.
     pub d_input: Vec<F>,
+    /// A hidden layer's product before its ReLU (forward) or before the ReLU derivative
+    /// (backward), `[batch x widest hidden layer]`.
+    ///
+    /// Why a buffer of its own: applied in place (`*v = v.relu()`, `if h <= 0 { *d = 0 }`), the
+    /// loop stores only where it changes a value, which LLVM compiles as a masked store
+    /// (`vmaskmovps`), and a masked store costs AMD Zen tens of cycles: those two loops took 7 % of
+    /// a training update on a Zen 3 core (BENCHMARKS.md). Read from here and written to the
+    /// layer's buffer, the loop is a plain load, blend and store, with the same bits.
+    pre: Vec<F>,
 }
 
 impl<F: Real> Workspace<F> {
@@ -177,11 +186,17 @@ impl<F: Real> Workspace<F> {
         let acts = (1..shape.sizes.len())
             .map(|l| vec![F::ZERO; batch * shape.sizes[l]])
             .collect::<Vec<_>>();
+        let widest_hidden = shape.sizes[1..shape.sizes.len() - 1]
+            .iter()
+            .copied()
+            .max()
+            .unwrap_or(0);
         Workspace {
             batch,
             deltas: acts.clone(),
             acts,
             d_input: vec![F::ZERO; batch * shape.inputs()],
+            pre: vec![F::ZERO; batch * widest_hidden],
         }
     }
     /// The network output of the last forward pass, `[rows x n_out]`.
@@ -251,13 +266,19 @@ impl<F: Real> Mlp<F> {
             let (prev, rest) = ws.acts.split_at_mut(l);
             let input: &[F] = if l == 0 { x } else { &prev[l - 1] };
             let out = &mut rest[0][..rows * n_out];
+            // A hidden layer's product goes to `pre` and its ReLU into `out` (see `pre`).
+            let product = if l < last {
+                &mut ws.pre[..rows * n_out]
+            } else {
+                &mut *out
+            };
             vectorized(|| {
-                for row in out.chunks_exact_mut(n_out) {
+                for row in product.chunks_exact_mut(n_out) {
                     row.copy_from_slice(bias);
                 }
             });
             matmul(
-                mat_mut(out, rows, n_out),
+                mat_mut(product, rows, n_out),
                 Accum::Add,
                 mat(input, rows, n_in),
                 w,
@@ -265,9 +286,10 @@ impl<F: Real> Mlp<F> {
                 Par::Seq,
             );
             if l < last {
+                let product = &ws.pre[..rows * n_out];
                 vectorized(|| {
-                    for v in out.iter_mut() {
-                        *v = v.relu();
+                    for (v, &p) in out.iter_mut().zip(product) {
+                        *v = p.relu();
                     }
                 });
             } else if sh.output == Output::Tanh {
@@ -338,10 +360,12 @@ impl<F: Real> Mlp<F> {
             let w = mat(&self.params[wo..bo], n_in, n_out);
             let (lower, upper) = ws.deltas.split_at_mut(l);
             let delta = &upper[0];
+            // Into a hidden layer the product goes to `pre`, and through the ReLU derivative
+            // into the layer's delta (see `pre`).
             let target: &mut [F] = if l == 0 {
                 &mut ws.d_input
             } else {
-                &mut lower[l - 1]
+                &mut ws.pre[..rows * n_in]
             };
             matmul(
                 mat_mut(target, rows, n_in),
@@ -354,11 +378,11 @@ impl<F: Real> Mlp<F> {
             if l > 0 {
                 // ReLU derivative from the post-activation: 1 where it is positive.
                 let h = &ws.acts[l - 1][..rows * n_in];
+                let product = &ws.pre[..rows * n_in];
+                let d = &mut lower[l - 1][..rows * n_in];
                 vectorized(|| {
-                    for (d, &h) in target[..rows * n_in].iter_mut().zip(h) {
-                        if h <= F::ZERO {
-                            *d = F::ZERO;
-                        }
+                    for ((d, &p), &h) in d.iter_mut().zip(product).zip(h) {
+                        *d = if h <= F::ZERO { F::ZERO } else { p };
                     }
                 });
             }
