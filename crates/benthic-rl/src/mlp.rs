@@ -178,6 +178,9 @@ pub struct Workspace<F> {
     /// a training update on a Zen 3 core (BENCHMARKS.md). Read from here and written to the
     /// layer's buffer, the loop is a plain load, blend and store, with the same bits.
     pre: Vec<F>,
+    /// The last layer's weights transposed, `[n_out x n_in]`, when that layer is thin (see
+    /// [`thin_product`]); empty otherwise.
+    last_transposed: Vec<F>,
 }
 
 impl<F: Real> Workspace<F> {
@@ -197,6 +200,11 @@ impl<F: Real> Workspace<F> {
             acts,
             d_input: vec![F::ZERO; batch * shape.inputs()],
             pre: vec![F::ZERO; batch * widest_hidden],
+            last_transposed: if shape.outputs() <= THIN && shape.layers() > 1 {
+                vec![F::ZERO; shape.outputs() * shape.sizes[shape.layers() - 1]]
+            } else {
+                Vec::new()
+            },
         }
     }
     /// The network output of the last forward pass, `[rows x n_out]`.
@@ -222,6 +230,125 @@ impl<F: Real> Workspace<F> {
 #[inline(always)]
 pub fn vectorized<R>(f: impl FnOnce() -> R) -> R {
     pulp::Arch::new().dispatch(f)
+}
+
+/// Largest depth (or, for a weight gradient, output height) that counts as thin: the first
+/// layer (4 or 8 inputs) and the actor's last (4 outputs).
+const THIN: usize = 8;
+
+/// Whether a product `[rows x depth]` by `[depth x cols]` that overwrites its output goes through
+/// [`thin_product`]: a batch (one row stays with faer, which sums a single row another way), a thin
+/// depth and at least one full vector of columns.
+fn thin(rows: usize, depth: usize, cols: usize) -> bool {
+    rows >= 2 && depth <= THIN && cols >= 8
+}
+
+/// The same for a product added to its output (a layer's forward pass onto its biases): depth 1
+/// stays with faer too, which then adds the single product to the output in one rounding.
+fn thin_forward(rows: usize, depth: usize, cols: usize) -> bool {
+    thin(rows, depth, cols) && depth >= 2
+}
+
+/// Whether a weight gradient `X^T D` (`X` is `[batch x n_in]`, `D` is `[batch x n_out]`) goes
+/// through [`thin_product`]: a batch, a thin input and at least one full vector of outputs.
+fn thin_gradient(batch: usize, n_in: usize, n_out: usize) -> bool {
+    batch >= 2 && n_in <= THIN && n_out >= 8
+}
+
+/// `out = X Y` (or `out += X Y` when `add`) for a product too thin for a GEMM's tiling: `out` is
+/// `[rows x cols]` and `y` is `[depth x cols]`, both row-major; `X[r][p]` is `x[r * rs + p * ps]`.
+///
+/// Why by hand: faer's per-call cost dominates these products (64 x 4 by 4 x 400 took 10.9 us, 19
+/// GFLOP/s, on a Zen 3 core; the sixteen thin products of a DDPG update took 115 us, 4 % of a
+/// training step). Each output is the same sum as faer's: a chain of fused multiply-adds in depth
+/// order from zero, then added to `out` once. The tests check this against faer bit for bit.
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+fn thin_product<F: Real>(
+    out: &mut [F],
+    rows: usize,
+    cols: usize,
+    depth: usize,
+    x: &[F],
+    (rs, ps): (usize, usize),
+    y: &[F],
+    add: bool,
+) {
+    let out = &mut out[..rows * cols];
+    let y = &y[..depth * cols];
+    for (r, orow) in out.chunks_exact_mut(cols).enumerate() {
+        let xr = |p: usize| x[r * rs + p * ps];
+        // 64 columns are eight AVX2 registers of sums: enough independent chains to keep both
+        // FMA units busy over a long depth (a weight gradient sums over the whole batch).
+        let mut s0 = 0;
+        while s0 + 64 <= cols {
+            thin_block::<F, 64>(&mut orow[s0..s0 + 64], s0, cols, depth, &xr, y, add);
+            s0 += 64;
+        }
+        while s0 + 8 <= cols {
+            thin_block::<F, 8>(&mut orow[s0..s0 + 8], s0, cols, depth, &xr, y, add);
+            s0 += 8;
+        }
+        while s0 < cols {
+            thin_block::<F, 1>(&mut orow[s0..s0 + 1], s0, cols, depth, &xr, y, add);
+            s0 += 1;
+        }
+    }
+}
+
+/// [`thin_product`] as a `pulp` operation, so that it compiles for the dispatcher's instruction set
+/// (a closure this size is not inlined into it, and then its fused multiply-adds become calls to
+/// `fmaf`; see [`AdamPass`]).
+struct ThinProduct<'a, F> {
+    out: &'a mut [F],
+    rows: usize,
+    cols: usize,
+    depth: usize,
+    x: &'a [F],
+    strides: (usize, usize),
+    y: &'a [F],
+    add: bool,
+}
+
+impl<F: Real> ThinProduct<'_, F> {
+    fn run(self) {
+        pulp::Arch::new().dispatch(self)
+    }
+}
+
+impl<F: Real> pulp::WithSimd for ThinProduct<'_, F> {
+    type Output = ();
+
+    #[inline(always)]
+    fn with_simd<S: pulp::Simd>(self, _simd: S) {
+        let p = self;
+        thin_product(p.out, p.rows, p.cols, p.depth, p.x, p.strides, p.y, p.add)
+    }
+}
+
+/// `B` columns of one row of [`thin_product`], their sums held in registers over the depth.
+#[inline(always)]
+fn thin_block<F: Real, const B: usize>(
+    o: &mut [F],
+    s0: usize,
+    cols: usize,
+    depth: usize,
+    x: &impl Fn(usize) -> F,
+    y: &[F],
+    add: bool,
+) {
+    let mut acc = [F::ZERO; B];
+    for p in 0..depth {
+        let xv = x(p);
+        let yrow = &y[p * cols + s0..][..B];
+        for t in 0..B {
+            acc[t] = xv.mul_add(yrow[t], acc[t]);
+        }
+    }
+    let o = &mut o[..B];
+    for t in 0..B {
+        o[t] = if add { o[t] + acc[t] } else { acc[t] };
+    }
 }
 
 fn mat<F: Real>(s: &[F], r: usize, c: usize) -> MatRef<'_, F> {
@@ -277,14 +404,29 @@ impl<F: Real> Mlp<F> {
                     row.copy_from_slice(bias);
                 }
             });
-            matmul(
-                mat_mut(product, rows, n_out),
-                Accum::Add,
-                mat(input, rows, n_in),
-                w,
-                F::ONE,
-                Par::Seq,
-            );
+            if thin_forward(rows, n_in, n_out) {
+                let w = &self.params[wo..bo];
+                ThinProduct {
+                    out: product,
+                    rows,
+                    cols: n_out,
+                    depth: n_in,
+                    x: input,
+                    strides: (n_in, 1),
+                    y: w,
+                    add: true,
+                }
+                .run();
+            } else {
+                matmul(
+                    mat_mut(product, rows, n_out),
+                    Accum::Add,
+                    mat(input, rows, n_in),
+                    w,
+                    F::ONE,
+                    Par::Seq,
+                );
+            }
             if l < last {
                 let product = &ws.pre[..rows * n_out];
                 vectorized(|| {
@@ -336,14 +478,29 @@ impl<F: Real> Mlp<F> {
             if let Some(g) = grad.as_deref_mut() {
                 let input: &[F] = if l == 0 { x } else { &ws.acts[l - 1] };
                 let delta = &ws.deltas[l];
-                matmul(
-                    mat_mut(&mut g[wo..bo], n_in, n_out),
-                    Accum::Replace,
-                    mat(input, rows, n_in).transpose(),
-                    mat(delta, rows, n_out),
-                    F::ONE,
-                    Par::Seq,
-                );
+                if thin_gradient(rows, n_in, n_out) {
+                    // X^T D with X thin: rows of the result are X's columns.
+                    ThinProduct {
+                        out: &mut g[wo..bo],
+                        rows: n_in,
+                        cols: n_out,
+                        depth: rows,
+                        x: input,
+                        strides: (1, n_in),
+                        y: delta,
+                        add: false,
+                    }
+                    .run();
+                } else {
+                    matmul(
+                        mat_mut(&mut g[wo..bo], n_in, n_out),
+                        Accum::Replace,
+                        mat(input, rows, n_in).transpose(),
+                        mat(delta, rows, n_out),
+                        F::ONE,
+                        Par::Seq,
+                    );
+                }
                 let gb = &mut g[bo..bo + n_out];
                 vectorized(|| {
                     gb.fill(F::ZERO);
@@ -367,14 +524,38 @@ impl<F: Real> Mlp<F> {
             } else {
                 &mut ws.pre[..rows * n_in]
             };
-            matmul(
-                mat_mut(target, rows, n_in),
-                Accum::Replace,
-                mat(delta, rows, n_out),
-                w.transpose(),
-                F::ONE,
-                Par::Seq,
-            );
+            if l == last && !ws.last_transposed.is_empty() && thin(rows, n_out, n_in) {
+                // D W^T with W thin: through W transposed, so the columns are contiguous.
+                let (wv, wt) = (
+                    &self.params[wo..bo],
+                    &mut ws.last_transposed[..n_in * n_out],
+                );
+                for (i, wrow) in wv.chunks_exact(n_out).enumerate() {
+                    for (j, &x) in wrow.iter().enumerate() {
+                        wt[j * n_in + i] = x;
+                    }
+                }
+                ThinProduct {
+                    out: target,
+                    rows,
+                    cols: n_in,
+                    depth: n_out,
+                    x: delta,
+                    strides: (n_out, 1),
+                    y: wt,
+                    add: false,
+                }
+                .run();
+            } else {
+                matmul(
+                    mat_mut(target, rows, n_in),
+                    Accum::Replace,
+                    mat(delta, rows, n_out),
+                    w.transpose(),
+                    F::ONE,
+                    Par::Seq,
+                );
+            }
             if l > 0 {
                 // ReLU derivative from the post-activation: 1 where it is positive.
                 let h = &ws.acts[l - 1][..rows * n_in];
@@ -704,6 +885,126 @@ mod tests {
         };
         tgt.soft_update(&src, 0.5);
         assert_eq!(tgt.params, vec![1.0, 1.0]);
+    }
+
+    /// faer's product, `out (+)= A B`, with `A` and `B` given row-major.
+    fn faer_product(
+        out: &mut [f32],
+        a: &[f32],
+        b: &[f32],
+        m: usize,
+        k: usize,
+        n: usize,
+        add: bool,
+    ) {
+        let acc = if add { Accum::Add } else { Accum::Replace };
+        matmul(
+            mat_mut(out, m, n),
+            acc,
+            mat(a, m, k),
+            mat(b, k, n),
+            1.0,
+            Par::Seq,
+        );
+    }
+
+    #[test]
+    fn thin_products_equal_faers_bit_for_bit() {
+        // The three thin products of a pass, at the paper's widths and at others, against faer on
+        // the same operands: the sums must be the same chains, not merely close.
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(17);
+        let mut uniform =
+            |n: usize| -> Vec<f32> { (0..n).map(|_| rng.random_range(-1.0..1.0)).collect() };
+        let mut checked = 0;
+        for rows in [2, 3, 17, 64, 100, 256] {
+            for thin_width in [1, 2, 4, 5, 8] {
+                for wide in [8, 9, 63, 64, 300, 400] {
+                    assert!(thin(rows, thin_width, wide) && thin_gradient(rows, thin_width, wide));
+                    assert_eq!(thin_forward(rows, thin_width, wide), thin_width >= 2);
+                    // Forward through a first layer: out = bias + X W, X [rows x thin], W [thin x wide].
+                    let (x, w, bias) = (
+                        uniform(rows * thin_width),
+                        uniform(thin_width * wide),
+                        uniform(rows * wide),
+                    );
+                    let (mut ours, mut theirs) = (bias.clone(), bias.clone());
+                    ThinProduct {
+                        out: &mut ours,
+                        rows,
+                        cols: wide,
+                        depth: thin_width,
+                        x: &x,
+                        strides: (thin_width, 1),
+                        y: &w,
+                        add: true,
+                    }
+                    .run();
+                    faer_product(&mut theirs, &x, &w, rows, thin_width, wide, true);
+                    // (At depth 1 they differ, and the forward pass keeps faer: below.)
+                    assert!(
+                        thin_width == 1 || bits(&ours) == bits(&theirs),
+                        "forward {rows} x {thin_width} x {wide}"
+                    );
+                    // Weight gradient X^T D: X [rows x thin], D [rows x wide].
+                    let d = uniform(rows * wide);
+                    let xt: Vec<f32> = (0..thin_width * rows)
+                        .map(|i| x[(i % rows) * thin_width + i / rows])
+                        .collect();
+                    let (mut ours, mut theirs) =
+                        (vec![7.0; thin_width * wide], vec![7.0; thin_width * wide]);
+                    ThinProduct {
+                        out: &mut ours,
+                        rows: thin_width,
+                        cols: wide,
+                        depth: rows,
+                        x: &x,
+                        strides: (1, thin_width),
+                        y: &d,
+                        add: false,
+                    }
+                    .run();
+                    faer_product(&mut theirs, &xt, &d, thin_width, rows, wide, false);
+                    assert_eq!(
+                        bits(&ours),
+                        bits(&theirs),
+                        "gradient {thin_width} x {rows} x {wide}"
+                    );
+                    // Delta through a thin last layer: D W^T, D [rows x thin], W [wide x thin].
+                    let (dl, wl) = (uniform(rows * thin_width), uniform(wide * thin_width));
+                    let wt: Vec<f32> = (0..thin_width * wide)
+                        .map(|i| wl[(i % wide) * thin_width + i / wide])
+                        .collect();
+                    let (mut ours, mut theirs) = (vec![7.0; rows * wide], vec![7.0; rows * wide]);
+                    ThinProduct {
+                        out: &mut ours,
+                        rows,
+                        cols: wide,
+                        depth: thin_width,
+                        x: &dl,
+                        strides: (thin_width, 1),
+                        y: &wt,
+                        add: false,
+                    }
+                    .run();
+                    faer_product(&mut theirs, &dl, &wt, rows, thin_width, wide, false);
+                    assert_eq!(
+                        bits(&ours),
+                        bits(&theirs),
+                        "delta {rows} x {thin_width} x {wide}"
+                    );
+                    checked += 3;
+                }
+            }
+        }
+        assert_eq!(checked, 6 * 5 * 6 * 3);
+        // One row stays with faer (it sums a single row in another order), and so do products
+        // that are not thin.
+        assert!(!thin(1, 4, 400) && !thin(64, 9, 400) && !thin(64, 4, 7));
+        assert!(!thin_gradient(1, 4, 400) && !thin_gradient(64, 9, 400));
+    }
+
+    fn bits(v: &[f32]) -> Vec<u32> {
+        v.iter().map(|x| x.to_bits()).collect()
     }
 
     #[test]

@@ -33,6 +33,8 @@ pub trait Real:
     fn tanh(self) -> Self;
     /// `max(self, 0)`.
     fn relu(self) -> Self;
+    /// `self * a + b` rounded once (fused multiply-add).
+    fn mul_add(self, a: Self, b: Self) -> Self;
 }
 
 macro_rules! real {
@@ -51,6 +53,10 @@ macro_rules! real {
             }
             fn tanh(self) -> Self {
                 <$t>::tanh(self)
+            }
+            #[inline(always)]
+            fn mul_add(self, a: Self, b: Self) -> Self {
+                <$t>::mul_add(self, a, b)
             }
             fn relu(self) -> Self {
                 if self > 0.0 {
