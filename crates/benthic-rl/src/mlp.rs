@@ -5,8 +5,10 @@
 //! so per-operation overhead decides the speed: every layer is one `faer` GEMM plus one fused loop
 //! (bias and activation, or activation derivative), all buffers are allocated once in a
 //! [`Workspace`], and the parameters of a network live in ONE flat vector so that Adam and the soft
-//! target update are single loops. The gradients are checked against candle's autodiff and finite
-//! differences in the tests.
+//! target update are single loops. The thin products (the 4 or 8 inputs of the first layer, the
+//! actor's 4 outputs) are hand loops instead, where faer's per-call cost is most of their time;
+//! they sum exactly as faer does, so the numbers are faer's either way. The gradients are checked
+//! against candle's autodiff and finite differences in the tests.
 
 use crate::real::Real;
 use faer::linalg::matmul::matmul;
