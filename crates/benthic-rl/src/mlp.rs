@@ -252,10 +252,15 @@ fn thin_forward(rows: usize, depth: usize, cols: usize) -> bool {
 }
 
 /// Whether a weight gradient `X^T D` (`X` is `[batch x n_in]`, `D` is `[batch x n_out]`) goes
-/// through [`thin_product`]: a batch, a thin input and at least one full vector of outputs.
+/// through [`thin_product`]: a batch of at most [`THIN_GRADIENT_BATCH`], a thin input and at least
+/// one full vector of outputs.
 fn thin_gradient(batch: usize, n_in: usize, n_out: usize) -> bool {
-    batch >= 2 && n_in <= THIN && n_out >= 8
+    (2..=THIN_GRADIENT_BATCH).contains(&batch) && n_in <= THIN && n_out >= 8
 }
+
+/// The largest batch whose weight gradient [`thin_product`] sums as faer does: over a batch of 1024
+/// faer splits the sum into blocks, so larger batches stay with it.
+const THIN_GRADIENT_BATCH: usize = 256;
 
 /// `out = X Y` (or `out += X Y` when `add`) for a product too thin for a GEMM's tiling: `out` is
 /// `[rows x cols]` and `y` is `[depth x cols]`, both row-major; `X[r][p]` is `x[r * rs + p * ps]`.
@@ -1003,6 +1008,7 @@ mod tests {
         // that are not thin.
         assert!(!thin(1, 4, 400) && !thin(64, 9, 400) && !thin(64, 4, 7));
         assert!(!thin_gradient(1, 4, 400) && !thin_gradient(64, 9, 400));
+        assert!(!thin_gradient(THIN_GRADIENT_BATCH + 1, 4, 400));
     }
 
     fn bits(v: &[f32]) -> Vec<u32> {
