@@ -181,7 +181,7 @@ pub struct Workspace<F> {
     /// layer's buffer, the loop is a plain load, blend and store, with the same bits.
     pre: Vec<F>,
     /// The last layer's weights transposed, `[n_out x n_in]`, when that layer is thin (see
-    /// [`thin_product`]); empty otherwise.
+    /// [`ThinProduct`]); empty otherwise.
     last_transposed: Vec<F>,
 }
 
@@ -239,7 +239,7 @@ pub fn vectorized<R>(f: impl FnOnce() -> R) -> R {
 const THIN: usize = 8;
 
 /// Whether a product `[rows x depth]` by `[depth x cols]` that overwrites its output goes through
-/// [`thin_product`]: a batch (one row stays with faer, which sums a single row another way), a thin
+/// [`ThinProduct`]: a batch (one row stays with faer, which sums a single row another way), a thin
 /// depth and at least one full vector of columns.
 fn thin(rows: usize, depth: usize, cols: usize) -> bool {
     rows >= 2 && depth <= THIN && cols >= 8
@@ -252,60 +252,28 @@ fn thin_forward(rows: usize, depth: usize, cols: usize) -> bool {
 }
 
 /// Whether a weight gradient `X^T D` (`X` is `[batch x n_in]`, `D` is `[batch x n_out]`) goes
-/// through [`thin_product`]: a batch of at most [`THIN_GRADIENT_BATCH`], a thin input and at least
+/// through [`ThinProduct`]: a batch of at most [`THIN_GRADIENT_BATCH`], a thin input and at least
 /// one full vector of outputs.
 fn thin_gradient(batch: usize, n_in: usize, n_out: usize) -> bool {
     (2..=THIN_GRADIENT_BATCH).contains(&batch) && n_in <= THIN && n_out >= 8
 }
 
-/// The largest batch whose weight gradient [`thin_product`] sums as faer does: over a batch of 1024
+/// The largest batch whose weight gradient [`ThinProduct`] sums as faer does: over a batch of 1024
 /// faer splits the sum into blocks, so larger batches stay with it.
 const THIN_GRADIENT_BATCH: usize = 256;
 
 /// `out = X Y` (or `out += X Y` when `add`) for a product too thin for a GEMM's tiling: `out` is
-/// `[rows x cols]` and `y` is `[depth x cols]`, both row-major; `X[r][p]` is `x[r * rs + p * ps]`.
+/// `[rows x cols]` and `y` is `[depth x cols]`, both row-major; `X[r][p]` is
+/// `x[r * strides.0 + p * strides.1]`.
 ///
 /// Why by hand: faer's per-call cost dominates these products (64 x 4 by 4 x 400 took 10.9 us, 19
 /// GFLOP/s, on a Zen 3 core; the sixteen thin products of a DDPG update took 115 us, 4 % of a
 /// training step). Each output is the same sum as faer's: a chain of fused multiply-adds in depth
 /// order from zero, then added to `out` once. The tests check this against faer bit for bit.
-#[inline(always)]
-#[allow(clippy::too_many_arguments)]
-fn thin_product<F: Real>(
-    out: &mut [F],
-    rows: usize,
-    cols: usize,
-    depth: usize,
-    x: &[F],
-    (rs, ps): (usize, usize),
-    y: &[F],
-    add: bool,
-) {
-    let out = &mut out[..rows * cols];
-    let y = &y[..depth * cols];
-    for (r, orow) in out.chunks_exact_mut(cols).enumerate() {
-        let xr = |p: usize| x[r * rs + p * ps];
-        // 64 columns are eight AVX2 registers of sums: enough independent chains to keep both
-        // FMA units busy over a long depth (a weight gradient sums over the whole batch).
-        let mut s0 = 0;
-        while s0 + 64 <= cols {
-            thin_block::<F, 64>(&mut orow[s0..s0 + 64], s0, cols, depth, &xr, y, add);
-            s0 += 64;
-        }
-        while s0 + 8 <= cols {
-            thin_block::<F, 8>(&mut orow[s0..s0 + 8], s0, cols, depth, &xr, y, add);
-            s0 += 8;
-        }
-        while s0 < cols {
-            thin_block::<F, 1>(&mut orow[s0..s0 + 1], s0, cols, depth, &xr, y, add);
-            s0 += 1;
-        }
-    }
-}
-
-/// [`thin_product`] as a `pulp` operation, so that it compiles for the dispatcher's instruction set
-/// (a closure this size is not inlined into it, and then its fused multiply-adds become calls to
-/// `fmaf`; see [`AdamPass`]).
+///
+/// A `pulp` operation, so that the loops compile for the dispatcher's instruction set (in a
+/// closure this size is not inlined into it, and its fused multiply-adds become calls to `fmaf`;
+/// see [`AdamPass`]).
 struct ThinProduct<'a, F> {
     out: &'a mut [F],
     rows: usize,
@@ -328,12 +296,40 @@ impl<F: Real> pulp::WithSimd for ThinProduct<'_, F> {
 
     #[inline(always)]
     fn with_simd<S: pulp::Simd>(self, _simd: S) {
-        let p = self;
-        thin_product(p.out, p.rows, p.cols, p.depth, p.x, p.strides, p.y, p.add)
+        let ThinProduct {
+            out,
+            rows,
+            cols,
+            depth,
+            x,
+            strides: (rs, ps),
+            y,
+            add,
+        } = self;
+        let out = &mut out[..rows * cols];
+        let y = &y[..depth * cols];
+        for (r, orow) in out.chunks_exact_mut(cols).enumerate() {
+            let xr = |p: usize| x[r * rs + p * ps];
+            // 64 columns are eight AVX2 registers of sums: enough independent chains to keep both
+            // FMA units busy over a long depth (a weight gradient sums over the whole batch).
+            let mut s0 = 0;
+            while s0 + 64 <= cols {
+                thin_block::<F, 64>(&mut orow[s0..s0 + 64], s0, cols, depth, &xr, y, add);
+                s0 += 64;
+            }
+            while s0 + 8 <= cols {
+                thin_block::<F, 8>(&mut orow[s0..s0 + 8], s0, cols, depth, &xr, y, add);
+                s0 += 8;
+            }
+            while s0 < cols {
+                thin_block::<F, 1>(&mut orow[s0..s0 + 1], s0, cols, depth, &xr, y, add);
+                s0 += 1;
+            }
+        }
     }
 }
 
-/// `B` columns of one row of [`thin_product`], their sums held in registers over the depth.
+/// `B` columns of one row of [`ThinProduct`], their sums held in registers over the depth.
 #[inline(always)]
 fn thin_block<F: Real, const B: usize>(
     o: &mut [F],
