@@ -836,19 +836,15 @@ impl Agent {
         }
         let q = st.critic.forward(&sc.sa, b, &mut sc.critic_ws);
         let loss = td_errors(q, &sc.y, &mut sc.dq, b, 2.0, 0.0);
-        st.critic.backward(
+        let tau = self.config.tau as f32;
+        st.critic.backward_step(
             &sc.sa,
             b,
             &mut sc.critic_ws,
             &sc.dq,
-            Some(&mut sc.critic_grad),
-            false,
-        );
-        let tau = self.config.tau as f32;
-        st.critic_opt.step_tracked(
-            &mut st.critic.params,
-            &sc.critic_grad,
-            Some((&mut st.critic_target.params, tau)),
+            &mut sc.critic_grad,
+            &mut st.critic_opt,
+            Some((&mut st.critic_target, tau)),
         );
         // Actor: maximise mean Q(s, mu(s)) through the updated critic.
         actor_step_through_critic(st, sc, b, tau);
@@ -876,31 +872,44 @@ pub(crate) fn td_errors(
     loss
 }
 
-/// The two critics' TD gradients of TD3 and SAC on the minibatch `(s, a)` against the targets in
-/// `sc.y` (into `sc.critic_grad` and `sc.critic2_grad`; `ad` the action size, `factor` as in
-/// [`td_errors`]); returns the sum of both critics' squared TD errors.
-pub(crate) fn twin_critic_gradients(
-    critic: &Mlp<f32>,
-    critic2: &Mlp<f32>,
+/// One critic of TD3 or SAC with its optimiser, and its target network when this update moves
+/// the targets (by `tau`).
+pub(crate) struct CriticStep<'a> {
+    pub(crate) net: &'a mut Mlp<f32>,
+    pub(crate) opt: &'a mut Adam<f32>,
+    pub(crate) target: Option<(&'a mut Mlp<f32>, f32)>,
+}
+
+/// The two critics' TD steps of TD3 and SAC on the minibatch `(s, a)` against the targets in
+/// `sc.y`: each critic's gradient (into `sc.critic_grad` and `sc.critic2_grad`; `ad` the action
+/// size, `factor` as in [`td_errors`]) and its Adam step, with its target's soft update when
+/// given. Returns the sum of both critics' squared TD errors.
+pub(crate) fn twin_critic_steps(
+    first: CriticStep,
+    second: CriticStep,
     sc: &mut Scratch,
     b: usize,
     ad: usize,
     factor: f32,
 ) -> f64 {
-    let cd = critic.shape.inputs();
+    let cd = first.net.shape.inputs();
     let od = cd - ad;
     for k in 0..b {
         sc.sa[k * cd..k * cd + od].copy_from_slice(&sc.s[k * od..(k + 1) * od]);
         sc.sa[k * cd + od..(k + 1) * cd].copy_from_slice(&sc.a[k * ad..(k + 1) * ad]);
     }
-    let q = critic.forward(&sc.sa, b, &mut sc.critic_ws);
+    let q = first.net.forward(&sc.sa, b, &mut sc.critic_ws);
     let loss = td_errors(q, &sc.y, &mut sc.dq, b, factor, 0.0);
-    let q = critic2.forward(&sc.sa, b, &mut sc.critic2_ws);
+    let q = second.net.forward(&sc.sa, b, &mut sc.critic2_ws);
     let loss = td_errors(q, &sc.y, &mut sc.dq2, b, factor, loss);
-    let grad = Some(&mut sc.critic_grad[..]);
-    critic.backward(&sc.sa, b, &mut sc.critic_ws, &sc.dq, grad, false);
-    let grad = Some(&mut sc.critic2_grad[..]);
-    critic2.backward(&sc.sa, b, &mut sc.critic2_ws, &sc.dq2, grad, false);
+    let (ws, dq, grad) = (&mut sc.critic_ws, &sc.dq, &mut sc.critic_grad);
+    first
+        .net
+        .backward_step(&sc.sa, b, ws, dq, grad, first.opt, first.target);
+    let (ws, dq, grad) = (&mut sc.critic2_ws, &sc.dq2, &mut sc.critic2_grad);
+    second
+        .net
+        .backward_step(&sc.sa, b, ws, dq, grad, second.opt, second.target);
     loss
 }
 
@@ -924,17 +933,13 @@ pub(crate) fn actor_step_through_critic(st: &mut AgentState, sc: &mut Scratch, b
         sc.da[k * ad..(k + 1) * ad]
             .copy_from_slice(&sc.critic_ws.d_input[k * cd + od..(k + 1) * cd]);
     }
-    st.actor.backward(
+    st.actor.backward_step(
         &sc.s,
         b,
         &mut sc.actor_ws,
         &sc.da,
-        Some(&mut sc.actor_grad),
-        false,
-    );
-    st.actor_opt.step_tracked(
-        &mut st.actor.params,
-        &sc.actor_grad,
-        Some((&mut st.actor_target.params, tau)),
+        &mut sc.actor_grad,
+        &mut st.actor_opt,
+        Some((&mut st.actor_target, tau)),
     );
 }

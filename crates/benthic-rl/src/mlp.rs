@@ -5,10 +5,12 @@
 //! so per-operation overhead decides the speed: every layer is one `faer` GEMM plus one fused loop
 //! (bias and activation, or activation derivative), all buffers are allocated once in a
 //! [`Workspace`], and the parameters of a network live in ONE flat vector so that Adam and the soft
-//! target update are single loops. The thin products (the 4 or 8 inputs of the first layer, the
-//! actor's 4 outputs) are hand loops instead, where faer's per-call cost is most of their time;
-//! they sum exactly as faer does, so the numbers are faer's either way. The gradients are checked
-//! against candle's autodiff and finite differences in the tests.
+//! target update are single loops. [`Mlp::backward_step`] runs those loops layer by layer, each
+//! right after its layer's gradient, while the gradient is still in cache. The thin products (the 4
+//! or 8 inputs of the first layer, the actor's 4 outputs) are hand loops instead, where faer's
+//! per-call cost is most of their time; they sum exactly as faer does, so the numbers are faer's
+//! either way. The gradients are checked against candle's autodiff and finite differences in the
+//! tests.
 
 use crate::real::Real;
 use faer::linalg::matmul::matmul;
@@ -215,8 +217,8 @@ impl<F: Real> Workspace<F> {
     }
 }
 
-/// Runs an elementwise loop compiled for the widest instruction set the CPU has (AVX2 where
-/// available, through `pulp`, the dispatcher faer uses).
+/// Runs an elementwise loop compiled for the widest instruction set the CPU has (AVX-512 where
+/// available, AVX2 otherwise, through `pulp`, the dispatcher faer uses).
 ///
 /// Why: faer's GEMM kernels run AVX-512 code, and legacy SSE code (what the compiler emits for
 /// the baseline x86-64 target) that runs after them pays a large penalty per instruction; measured
@@ -225,7 +227,7 @@ impl<F: Real> Workspace<F> {
 /// element by element (no fused multiply-add is introduced), so results are identical bit for bit
 /// on every instruction set.
 ///
-/// The closure must be small enough for LLVM to inline into the dispatcher's AVX2 function: one
+/// The closure must be small enough for LLVM to inline into the dispatcher's SIMD functions: one
 /// that is not inlined compiles for the baseline target after all (Adam's loop did; it is now a
 /// `pulp::WithSimd` operation, `AdamPass`). The release binary has no standalone closure of this
 /// module (`nm -C target/release/examples/prof_update | grep 'mlp.*closure'` is empty).
@@ -310,8 +312,9 @@ impl<F: Real> pulp::WithSimd for ThinProduct<'_, F> {
         let y = &y[..depth * cols];
         for (r, orow) in out.chunks_exact_mut(cols).enumerate() {
             let xr = |p: usize| x[r * rs + p * ps];
-            // 64 columns are eight AVX2 registers of sums: enough independent chains to keep both
-            // FMA units busy over a long depth (a weight gradient sums over the whole batch).
+            // 64 columns are eight AVX2 (four AVX-512) registers of sums: enough independent
+            // chains to keep both FMA units busy over a long depth (a weight gradient sums over
+            // the whole batch).
             let mut s0 = 0;
             while s0 + 64 <= cols {
                 thin_block::<F, 64>(&mut orow[s0..s0 + 64], s0, cols, depth, &xr, y, add);
@@ -460,116 +463,170 @@ impl<F: Real> Mlp<F> {
         mut grad: Option<&mut [F]>,
         want_input: bool,
     ) {
+        self.output_delta(rows, ws, d_out);
+        for l in (0..self.shape.layers()).rev() {
+            self.layer_backward(l, x, rows, ws, grad.as_deref_mut(), want_input);
+        }
+    }
+
+    /// [`Mlp::backward`] with a parameter gradient, then one Adam step on the parameters (and the
+    /// soft update of `target` by `tau`, as [`Adam::step_tracked`]), taken layer by layer: each
+    /// layer's step runs as soon as its gradient and the delta through its old weights are done,
+    /// while that gradient and those weights are still in cache. The numbers are those of
+    /// `backward` followed by `step_tracked`, bit for bit (tested); only the memory traffic differs.
+    #[allow(clippy::too_many_arguments)]
+    pub fn backward_step(
+        &mut self,
+        x: &[F],
+        rows: usize,
+        ws: &mut Workspace<F>,
+        d_out: &[F],
+        grad: &mut [F],
+        opt: &mut Adam<F>,
+        mut target: Option<(&mut Mlp<F>, F)>,
+    ) {
+        self.output_delta(rows, ws, d_out);
+        let k = opt.begin_step();
+        for l in (0..self.shape.layers()).rev() {
+            self.layer_backward(l, x, rows, ws, Some(&mut *grad), false);
+            let (wo, bo) = self.shape.offsets(l);
+            let range = wo..bo + self.shape.sizes[l + 1];
+            let target = target
+                .as_mut()
+                .map(|(t, tau)| (&mut t.params[range.clone()], *tau));
+            opt.step_range(
+                &k,
+                wo,
+                &mut self.params[range.clone()],
+                &grad[range],
+                target,
+            );
+        }
+    }
+
+    /// The last layer's delta from the gradient `d_out` with respect to the outputs.
+    fn output_delta(&self, rows: usize, ws: &mut Workspace<F>, d_out: &[F]) {
         let sh = &self.shape;
         let last = sh.layers() - 1;
-        {
-            let n_out = sh.outputs();
-            let y = &ws.acts[last][..rows * n_out];
-            let d = &mut ws.deltas[last][..rows * n_out];
-            match sh.output {
-                Output::Identity => d.copy_from_slice(&d_out[..rows * n_out]),
-                Output::Tanh => {
-                    for ((d, &g), &y) in d.iter_mut().zip(d_out).zip(y) {
-                        *d = g * (F::ONE - y * y);
-                    }
+        let n_out = sh.outputs();
+        let y = &ws.acts[last][..rows * n_out];
+        let d = &mut ws.deltas[last][..rows * n_out];
+        match sh.output {
+            Output::Identity => d.copy_from_slice(&d_out[..rows * n_out]),
+            Output::Tanh => {
+                for ((d, &g), &y) in d.iter_mut().zip(d_out).zip(y) {
+                    *d = g * (F::ONE - y * y);
                 }
             }
         }
-        for l in (0..sh.layers()).rev() {
-            let (n_in, n_out) = (sh.sizes[l], sh.sizes[l + 1]);
-            let (wo, bo) = sh.offsets(l);
-            if let Some(g) = grad.as_deref_mut() {
-                let input: &[F] = if l == 0 { x } else { &ws.acts[l - 1] };
-                let delta = &ws.deltas[l];
-                if thin_gradient(rows, n_in, n_out) {
-                    // X^T D with X thin: rows of the result are X's columns.
-                    ThinProduct {
-                        out: &mut g[wo..bo],
-                        rows: n_in,
-                        cols: n_out,
-                        depth: rows,
-                        x: input,
-                        strides: (1, n_in),
-                        y: delta,
-                        add: false,
-                    }
-                    .run();
-                } else {
-                    matmul(
-                        mat_mut(&mut g[wo..bo], n_in, n_out),
-                        Accum::Replace,
-                        mat(input, rows, n_in).transpose(),
-                        mat(delta, rows, n_out),
-                        F::ONE,
-                        Par::Seq,
-                    );
-                }
-                let gb = &mut g[bo..bo + n_out];
-                vectorized(|| {
-                    gb.fill(F::ZERO);
-                    for row in delta[..rows * n_out].chunks_exact(n_out) {
-                        for (a, &d) in gb.iter_mut().zip(row) {
-                            *a = *a + d;
-                        }
-                    }
-                });
-            }
-            if l == 0 && !want_input {
-                break;
-            }
-            let w = mat(&self.params[wo..bo], n_in, n_out);
-            let (lower, upper) = ws.deltas.split_at_mut(l);
-            let delta = &upper[0];
-            // Into a hidden layer the product goes to `pre`, and through the ReLU derivative
-            // into the layer's delta (see `pre`).
-            let target: &mut [F] = if l == 0 {
-                &mut ws.d_input
-            } else {
-                &mut ws.pre[..rows * n_in]
-            };
-            if l == last && !ws.last_transposed.is_empty() && thin(rows, n_out, n_in) {
-                // D W^T with W thin: through W transposed, so the columns are contiguous.
-                let (wv, wt) = (
-                    &self.params[wo..bo],
-                    &mut ws.last_transposed[..n_in * n_out],
-                );
-                for (i, wrow) in wv.chunks_exact(n_out).enumerate() {
-                    for (j, &x) in wrow.iter().enumerate() {
-                        wt[j * n_in + i] = x;
-                    }
-                }
+    }
+
+    /// Layer `l`'s part of [`Mlp::backward`], after the layers above it: its parameter gradient
+    /// into `grad` (when given) and its delta into the layer below (or `ws.d_input`).
+    fn layer_backward(
+        &self,
+        l: usize,
+        x: &[F],
+        rows: usize,
+        ws: &mut Workspace<F>,
+        grad: Option<&mut [F]>,
+        want_input: bool,
+    ) {
+        let sh = &self.shape;
+        let last = sh.layers() - 1;
+        let (n_in, n_out) = (sh.sizes[l], sh.sizes[l + 1]);
+        let (wo, bo) = sh.offsets(l);
+        if let Some(g) = grad {
+            let input: &[F] = if l == 0 { x } else { &ws.acts[l - 1] };
+            let delta = &ws.deltas[l];
+            if thin_gradient(rows, n_in, n_out) {
+                // X^T D with X thin: rows of the result are X's columns.
                 ThinProduct {
-                    out: target,
-                    rows,
-                    cols: n_in,
-                    depth: n_out,
-                    x: delta,
-                    strides: (n_out, 1),
-                    y: wt,
+                    out: &mut g[wo..bo],
+                    rows: n_in,
+                    cols: n_out,
+                    depth: rows,
+                    x: input,
+                    strides: (1, n_in),
+                    y: delta,
                     add: false,
                 }
                 .run();
             } else {
                 matmul(
-                    mat_mut(target, rows, n_in),
+                    mat_mut(&mut g[wo..bo], n_in, n_out),
                     Accum::Replace,
+                    mat(input, rows, n_in).transpose(),
                     mat(delta, rows, n_out),
-                    w.transpose(),
                     F::ONE,
                     Par::Seq,
                 );
             }
-            if l > 0 {
-                // ReLU derivative from the post-activation: 1 where it is positive.
-                let h = &ws.acts[l - 1][..rows * n_in];
-                let product = &ws.pre[..rows * n_in];
-                let d = &mut lower[l - 1][..rows * n_in];
-                vectorized(|| {
-                    for ((d, &p), &h) in d.iter_mut().zip(product).zip(h) {
-                        *d = if h <= F::ZERO { F::ZERO } else { p };
+            let gb = &mut g[bo..bo + n_out];
+            vectorized(|| {
+                gb.fill(F::ZERO);
+                for row in delta[..rows * n_out].chunks_exact(n_out) {
+                    for (a, &d) in gb.iter_mut().zip(row) {
+                        *a = *a + d;
                     }
-                });
+                }
+            });
+        }
+        if l == 0 && !want_input {
+            return;
+        }
+        let w = mat(&self.params[wo..bo], n_in, n_out);
+        let (lower, upper) = ws.deltas.split_at_mut(l);
+        let delta = &upper[0];
+        // Into a hidden layer the product goes to `pre`, and through the ReLU derivative
+        // into the layer's delta (see `pre`).
+        let target: &mut [F] = if l == 0 {
+            &mut ws.d_input
+        } else {
+            &mut ws.pre[..rows * n_in]
+        };
+        if l == last && !ws.last_transposed.is_empty() && thin(rows, n_out, n_in) {
+            // D W^T with W thin: through W transposed, so the columns are contiguous.
+            let (wv, wt) = (
+                &self.params[wo..bo],
+                &mut ws.last_transposed[..n_in * n_out],
+            );
+            for (i, wrow) in wv.chunks_exact(n_out).enumerate() {
+                for (j, &x) in wrow.iter().enumerate() {
+                    wt[j * n_in + i] = x;
+                }
             }
+            ThinProduct {
+                out: target,
+                rows,
+                cols: n_in,
+                depth: n_out,
+                x: delta,
+                strides: (n_out, 1),
+                y: wt,
+                add: false,
+            }
+            .run();
+        } else {
+            matmul(
+                mat_mut(target, rows, n_in),
+                Accum::Replace,
+                mat(delta, rows, n_out),
+                w.transpose(),
+                F::ONE,
+                Par::Seq,
+            );
+        }
+        if l > 0 {
+            // ReLU derivative from the post-activation: 1 where it is positive.
+            let h = &ws.acts[l - 1][..rows * n_in];
+            let product = &ws.pre[..rows * n_in];
+            let d = &mut lower[l - 1][..rows * n_in];
+            vectorized(|| {
+                for ((d, &p), &h) in d.iter_mut().zip(product).zip(h) {
+                    *d = if h <= F::ZERO { F::ZERO } else { p };
+                }
+            });
         }
     }
 
@@ -719,45 +776,56 @@ impl<F: Real> Adam<F> {
     /// One step, and then the soft update `target <- tau p + (1 - tau) target` of a target
     /// network in the same pass (DDPG's target networks; one pass over memory instead of two).
     pub fn step_tracked(&mut self, params: &mut [F], grad: &[F], target: Option<(&mut [F], F)>) {
+        let k = self.begin_step();
+        self.step_range(&k, 0, params, grad, target);
+    }
+
+    /// Advances the step count and returns the step's constants, for [`Adam::step_range`].
+    fn begin_step(&mut self) -> AdamCoefficients<F> {
         self.t += 1;
         let t = self.t as i32;
         let (b1, b2) = (F::from_f64(self.beta1), F::from_f64(self.beta2));
         let (c1, c2) = (1.0 - self.beta1.powi(t), 1.0 - self.beta2.powi(t));
-        let (ic1, ic2) = (F::from_f64(1.0 / c1), F::from_f64(1.0 / c2));
-        let (lr, eps, wd) = (
-            F::from_f64(self.lr),
-            F::from_f64(self.eps),
-            F::from_f64(self.weight_decay),
-        );
-        let (one_b1, one_b2) = (F::ONE - b1, F::ONE - b2);
-        let (tiny, tiny_grad) = (F::from_f64(TINY), F::from_f64(TINY_GRAD));
-        let (g, m, v) = (grad, &mut self.m[..], &mut self.v[..]);
-        let k = AdamCoefficients {
+        AdamCoefficients {
             b1,
             b2,
-            one_b1,
-            one_b2,
-            ic1,
-            ic2,
-            lr,
-            eps,
-            wd,
-            tiny,
-            tiny_grad,
-        };
+            one_b1: F::ONE - b1,
+            one_b2: F::ONE - b2,
+            ic1: F::from_f64(1.0 / c1),
+            ic2: F::from_f64(1.0 / c2),
+            lr: F::from_f64(self.lr),
+            eps: F::from_f64(self.eps),
+            wd: F::from_f64(self.weight_decay),
+            tiny: F::from_f64(TINY),
+            tiny_grad: F::from_f64(TINY_GRAD),
+        }
+    }
+
+    /// The step `k` on the parameters from `start` on (`params`, `grad` and `target` are that
+    /// range of each vector). Each parameter's step depends on its own values only, so a step
+    /// taken range by range equals one taken at once, bit for bit.
+    fn step_range(
+        &mut self,
+        k: &AdamCoefficients<F>,
+        start: usize,
+        params: &mut [F],
+        grad: &[F],
+        target: Option<(&mut [F], F)>,
+    ) {
+        let range = start..start + params.len();
         pulp::Arch::new().dispatch(AdamPass {
-            k: &k,
+            k,
             params,
-            g,
-            m,
-            v,
+            g: grad,
+            m: &mut self.m[range.clone()],
+            v: &mut self.v[range],
             target,
         })
     }
 }
 
 /// The loops of [`Adam::step_tracked`], as a `pulp` operation. A closure holding these loops is
-/// too big for LLVM to inline into the dispatcher's AVX2 function, and then compiles for the
+/// too big for LLVM to inline into the dispatcher's SIMD functions, and then compiles for the
 /// baseline target (SSE, 4 lanes, and SSE right after faer's AVX-512 code pays a transition
 /// penalty; the profile in BENCHMARKS.md); `with_simd` is forced inline, so the loops get the
 /// dispatcher's target features.
@@ -837,7 +905,7 @@ mod tests {
 
     #[test]
     fn adam_equals_the_textbook_formula_bit_for_bit() {
-        // The dispatched (AVX2) loop must give exactly the scalar IEEE result.
+        // The dispatched (AVX2 or AVX-512) loop must give exactly the scalar IEEE result.
         let n = 1003;
         let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(5);
         let mut p: Vec<f32> = (0..n).map(|_| rng.random_range(-1.0..1.0)).collect();
@@ -1029,6 +1097,47 @@ mod tests {
         net.backward(&x, 4, &mut ws, &d, Some(&mut dirty), false);
         assert_eq!(clean, dirty);
         assert!(clean.iter().any(|&g| g != 0.0));
+    }
+
+    #[test]
+    fn backward_step_equals_backward_then_adam_bit_for_bit() {
+        // The actor's shape (a thin first and last layer, as in training) and a critic's, over
+        // several steps so that the moments matter; with weight decay and a target network.
+        for (sizes, output) in [
+            (vec![4, 40, 30, 4], Output::Tanh),
+            (vec![8, 40, 30, 1], Output::Identity),
+        ] {
+            let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(21);
+            let shape = Shape { sizes, output };
+            let (n_in, n_out, rows) = (shape.inputs(), shape.outputs(), 16);
+            let mut one = Mlp::<f32>::new(shape.clone(), &mut rng);
+            let mut one_target = Mlp::<f32>::new(shape.clone(), &mut rng);
+            let (mut two, mut two_target) = (one.clone(), one_target.clone());
+            let n = one.params.len();
+            let mut opt_one = Adam::<f32>::new(n, 1e-2, 0.9, 0.999, 1e-8, 1e-3);
+            let mut opt_two = opt_one.clone();
+            let mut ws = Workspace::new(&shape, rows);
+            let (mut g_one, mut g_two) = (vec![0.0; n], vec![0.0; n]);
+            for _ in 0..5 {
+                let x: Vec<f32> = (0..rows * n_in)
+                    .map(|_| rng.random_range(-1.0..1.0))
+                    .collect();
+                let d: Vec<f32> = (0..rows * n_out)
+                    .map(|_| rng.random_range(-1.0..1.0))
+                    .collect();
+                one.forward(&x, rows, &mut ws);
+                one.backward(&x, rows, &mut ws, &d, Some(&mut g_one), false);
+                opt_one.step_tracked(&mut one.params, &g_one, Some((&mut one_target.params, 0.1)));
+                two.forward(&x, rows, &mut ws);
+                let target = Some((&mut two_target, 0.1));
+                two.backward_step(&x, rows, &mut ws, &d, &mut g_two, &mut opt_two, target);
+                assert_eq!(bits(&g_one), bits(&g_two));
+                assert_eq!(bits(&one.params), bits(&two.params));
+                assert_eq!(bits(&one_target.params), bits(&two_target.params));
+                assert_eq!(opt_one, opt_two);
+            }
+            assert!(g_one.iter().all(|g| g.is_finite()) && g_one.iter().any(|&g| g != 0.0));
+        }
     }
 
     #[test]

@@ -16,7 +16,7 @@
 //! * actor loss `mean(alpha log pi(a~|s) - min(Q1, Q2)(s, a~))` through the updated critics;
 //! * soft updates of both critics' targets (there is no target actor).
 
-use crate::ddpg::{twin_critic_gradients, Agent};
+use crate::ddpg::{twin_critic_steps, Agent, CriticStep};
 use rand::Rng;
 use rand_chacha::ChaCha8Rng;
 use rand_distr::StandardNormal;
@@ -136,18 +136,18 @@ impl Agent {
             sc.y[k] = sc.r[k] + g * (1.0 - sc.done[k]) * soft;
         }
         // Critics on (s, a): loss 0.5 (mse1 + mse2).
-        let loss = twin_critic_gradients(&st.critic, &twin.critic, sc, b, ad, 1.0);
         let tau = self.config.tau as f32;
-        st.critic_opt.step_tracked(
-            &mut st.critic.params,
-            &sc.critic_grad,
-            Some((&mut st.critic_target.params, tau)),
-        );
-        twin.opt.step_tracked(
-            &mut twin.critic.params,
-            &sc.critic2_grad,
-            Some((&mut twin.target.params, tau)),
-        );
+        let first = CriticStep {
+            net: &mut st.critic,
+            opt: &mut st.critic_opt,
+            target: Some((&mut st.critic_target, tau)),
+        };
+        let second = CriticStep {
+            net: &mut twin.critic,
+            opt: &mut twin.opt,
+            target: Some((&mut twin.target, tau)),
+        };
+        let loss = twin_critic_steps(first, second, sc, b, ad, 1.0);
         // Actor: the action gradient of -min(Q1, Q2)(s, a~) / b through the updated critics,
         // each sample through the critic that gives the smaller value.
         for k in 0..b {
@@ -186,15 +186,15 @@ impl Agent {
                 dl,
             );
         }
-        st.actor.backward(
+        st.actor.backward_step(
             &sc.s,
             b,
             &mut sc.actor_ws,
             &sc.d_actor,
-            Some(&mut sc.actor_grad),
-            false,
+            &mut sc.actor_grad,
+            &mut st.actor_opt,
+            None,
         );
-        st.actor_opt.step(&mut st.actor.params, &sc.actor_grad);
         st.updates += 1;
         loss / (2 * b) as f64
     }

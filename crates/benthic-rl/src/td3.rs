@@ -8,7 +8,7 @@
 //! update (counting from 1) the actor step on `-mean Q1(s, mu(s))` and the soft updates of all three
 //! targets. Between delayed updates the targets do not move.
 
-use crate::ddpg::{twin_critic_gradients, Agent};
+use crate::ddpg::{twin_critic_steps, Agent, CriticStep};
 use rand::Rng;
 use rand_chacha::ChaCha8Rng;
 use rand_distr::StandardNormal;
@@ -50,28 +50,26 @@ impl Agent {
         for k in 0..b {
             sc.y[k] = sc.r[k] + g * (1.0 - sc.done[k]) * q1t[k].min(q2t[k]);
         }
-        // Both critics on (s, a).
-        let loss = twin_critic_gradients(&st.critic, &twin.critic, sc, b, ad, 2.0);
+        // Both critics on (s, a); the critics' targets move with the critics on the delayed
+        // updates (SB3 moves them after the actor's step; the actor's step does not change the
+        // critics, so it is the same).
         st.updates += 1;
         let delayed = st.updates.is_multiple_of(self.config.policy_delay as u64);
         let tau = self.config.tau as f32;
+        let first = CriticStep {
+            net: &mut st.critic,
+            opt: &mut st.critic_opt,
+            target: delayed.then_some((&mut st.critic_target, tau)),
+        };
+        let second = CriticStep {
+            net: &mut twin.critic,
+            opt: &mut twin.opt,
+            target: delayed.then_some((&mut twin.target, tau)),
+        };
+        let loss = twin_critic_steps(first, second, sc, b, ad, 2.0);
         if !delayed {
-            st.critic_opt.step(&mut st.critic.params, &sc.critic_grad);
-            twin.opt.step(&mut twin.critic.params, &sc.critic2_grad);
             return loss / (2 * b) as f64;
         }
-        // The critics' targets move with the critics just updated (SB3 moves them after the
-        // actor's step; the actor's step does not change the critics, so it is the same).
-        st.critic_opt.step_tracked(
-            &mut st.critic.params,
-            &sc.critic_grad,
-            Some((&mut st.critic_target.params, tau)),
-        );
-        twin.opt.step_tracked(
-            &mut twin.critic.params,
-            &sc.critic2_grad,
-            Some((&mut twin.target.params, tau)),
-        );
         // Actor: maximise mean Q1(s, mu(s)) through the updated first critic.
         crate::ddpg::actor_step_through_critic(st, sc, b, tau);
         loss / (2 * b) as f64
