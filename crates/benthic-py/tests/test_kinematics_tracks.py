@@ -34,7 +34,7 @@ def test_the_module_is_callable_as_the_subcommand():
     assert bk.files([SKATE1_PLAIN]).individuals == r.individuals
 
 
-def test_movement_dlc_file_gives_the_cli_numbers():
+def test_movement_dlc_file_gives_the_cli_numbers(tmp_path):
     load_poses = pytest.importorskip("movement.io.load_poses")
     ds = load_poses.from_dlc_file(SKATE1_DLC, fps=27.5)
     r = bk.from_movement(ds, px_per_cm=40)
@@ -45,8 +45,10 @@ def test_movement_dlc_file_gives_the_cli_numbers():
     # The paper's quantities are there, near the true values of the synthetic skate 1.
     assert r.individuals[0]["alpha_p"] == pytest.approx(2.25, abs=0.01)
     if CLI:
+        # --out: the CLI's default folder would be out/kinematics in the checkout.
         p = subprocess.run([CLI, "kinematics", str(SKATE1_DLC), "--px-per-cm", "40", "--fps",
-                            "27.5", "--json"], check=True, capture_output=True, text=True)
+                            "27.5", "--json", "--out", str(tmp_path / "cli")],
+                           check=True, capture_output=True, text=True)
         close(numbers(r.individuals[0]), numbers(json.loads(p.stdout)[0]))
     # Frames instead of seconds: the dataset's fps is used.
     ds_frames = load_poses.from_dlc_file(SKATE1_DLC)
