@@ -34,6 +34,40 @@ fn train(dir: &Path, extra: &[&str]) {
 }
 
 #[test]
+fn train_json_prints_the_summary_file_and_the_files_on_stdout() {
+    let d = tempfile::tempdir().unwrap();
+    let cfg = d.path().join("small.toml");
+    std::fs::write(&cfg, SMALL).unwrap();
+    let run = d.path().join("run");
+    let out = benthic()
+        .args([
+            "train",
+            "--config",
+            cfg.to_str().unwrap(),
+            "--json",
+            "--out",
+        ])
+        .arg(&run)
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let mut printed: Value = serde_json::from_slice(&out.stdout).unwrap();
+    let files = printed["files"].as_array().unwrap().clone();
+    assert!(files
+        .iter()
+        .any(|f| f.as_str().unwrap().ends_with("policy.json")));
+    printed.as_object_mut().unwrap().remove("files");
+    let stored: Value =
+        serde_json::from_str(&std::fs::read_to_string(run.join("summary.json")).unwrap()).unwrap();
+    assert_eq!(printed, stored);
+    assert_eq!(stored["episodes"], 8);
+}
+
+#[test]
 fn train_writes_every_output_and_rollout_replays_the_policy() {
     let d = tempfile::tempdir().unwrap();
     train(d.path(), &[]);

@@ -57,6 +57,7 @@ impl TryFrom<&Args> for RolloutSettings {
                     algorithm: None,
                     resume: false,
                     out: PathBuf::new(),
+                    json: false,
                 })?
                 .env
             }

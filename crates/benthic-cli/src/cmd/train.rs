@@ -2,7 +2,7 @@
 //! circles of Fig. 3).
 
 use super::input_error;
-use crate::output::report;
+use crate::output::{print_json, report};
 use anyhow::Result;
 use benthic_tasks::train::{self as task, Start, TrainSettings};
 use indicatif::{ProgressBar, ProgressStyle};
@@ -13,7 +13,7 @@ use std::path::PathBuf;
 #[derive(clap::Args, Debug)]
 #[command(
     allow_negative_numbers = true,
-    after_help = "Examples:\n  benthic train --out out/train\n  benthic train --config rl.toml --seed 3 --episodes 1000 --out out/train3\n  benthic train --algorithm sac --out out/sac\n  benthic train --resume --out out/train3   (continues from out/train3/checkpoint.bin)"
+    after_help = "Examples:\n  benthic train --out out/train\n  benthic train --config rl.toml --seed 3 --episodes 1000 --out out/train3\n  benthic train --algorithm sac --out out/sac\n  benthic train --episodes 200 --out out/t200 --json\n  benthic train --resume --out out/train3   (continues from out/train3/checkpoint.bin)"
 )]
 pub struct Args {
     /// TOML settings (top level: seed, episodes, checkpoint_every, average_window; sections
@@ -35,6 +35,9 @@ pub struct Args {
     /// Output folder.
     #[arg(long, default_value = "out/train")]
     pub out: PathBuf,
+    /// Print the summary (as in DIR/summary.json, plus the files written) as JSON on stdout.
+    #[arg(long)]
+    pub json: bool,
 }
 
 /// Reads the settings of the arguments.
@@ -104,7 +107,11 @@ pub fn run(a: &Args) -> Result<()> {
         r.seconds,
         r.env_steps as f64 / r.seconds.max(1e-9)
     );
-    let (w, summary) = benthic_report::learning::write_outputs(&r, &a.out)?;
+    let (w, mut summary) = benthic_report::learning::write_outputs(&r, &a.out)?;
+    if a.json {
+        summary["files"] = serde_json::json!(w);
+        return print_json(&summary);
+    }
     report(&w);
     eprintln!("{}", serde_json::to_string_pretty(&summary)?);
     Ok(())
