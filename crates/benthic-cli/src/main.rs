@@ -96,7 +96,15 @@ fn main() -> ExitCode {
         cli.command,
         Command::Train(_) | Command::Study(_) | Command::Reproduce(_)
     ) {
+        // A second signal (Ctrl-C twice, `kill` again) ends the process at once, as it would have
+        // without the handler: a step that never finishes cannot keep it alive. The conditional
+        // shutdown is registered first, so it sees the flag as it was before this signal.
         for signal in [signal_hook::consts::SIGTERM, signal_hook::consts::SIGINT] {
+            let _ = signal_hook::flag::register_conditional_shutdown(
+                signal,
+                143,
+                benthic_rl::interrupt::flag(),
+            );
             let _ = signal_hook::flag::register(signal, benthic_rl::interrupt::flag());
         }
     }

@@ -321,6 +321,155 @@ fn every_class_of_bad_input_exits_2_with_one_line() {
             ],
             "row 1, column track: no track \"track_9\" in this file: give --track with one of: track_0",
         ),
+        // Physical units of the walker: each value named as given, and the torque they imply.
+        (
+            "a torque too large for the body",
+            vec![
+                "simulate".into(),
+                "--mass".into(),
+                "0.01".into(),
+                "--leg-length".into(),
+                "0.01".into(),
+                "--frequency".into(),
+                "1".into(),
+                "--torque".into(),
+                "1e300".into(),
+                "--out".into(),
+                out("s3"),
+            ],
+            "invalid torque = 1e300",
+        ),
+        (
+            "a NaN leg length",
+            vec![
+                "simulate".into(),
+                "--mass".into(),
+                "0.01".into(),
+                "--leg-length=nan".into(),
+                "--frequency".into(),
+                "1".into(),
+                "--out".into(),
+                out("s4"),
+            ],
+            "invalid leg-length = NaN",
+        ),
+        (
+            "a vanishing frequency",
+            vec![
+                "simulate".into(),
+                "--mass".into(),
+                "0.01".into(),
+                "--leg-length".into(),
+                "0.01".into(),
+                "--frequency".into(),
+                "1e-300".into(),
+                "--out".into(),
+                out("s5"),
+            ],
+            "invalid frequency = 1e-300",
+        ),
+        // The learning environment: a tiny frequency gave NaN rewards or a panic in the figures.
+        (
+            "a vanishing commanded frequency",
+            vec![
+                "train".into(),
+                "--config".into(),
+                train_cfg(
+                    "t6.toml",
+                    "[env]\nomega = { lo = 1e-8, hi = 1e-7, scaling = \"log\" }\n",
+                ),
+                "--out".into(),
+                out("t6"),
+            ],
+            "invalid omega range lo = 1e-8",
+        ),
+        // Ten thousand hidden layers took minutes before being refused (and ignored SIGTERM).
+        (
+            "too many hidden layers",
+            vec![
+                "train".into(),
+                "--config".into(),
+                train_cfg(
+                    "t7.toml",
+                    &format!("[agent]\nhidden = [{}]\n", vec!["1"; 10_000].join(",")),
+                ),
+                "--out".into(),
+                out("t7"),
+            ],
+            "(10000 layers): expected 1 to 998 widths",
+        ),
+        // Calibrations: absurd values gave NaN tables or 300-digit figure errors with exit 1.
+        (
+            "an absurd stepping frequency",
+            vec![
+                "kinematics".into(),
+                file(d, "plain1.csv", "# benthic plain track v1\ntime,a_x,a_y\n0,1,2\n"),
+                "--frequency-hz".into(),
+                "1e300".into(),
+                "--out".into(),
+                out("k6"),
+            ],
+            "invalid frequency-hz = 1e300: expected a finite number in [0.001, 10000] (Hz)",
+        ),
+        (
+            "an absurd leg length in a file",
+            vec![
+                "kinematics".into(),
+                file(
+                    d,
+                    "plain2.csv",
+                    "# benthic plain track v1\n# leg_length_cm = 1e300\ntime,a_x,a_y\n0,1,2\n",
+                ),
+                "--out".into(),
+                out("k7"),
+            ],
+            "row 2, column leg_length_cm: \"1e300\": expected a finite number in [0.001, 100000] (cm)",
+        ),
+        // The rig's camera: a huge frame rate panicked (overflow), a huge noise failed in a figure.
+        (
+            "an absurd camera frame rate",
+            vec![
+                "robot".into(),
+                "--config".into(),
+                file(d, "rig2.toml", "[camera]\nfps = 1e300\n"),
+                "--out".into(),
+                out("r4"),
+            ],
+            "invalid camera.fps = 1e300",
+        ),
+        (
+            "an absurd camera noise",
+            vec![
+                "robot".into(),
+                "--config".into(),
+                file(d, "rig3.toml", "[camera]\nnoise = 1e300\n"),
+                "--out".into(),
+                out("r5"),
+            ],
+            "invalid camera.noise = 1e300",
+        ),
+        // A device as an input file: the read grew until memory ran out; it stops at 1 GiB.
+        (
+            "a device as a settings file",
+            vec![
+                "train".into(),
+                "--config".into(),
+                "/dev/zero".into(),
+                "--out".into(),
+                out("z1"),
+            ],
+            "cannot read config /dev/zero: more than 1 GiB: not a file of this kind",
+        ),
+        (
+            "a device as a tracker file",
+            vec![
+                "kinematics".into(),
+                "/dev/zero".into(),
+                "--out".into(),
+                out("z2"),
+            ],
+            "more than 1 GiB: not a file of this kind",
+        ),
     ];
     std::fs::create_dir_all(d.join("empty-study")).unwrap();
     let mut failures = Vec::new();
@@ -383,5 +532,42 @@ fn a_closed_pipe_exits_quietly() {
         .unwrap();
     let status = child.wait().unwrap();
     assert!(status.success(), "{status:?}: {err}");
+    assert!(!err.contains("panicked"), "{err}");
+}
+
+/// An output folder that is a file: the reason is said once, not twice.
+#[test]
+fn an_output_folder_that_is_a_file_says_why_once() {
+    let dir = tempfile::tempdir().unwrap();
+    let f = file(dir.path(), "not-a-folder", "");
+    let r = benthic()
+        .args(["bifurcation", "--out", &f])
+        .timeout(Duration::from_secs(60))
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&r.stderr);
+    assert_eq!(r.status.code(), Some(2), "{err}");
+    assert_eq!(err.trim().lines().count(), 1, "{err}");
+    assert_eq!(err.matches("File exists").count(), 1, "{err}");
+}
+
+/// A learned step at an absurd torque (gamma = T / omega^2 up to 1e9) once overflowed the
+/// pixel coordinates of the learning figures (a panic); off-axis steps are now not drawn.
+#[test]
+fn absurd_learned_torques_draw_without_a_panic() {
+    let dir = tempfile::tempdir().unwrap();
+    let cfg = file(
+        dir.path(),
+        "t.toml",
+        "[env]\ntorque = { lo = 0.0, hi = 1000.0, scaling = \"linear\" }\nomega = { lo = 0.001, hi = 0.0011, scaling = \"linear\" }\n",
+    );
+    let out = dir.path().join("out").display().to_string();
+    let r = benthic()
+        .args(["train", "--config", &cfg, "--episodes", "2", "--out", &out])
+        .timeout(Duration::from_secs(120))
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&r.stderr);
+    assert!(r.status.success(), "{err}");
     assert!(!err.contains("panicked"), "{err}");
 }

@@ -164,10 +164,26 @@ impl Figure for DiagramFigure {
             plot::branch(&mut chart, pts, *stable)?;
         }
         if let Some((_, pts)) = &self.overlay {
+            // Points far outside the axes (a learned step at an absurd torque) are not drawn:
+            // their pixel coordinates would overflow.
+            let (x0, x1) = self.x_range;
+            let (y0, y1) = (self.y_range.0, self.top());
+            let near = |v: f64, lo: f64, hi: f64| {
+                let span = (hi - lo).abs();
+                v >= lo - 1e3 * span && v <= hi + 1e3 * span
+            };
             chart
-                .draw_series(pts.iter().map(|&(x, y)| {
-                    Circle::new((x, y), plot::MARKER, plot::OVERLAY.stroke_width(plot::LINE))
-                }))
+                .draw_series(
+                    pts.iter()
+                        .filter(|&&(x, y)| near(x, x0, x1) && near(y, y0, y1))
+                        .map(|&(x, y)| {
+                            Circle::new(
+                                (x, y),
+                                plot::MARKER,
+                                plot::OVERLAY.stroke_width(plot::LINE),
+                            )
+                        }),
+                )
                 .map_err(perr)?;
         }
         chart

@@ -540,7 +540,11 @@ pub fn axis(r: std::ops::Range<f64>) -> Result<std::ops::Range<f64>> {
     let (a, b) = (r.start, r.end);
     let refuse = |why: &str| FigureError::Data {
         what: "a figure",
-        why: format!("axis range {a}..{b} {why}"),
+        why: format!(
+            "axis range {}..{} {why}",
+            benthic_model::show(a),
+            benthic_model::show(b)
+        ),
     };
     if !a.is_finite() || !b.is_finite() {
         return Err(refuse("is not finite"));

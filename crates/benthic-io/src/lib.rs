@@ -1,4 +1,4 @@
-//! Output files for every benthic crate.
+//! Output files for every benthic crate, and the bounded reads of its input files.
 //!
 //! Every file is written to a uniquely named temporary file in the destination's folder and then
 //! renamed over the destination, so an interrupted run never leaves a partial file under the final
@@ -25,12 +25,13 @@ pub const TEMP_PREFIX: &str = ".benthic-tmp-";
 #[derive(Debug, thiserror::Error)]
 pub enum IoError {
     /// The file or folder could not be written.
-    #[error("cannot write {path}: {source}")]
+    #[error("cannot write {path}: {reason}")]
     Write {
         /// The destination.
         path: PathBuf,
-        /// The operating system's reason.
-        source: std::io::Error,
+        /// The operating system's reason. Not the error's `source()`: the message already says
+        /// it, and a chain printed with `{:#}` would say it twice.
+        reason: std::io::Error,
     },
     /// The value could not be serialised.
     #[error("cannot serialise {path}: {message}")]
@@ -43,9 +44,9 @@ pub enum IoError {
 }
 
 fn write_err(path: &Path) -> impl FnOnce(std::io::Error) -> IoError + '_ {
-    move |source| IoError::Write {
+    move |reason| IoError::Write {
         path: path.to_path_buf(),
-        source,
+        reason,
     }
 }
 
@@ -65,7 +66,7 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), IoError> {
     tmp.as_file().sync_all().map_err(write_err(path))?;
     tmp.persist(path).map_err(|e| IoError::Write {
         path: path.to_path_buf(),
-        source: e.error,
+        reason: e.error,
     })?;
     #[cfg(unix)]
     {
@@ -170,8 +171,107 @@ impl Written {
     }
 }
 
+/// The most bytes a text input (a settings TOML, a policy, a tracker file, a study's records)
+/// may hold: far above any real one, and a bound on what a read allocates.
+pub const MAX_TEXT_INPUT: u64 = 1 << 30;
+
+/// Reads the whole of `path`, refusing more than `limit` bytes: a device such as `/dev/zero`,
+/// or a file of another kind, gives an error instead of a read that grows until memory runs out.
+/// Errors are the operating system's, or `InvalidData` saying the limit.
+///
+/// ```
+/// let dir = tempfile::tempdir().unwrap();
+/// let p = dir.path().join("a.txt");
+/// std::fs::write(&p, "12345").unwrap();
+/// assert_eq!(benthic_io::read_limited(&p, 5).unwrap(), b"12345");
+/// let e = benthic_io::read_limited(&p, 4).unwrap_err();
+/// assert_eq!(e.to_string(), "more than 4 bytes: not a file of this kind");
+/// ```
+pub fn read_limited(path: &Path, limit: u64) -> std::io::Result<Vec<u8>> {
+    use std::io::Read;
+    let too_big = || {
+        std::io::Error::new(
+            std::io::ErrorKind::InvalidData,
+            format!("more than {}: not a file of this kind", show_bytes(limit)),
+        )
+    };
+    let file = std::fs::File::open(path)?;
+    // A regular file says its size: refuse it before reading.
+    if file
+        .metadata()
+        .is_ok_and(|m| m.is_file() && m.len() > limit)
+    {
+        return Err(too_big());
+    }
+    // In chunks, checked before each append, so the buffer never grows past the limit (a
+    // `read_to_end` would double it to twice the limit on the last byte).
+    let mut file = file;
+    let mut bytes = Vec::new();
+    let mut chunk = vec![0u8; 1 << 16];
+    loop {
+        let n = match file.read(&mut chunk) {
+            Ok(0) => return Ok(bytes),
+            Ok(n) => n,
+            Err(e) if e.kind() == std::io::ErrorKind::Interrupted => continue,
+            Err(e) => return Err(e),
+        };
+        if (bytes.len() + n) as u64 > limit {
+            return Err(too_big());
+        }
+        bytes.extend_from_slice(&chunk[..n]);
+    }
+}
+
+/// [`read_limited`] to [`MAX_TEXT_INPUT`], as UTF-8 text (`std::fs::read_to_string` with a bound).
+pub fn read_text(path: &Path) -> std::io::Result<String> {
+    String::from_utf8(read_limited(path, MAX_TEXT_INPUT)?).map_err(|_| {
+        std::io::Error::new(
+            std::io::ErrorKind::InvalidData,
+            "stream did not contain valid UTF-8",
+        )
+    })
+}
+
+/// `1073741824` as `1 GiB`, other sizes in bytes.
+fn show_bytes(n: u64) -> String {
+    const GIB: u64 = 1 << 30;
+    if n >= GIB && n.is_multiple_of(GIB) {
+        format!("{} GiB", n / GIB)
+    } else {
+        format!("{n} bytes")
+    }
+}
+
 #[cfg(test)]
 mod tests {
+    #[test]
+    fn reads_are_bounded_on_devices_and_large_files() {
+        // /dev/zero never ends: the read stops one byte past the limit.
+        if std::path::Path::new("/dev/zero").exists() {
+            let e = super::read_limited(std::path::Path::new("/dev/zero"), 1 << 20).unwrap_err();
+            assert_eq!(e.kind(), std::io::ErrorKind::InvalidData);
+            assert_eq!(
+                e.to_string(),
+                "more than 1048576 bytes: not a file of this kind"
+            );
+        }
+        let dir = tempfile::tempdir().unwrap();
+        let p = dir.path().join("big");
+        std::fs::write(&p, vec![b'a'; 3000]).unwrap();
+        assert_eq!(super::read_limited(&p, 3000).unwrap().len(), 3000);
+        assert!(super::read_limited(&p, 2999).is_err());
+        assert_eq!(super::show_bytes(1 << 30), "1 GiB");
+        std::fs::write(&p, [0xff, 0xfe]).unwrap();
+        assert_eq!(
+            super::read_text(&p).unwrap_err().to_string(),
+            "stream did not contain valid UTF-8"
+        );
+        assert!(
+            super::read_text(dir.path()).is_err(),
+            "a directory is not text"
+        );
+    }
+
     use super::*;
 
     #[test]

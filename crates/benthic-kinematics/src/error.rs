@@ -93,7 +93,7 @@ pub enum KinematicsError {
         message: String,
     },
     /// An option out of range.
-    #[error("invalid {name} = {value}: expected {allowed}")]
+    #[error("invalid {name} = {}: expected {allowed}", benthic_model::show(*.value))]
     Invalid {
         /// The option.
         name: String,

@@ -158,10 +158,10 @@ impl AnalysisOptions {
     /// Checks every setting.
     pub fn validate(&self) -> Result<(), KinematicsError> {
         if let Some(l) = self.leg_length_cm {
-            check("leg-length-cm", l, l > 0.0, "a length > 0 (cm)")?;
+            crate::track::check_calibration("leg-length-cm", l)?;
         }
         if let Some(f) = self.frequency_hz {
-            check("frequency-hz", f, f > 0.0, "a frequency > 0 (Hz)")?;
+            crate::track::check_calibration("frequency-hz", f)?;
         }
         check(
             "span",

@@ -291,6 +291,34 @@ impl Walker {
             drag_loss: torque_work
                 - (kinetic(body.mass, end.velocity) - kinetic(body.mass, v_post)),
         };
+        // A command far outside the body's scales (a vanishing frequency, a huge torque or entry
+        // speed) overflows: refuse it rather than carry NaN into the state.
+        let values = [
+            end.time,
+            end.position.x,
+            end.position.y,
+            end.velocity.x,
+            end.velocity.y,
+            end.heading,
+            end.heading_rate,
+            stance.w_end,
+            stance.swept_angle,
+            stance.impact_loss,
+            stance.torque_work,
+            stance.drag_loss,
+        ];
+        if values.iter().any(|x| !x.is_finite()) {
+            return Err(ModelError::invalid(
+                "gamma",
+                gamma,
+                &format!(
+                    "a stance that stays finite (torque {}, frequency {}, entry speed {}: out of the body's range)",
+                    crate::show(command.torque),
+                    crate::show(command.frequency),
+                    crate::show(w_start)
+                ),
+            ));
+        }
         self.state = end;
         self.stances.push(stance);
         Ok(stance)

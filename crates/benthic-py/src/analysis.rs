@@ -2,7 +2,7 @@
 //! `benthic_model::map` and `benthic_analysis`.
 
 use crate::convert::{
-    elementwise, finite, impact_name, parse_impact, parse_sweep, sweep_name, value_err,
+    any_finite, elementwise, finite, impact_name, parse_impact, parse_sweep, sweep_name, value_err,
 };
 use benthic_analysis::continuation::{Branch, ContinuationSettings, SpecialPoint};
 use benthic_analysis::diagram::{self, DiagramSettings};
@@ -10,6 +10,7 @@ use benthic_analysis::fixed_points::{self as fp, FixedPoint, SearchOptions};
 use benthic_analysis::orbit::Parameter;
 use benthic_analysis::Stability;
 use benthic_model::map::{self as bmap, StepMap};
+use benthic_tasks::map::SPEED_MAX as MAX_SPEED;
 use numpy::ndarray::Array2;
 use numpy::{IntoPyArray, PyArray1};
 use pyo3::prelude::*;
@@ -48,9 +49,17 @@ pub fn fixed_point_dict<'py>(py: Python<'py>, f: &FixedPoint) -> PyResult<Bound<
 fn search(map: &StepMap, v_min: f64, v_max: f64, samples: usize) -> PyResult<Vec<FixedPoint>> {
     finite("v_min", v_min)?;
     finite("v_max", v_max)?;
+    if v_max > MAX_SPEED {
+        return Err(value_err(format!(
+            "invalid v_max = {}: expected at most {MAX_SPEED}",
+            benthic_model::show(v_max)
+        )));
+    }
     if v_min < 0.0 || v_max <= v_min {
         return Err(value_err(format!(
-            "invalid speed range [{v_min}, {v_max}]: expected 0 <= v_min < v_max"
+            "invalid speed range [{}, {}]: expected 0 <= v_min < v_max",
+            benthic_model::show(v_min),
+            benthic_model::show(v_max)
         )));
     }
     if !(16..=10_000_000).contains(&samples) {
@@ -153,7 +162,7 @@ impl PyStepMap {
     /// `P(v)`: the post-impact speed after one stance begun at post-impact speed `v` (float or
     /// array).
     fn next<'py>(&self, py: Python<'py>, v: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
-        elementwise(py, v, |x| self.inner.next(x))
+        elementwise(py, "v", v, any_finite, |x| self.inner.next(x))
     }
 
     /// The multiplier `dv_i / dv_{i-1}` (eq. 5), exact (dual numbers); float or array.
@@ -162,7 +171,7 @@ impl PyStepMap {
         py: Python<'py>,
         v: &Bound<'py, PyAny>,
     ) -> PyResult<Bound<'py, PyAny>> {
-        elementwise(py, v, |x| self.inner.multiplier(x))
+        elementwise(py, "v", v, any_finite, |x| self.inner.multiplier(x))
     }
 
     /// The impact angle `d = 2 alpha0 - s - pi` at the end of a stance begun at `v`.
@@ -171,7 +180,7 @@ impl PyStepMap {
         py: Python<'py>,
         v: &Bound<'py, PyAny>,
     ) -> PyResult<Bound<'py, PyAny>> {
-        elementwise(py, v, |x| self.inner.impact_angle(x))
+        elementwise(py, "v", v, any_finite, |x| self.inner.impact_angle(x))
     }
 
     /// The value and first derivatives of the map at `v`: `value`, `d_speed`, `d_gamma`,
@@ -248,7 +257,8 @@ impl PyStepMap {
 #[pyo3(signature = (alpha0, v_max = 10.0))]
 pub fn zero_cost_gaits(alpha0: f64, v_max: f64) -> PyResult<Vec<(i64, f64)>> {
     benthic_model::params::validate_alpha0(alpha0).map_err(value_err)?;
-    finite("v_max", v_max)?;
+    // One gait per pi of speed: the speed limit of `benthic fixed-points` bounds the list.
+    benthic_tasks::check_range("v_max", v_max, 0.0, MAX_SPEED).map_err(crate::result::task_err)?;
     Ok(bmap::zero_cost_gaits(alpha0, v_max))
 }
 
@@ -393,9 +403,11 @@ pub fn bifurcation_diagram<'py>(
     ] {
         finite(name, x)?;
     }
-    if v_min < 0.0 || v_max <= v_min {
+    if v_min < 0.0 || v_max <= v_min || v_max > MAX_SPEED {
         return Err(value_err(format!(
-            "invalid speed range [{v_min}, {v_max}]: expected 0 <= v_min < v_max"
+            "invalid speed range [{}, {}]: expected 0 <= v_min < v_max <= {MAX_SPEED}",
+            benthic_model::show(v_min),
+            benthic_model::show(v_max)
         )));
     }
     if !(1..=8).contains(&max_period) {

@@ -85,10 +85,15 @@ pub fn extract_leg(v: &Bound<'_, PyAny>) -> PyResult<Leg> {
     leg_of_number(x).map_err(value_err)
 }
 
-/// `repr(v)` for messages.
+/// `repr(v)` for messages, on one line (a NumPy array's repr spans several).
 pub fn repr(v: &Bound<'_, PyAny>) -> String {
     v.repr()
-        .map(|r| r.to_string())
+        .map(|r| {
+            r.to_string()
+                .split_whitespace()
+                .collect::<Vec<_>>()
+                .join(" ")
+        })
         .unwrap_or_else(|_| "<unprintable>".into())
 }
 
@@ -116,18 +121,34 @@ pub fn finite(name: &str, x: f64) -> PyResult<f64> {
 }
 
 /// Applies `f` to a float (returning a float) or elementwise to an array-like (returning a
-/// float64 array of the same shape).
+/// float64 array of the same shape). Every value must be finite (`name` names it otherwise: NaN
+/// in, NaN out would hide the mistake) and pass `check`.
 pub fn elementwise<'py>(
     py: Python<'py>,
+    name: &str,
     v: &Bound<'py, PyAny>,
+    check: impl Fn(f64) -> Result<(), String>,
     f: impl Fn(f64) -> f64,
 ) -> PyResult<Bound<'py, PyAny>> {
+    let ok = |x: f64| finite(name, x).and_then(|x| check(x).map_err(value_err));
     if let Ok(x) = v.extract::<f64>() {
+        ok(x)?;
         return Ok(f(x).into_pyobject(py)?.into_any());
     }
+    if v.is_none() {
+        return Err(value_err(format!(
+            "invalid {name} = None: expected a number or an array of numbers"
+        )));
+    }
     let arr = as_f64_array(py, v)?;
-    let out = arr.as_array().mapv(f);
-    Ok(out.into_pyarray(py).into_any())
+    let arr = arr.as_array();
+    arr.iter().try_for_each(|&x| ok(x).map(|_| ()))?;
+    Ok(arr.mapv(f).into_pyarray(py).into_any())
+}
+
+/// No check beyond finiteness (for [`elementwise`]).
+pub fn any_finite(_: f64) -> Result<(), String> {
+    Ok(())
 }
 
 /// `numpy.asarray(v, dtype=float64)`.

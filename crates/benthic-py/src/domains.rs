@@ -59,7 +59,7 @@ pub fn columns<'py>(py: Python<'py>, rows: &impl serde::Serialize) -> PyResult<B
 }
 
 fn read_text(what: &str, p: &Path) -> PyResult<String> {
-    std::fs::read_to_string(p)
+    benthic_io::read_text(p)
         .map_err(|e| value_err(format!("cannot read {what} {}: {e}", p.display())))
 }
 

@@ -2,7 +2,7 @@
 //! (`benthic_model::drag`), the stance in closed form with drag (`benthic_model::stance`) and the
 //! critical drag where bistability vanishes (`benthic_analysis::critical`).
 
-use crate::convert::{as_f64_array, elementwise, finite, parse_sweep, value_err};
+use crate::convert::{any_finite, as_f64_array, elementwise, finite, parse_sweep, value_err};
 use benthic_model::drag::DragBody;
 use benthic_model::stance::{self, motion_with_sweep};
 use numpy::{IntoPyArray, PyArrayDyn};
@@ -77,7 +77,17 @@ impl PyDragBody {
         py: Python<'py>,
         kappa: &Bound<'py, PyAny>,
     ) -> PyResult<Bound<'py, PyAny>> {
-        elementwise(py, kappa, |k| self.inner.cd_for_kappa(k))
+        elementwise(
+            py,
+            "kappa",
+            kappa,
+            |k| {
+                benthic_model::params::validate_kappa(k)
+                    .map(|_| ())
+                    .map_err(|e| e.to_string())
+            },
+            |k| self.inner.cd_for_kappa(k),
+        )
     }
 
     /// The drag force `rho Cd A v^2 / 2` (N) at speed `v` (m/s; float or array).
@@ -86,7 +96,7 @@ impl PyDragBody {
         py: Python<'py>,
         speed: &Bound<'py, PyAny>,
     ) -> PyResult<Bound<'py, PyAny>> {
-        elementwise(py, speed, |v| self.inner.force(v))
+        elementwise(py, "speed", speed, any_finite, |v| self.inner.force(v))
     }
 
     fn __repr__(&self) -> String {
@@ -100,7 +110,7 @@ impl PyDragBody {
 
 /// One stance in closed form (`dw/dtau = gamma - kappa w|w|`): the tangential speed `w(tau)` and
 /// the swept angle `s(tau)` at the times `tau` (float or array, fractions of the stance), from
-/// `w0`. Returns `(speed, angle)`.
+/// `w0`; `tau` in `[0, 1]`. Returns `(speed, angle)`.
 #[pyfunction]
 #[pyo3(signature = (w0, gamma, kappa, tau, sweep = "consistent"))]
 pub fn stance_motion<'py>(
@@ -115,8 +125,20 @@ pub fn stance_motion<'py>(
     benthic_model::params::validate_gamma(gamma).map_err(value_err)?;
     benthic_model::params::validate_kappa(kappa).map_err(value_err)?;
     let sweep = parse_sweep(sweep).map_err(value_err)?;
+    // A fraction of the stance: outside [0, 1] the closed forms are not the stance (and overflow
+    // to NaN far out).
+    let check_tau = |t: f64| {
+        if (0.0..=1.0).contains(&t) {
+            Ok(t)
+        } else {
+            Err(value_err(format!(
+                "invalid tau = {}: expected fractions of the stance in [0, 1]",
+                benthic_model::show(t)
+            )))
+        }
+    };
     if let Ok(t) = tau.extract::<f64>() {
-        let m = motion_with_sweep(w0, gamma, kappa, t, sweep);
+        let m = motion_with_sweep(w0, gamma, kappa, check_tau(t)?, sweep);
         return Ok((
             m.speed.into_pyobject(py)?.into_any(),
             m.angle.into_pyobject(py)?.into_any(),
@@ -124,6 +146,7 @@ pub fn stance_motion<'py>(
     }
     let t = as_f64_array(py, tau)?;
     let t = t.as_array();
+    t.iter().try_for_each(|&x| check_tau(x).map(|_| ()))?;
     let speed = t.mapv(|t| motion_with_sweep(w0, gamma, kappa, t, sweep).speed);
     let angle = t.mapv(|t| motion_with_sweep(w0, gamma, kappa, t, sweep).angle);
     let speed: Bound<'py, PyArrayDyn<f64>> = speed.into_pyarray(py);

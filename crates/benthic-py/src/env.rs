@@ -27,6 +27,9 @@ pub const SETTINGS: [&str; 9] = [
 /// Most environments in one vector.
 const MAX_ENVS: usize = 1_000_000;
 
+/// Most bytes of frames one `VecEnv.render` call returns (about 1400 frames of 600 x 400).
+const MAX_RENDER_BYTES: u64 = 1_000_000_000;
+
 fn scaling_name(s: Scaling) -> &'static str {
     match s {
         Scaling::Linear => "linear",
@@ -189,6 +192,13 @@ fn obs_array<'py>(py: Python<'py>, obs: [f64; 4]) -> Bound<'py, PyArray1<f64>> {
     Array1::from(obs.to_vec()).into_pyarray(py)
 }
 
+/// An action whose components are all finite (what `Env.step` accepts), for `command`.
+fn finite_action_of(py: Python<'_>, action: &Bound<'_, PyAny>) -> PyResult<[f64; 4]> {
+    let a = action_of(py, action)?;
+    benthic_rl::env::check_action(&a).map_err(value_err)?;
+    Ok(a)
+}
+
 fn action_of(py: Python<'_>, action: &Bound<'_, PyAny>) -> PyResult<[f64; 4]> {
     let a = crate::convert::as_f64_array(py, action)?;
     let a = a.as_array();
@@ -307,7 +317,7 @@ impl PyEnv {
 
     /// The physical command `(torque, omega, alpha0, leg)` of an action in `[-1, 1]^4`.
     fn command(&self, py: Python<'_>, action: &Bound<'_, PyAny>) -> PyResult<(f64, f64, f64, i64)> {
-        let c = self.inner.config.command(&action_of(py, action)?);
+        let c = self.inner.config.command(&finite_action_of(py, action)?);
         Ok((c.torque, c.frequency, c.alpha0, c.leg.sign() as i64))
     }
 
@@ -326,6 +336,7 @@ impl PyEnv {
             frequency: omega,
             alpha0,
         };
+        self.inner.config.check_command(&c).map_err(value_err)?;
         Ok(obs_array(py, self.inner.config.action(&c)))
     }
 
@@ -554,6 +565,15 @@ impl PyVecEnv {
         width: u32,
         height: u32,
     ) -> PyResult<Vec<Bound<'py, PyArray3<u8>>>> {
+        let bytes = (self.envs.len() as u64) * u64::from(width) * u64::from(height) * 3;
+        if bytes > MAX_RENDER_BYTES {
+            return Err(value_err(format!(
+                "invalid render of {} environments at {width} x {height}: {} MB of frames, at most {} MB (render fewer or smaller frames)",
+                self.envs.len(),
+                bytes / 1_000_000,
+                MAX_RENDER_BYTES / 1_000_000
+            )));
+        }
         self.envs
             .iter()
             .map(|e| frame(py, &e.walker, Some(e.config.lateral_bound), width, height))
@@ -562,7 +582,7 @@ impl PyVecEnv {
 
     /// The physical command of an action (see `Env.command`).
     fn command(&self, py: Python<'_>, action: &Bound<'_, PyAny>) -> PyResult<(f64, f64, f64, i64)> {
-        let c = self.envs[0].config.command(&action_of(py, action)?);
+        let c = self.envs[0].config.command(&finite_action_of(py, action)?);
         Ok((c.torque, c.frequency, c.alpha0, c.leg.sign() as i64))
     }
 }

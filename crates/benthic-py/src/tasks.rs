@@ -568,8 +568,15 @@ pub fn defaults<'py>(py: Python<'py>, capability: &str) -> PyResult<Bound<'py, P
         "two_param" => of!(t::two_param::TwoParamSettings),
         "basins" => of!(t::basins::BasinsSettings),
         "orbit_diagram" => of!(t::orbit_diagram::OrbitDiagramSettings),
+        "robot" => of!(t::robot::RobotSettings),
+        "train" => of!(t::train::TrainSettings),
+        "kinematics" => of!(t::kinematics::KinematicsSettings),
+        "study" | "sweep" => of!(t::study::StudySettings),
+        "rollout" => Err(crate::convert::value_err(
+            "invalid capability = \"rollout\": it has no defaults (it replays a policy file or a list of commands)",
+        )),
         other => Err(crate::convert::value_err(format!(
-            "invalid capability = {other:?}: expected fixed_points, iterate, bifurcation, simulate, drag, two_param, basins or orbit_diagram"
+            "invalid capability = {other:?}: expected fixed_points, iterate, bifurcation, simulate, drag, two_param, basins, orbit_diagram, robot, train, kinematics or study"
         ))),
     }
 }

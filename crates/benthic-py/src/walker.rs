@@ -18,6 +18,12 @@ use pyo3::types::PyDict;
 /// Most samples per stance (a guard against a typo allocating gigabytes).
 const MAX_PER_STANCE: usize = 100_000;
 
+/// Most samples of one call to `sample` (those of `benthic simulate`; about 150 bytes each).
+const MAX_SAMPLES: usize = benthic_tasks::simulate::MAX_SAMPLES;
+
+/// Most stances of `Walker.alternating` (the `--steps` limit of `benthic simulate`).
+const MAX_STEPS: usize = 100_000;
+
 /// A dict describing one stance (the engine's `Stance`).
 pub fn stance_dict<'py>(py: Python<'py>, s: &Stance) -> PyResult<Bound<'py, PyDict>> {
     let d = PyDict::new(py);
@@ -114,11 +120,19 @@ pub fn samples_dict<'py>(py: Python<'py>, s: &[MotionSample]) -> PyResult<Bound<
     Ok(d)
 }
 
-/// Checks `per_stance` and samples the walker.
+/// Checks `per_stance` and the memory the samples need (at most the `benthic simulate` limit,
+/// `benthic_tasks::simulate::MAX_SAMPLES`), and samples the walker.
 pub fn sample(walker: &Walker, per_stance: usize) -> PyResult<Vec<MotionSample>> {
     if !(1..=MAX_PER_STANCE).contains(&per_stance) {
         return Err(value_err(format!(
             "invalid per_stance = {per_stance}: expected 1 to {MAX_PER_STANCE}"
+        )));
+    }
+    let stances = walker.stances.len();
+    let samples = stances.saturating_mul(per_stance).saturating_add(1);
+    if samples > MAX_SAMPLES {
+        return Err(value_err(format!(
+            "invalid per_stance = {per_stance} for {stances} stances: {samples} samples, at most {MAX_SAMPLES}"
         )));
     }
     Ok(walker.sample(per_stance))
@@ -245,9 +259,9 @@ impl PyWalker {
         kappa: f64,
         sweep: &str,
     ) -> PyResult<Self> {
-        if steps > 10_000_000 {
+        if steps > MAX_STEPS {
             return Err(value_err(format!(
-                "invalid steps = {steps}: expected 0 to 10000000"
+                "invalid steps = {steps}: expected 0 to {MAX_STEPS}"
             )));
         }
         let first = match first {

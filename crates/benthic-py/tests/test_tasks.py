@@ -73,6 +73,14 @@ def test_settings_are_the_tasks_serde_form():
     same(again.to_dict(), d.to_dict())
     assert benthic.defaults("bifurcation")["gamma_max"] == 1.2
     assert set(benthic.defaults("two-param")) >= {"plane", "grid", "gamma_range"}
+    # Every capability with settings has its defaults, nested sections as dicts.
+    assert benthic.defaults("train")["episodes"] == 5000
+    assert benthic.defaults("train")["agent"]["obs_scale"] == [1.0, 0.0, 1.0, 1.0]
+    assert "protocol" in benthic.defaults("robot")
+    assert benthic.defaults("kinematics")["files"] == []
+    assert benthic.defaults("study") == benthic.defaults("sweep")
+    with pytest.raises(ValueError, match="rollout.*no defaults"):
+        benthic.defaults("rollout")
     # NumPy values and tuples are accepted where JSON takes numbers and arrays.
     r = benthic.basins(grid=np.array([3, 4]), gamma=np.float64(0.1), max_steps=np.int64(100),
                        v0_range=(0.0, 2.0))

@@ -420,7 +420,7 @@ pub fn run(
     let items = s.items()?;
     std::fs::create_dir_all(&s.out).map_err(|e| benthic_io::IoError::Write {
         path: s.out.clone(),
-        source: e,
+        reason: e,
     })?;
     let n = items.len() as u64;
     let mut entries = Vec::new();

@@ -299,10 +299,19 @@ impl AgentConfig {
             )))
         };
         let pos = |v: f64| v.is_finite() && v > 0.0;
-        if self.hidden.is_empty() || self.hidden.iter().any(|&h| h == 0 || h > 100_000) {
+        // At most 998 hidden layers: a network has at most 1000 widths with its input and output
+        // (`Shape::check`), and a longer list is refused before the networks are built.
+        if self.hidden.is_empty()
+            || self.hidden.len() > 998
+            || self.hidden.iter().any(|&h| h == 0 || h > 100_000)
+        {
+            let shown = if self.hidden.len() <= 12 {
+                format!("{:?}", self.hidden)
+            } else {
+                format!("{:?}... ({} layers)", &self.hidden[..12], self.hidden.len())
+            };
             return Err(RlError::Config(format!(
-                "invalid hidden = {:?}: expected one or more widths in 1..=100000",
-                self.hidden
+                "invalid hidden = {shown}: expected 1 to 998 widths in 1..=100000"
             )));
         }
         for (n, v) in [("actor_lr", self.actor_lr), ("critic_lr", self.critic_lr)] {

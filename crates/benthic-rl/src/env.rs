@@ -96,6 +96,9 @@ impl Range {
     }
 }
 
+/// The lowest frequency an environment may command (its `omega` range's `lo`).
+pub const OMEGA_MIN: f64 = 1e-3;
+
 /// Every setting of the environment. The defaults are the paper's where it gives them.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
@@ -162,7 +165,8 @@ impl EnvConfig {
         if self.torque.lo < 0.0 || self.torque.hi <= 0.0 {
             return Err(RlError::Config(format!(
                 "invalid torque range [{}, {}]: expected 0 <= lo < hi",
-                self.torque.lo, self.torque.hi
+                benthic_model::show(self.torque.lo),
+                benthic_model::show(self.torque.hi)
             )));
         }
         if self.torque.hi > 1e3 || self.omega.hi > 1e6 {
@@ -172,16 +176,19 @@ impl EnvConfig {
                 benthic_model::show(self.omega.hi)
             )));
         }
-        if self.omega.lo <= 0.0 {
+        // A step's nondimensional torque is T / omega^2: below this the speeds and positions of
+        // an episode overflow to inf and NaN.
+        if self.omega.lo < OMEGA_MIN {
             return Err(RlError::Config(format!(
-                "invalid omega range lo = {}: expected > 0",
-                self.omega.lo
+                "invalid omega range lo = {}: expected at least {OMEGA_MIN} (the paper: omega in [1, 1000])",
+                benthic_model::show(self.omega.lo)
             )));
         }
         if self.alpha0.lo < 0.0 || self.alpha0.hi > PI {
             return Err(RlError::Config(format!(
                 "invalid alpha0 range [{}, {}]: expected within [0, pi]",
-                self.alpha0.lo, self.alpha0.hi
+                benthic_model::show(self.alpha0.lo),
+                benthic_model::show(self.alpha0.hi)
             )));
         }
         if !(self.lateral_bound.is_finite()
@@ -197,6 +204,24 @@ impl EnvConfig {
             return Err(RlError::Config(format!(
                 "invalid max_steps = {}: expected 1 to 100000",
                 self.max_steps
+            )));
+        }
+        Ok(())
+    }
+
+    /// Checks that a physical command is within the configured ranges (what `Env::step_command`
+    /// accepts).
+    pub fn check_command(&self, c: &StepCommand) -> Result<(), RlError> {
+        use benthic_model::show;
+        let in_range = |x: f64, r: &Range| x >= r.lo.min(r.hi) - 1e-12 && x <= r.hi + 1e-12;
+        if !(in_range(c.torque, &self.torque)
+            && in_range(c.frequency, &self.omega)
+            && in_range(c.alpha0, &self.alpha0))
+        {
+            return Err(RlError::Action(format!(
+                "command torque = {}, omega = {}, alpha0 = {}: expected within [{}, {}], [{}, {}], [{}, {}]",
+                show(c.torque), show(c.frequency), show(c.alpha0), self.torque.lo, self.torque.hi,
+                self.omega.lo, self.omega.hi, self.alpha0.lo, self.alpha0.hi
             )));
         }
         Ok(())
@@ -247,6 +272,16 @@ pub struct StepResult {
 /// The default observation scale of the agent and of the Gymnasium environment: the networks see
 /// `(x, 0 y, vx, vy)`, the forward position hidden (why: [`crate::ddpg::AgentConfig::obs_scale`]).
 pub const DEFAULT_OBS_SCALE: [f64; 4] = [1.0, 0.0, 1.0, 1.0];
+
+/// Checks that every component of an action is finite (values outside `[-1, 1]` are clipped).
+pub fn check_action(action: &[f64; 4]) -> Result<(), RlError> {
+    if let Some(a) = action.iter().find(|a| !a.is_finite()) {
+        return Err(RlError::Action(format!(
+            "action component {a}: expected a finite number in [-1, 1]"
+        )));
+    }
+    Ok(())
+}
 
 /// Checks an observation scale (`obs_scale` of `[agent]` and of `benthic/SkateWalk-v0`): four
 /// finite numbers of magnitude at most 1e6.
@@ -319,11 +354,7 @@ impl Env {
 
     /// One step from an action in `[-1, 1]^4` (values outside are clipped).
     pub fn step(&mut self, action: &[f64; 4]) -> Result<StepResult, RlError> {
-        if let Some(a) = action.iter().find(|a| !a.is_finite()) {
-            return Err(RlError::Action(format!(
-                "action component {a}: expected a finite number in [-1, 1]"
-            )));
-        }
+        check_action(action)?;
         let c = self.config.command(action);
         self.step_command(&c)
     }
@@ -335,18 +366,8 @@ impl Env {
                 "step after the episode ended: call reset first".into(),
             ));
         }
+        self.config.check_command(c)?;
         let cfg = &self.config;
-        let in_range = |x: f64, r: &Range| x >= r.lo.min(r.hi) - 1e-12 && x <= r.hi + 1e-12;
-        if !(in_range(c.torque, &cfg.torque)
-            && in_range(c.frequency, &cfg.omega)
-            && in_range(c.alpha0, &cfg.alpha0))
-        {
-            return Err(RlError::Action(format!(
-                "command torque = {}, omega = {}, alpha0 = {}: expected within [{}, {}], [{}, {}], [{}, {}]",
-                c.torque, c.frequency, c.alpha0, cfg.torque.lo, cfg.torque.hi, cfg.omega.lo,
-                cfg.omega.hi, cfg.alpha0.lo, cfg.alpha0.hi
-            )));
-        }
         let y0 = self.walker.state.position.y;
         let stance = self.walker.step(c).map_err(RlError::Model)?;
         // Rotation ignored (paper Methods): the next foot lands relative to heading +y.

@@ -20,6 +20,11 @@ use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 use std::path::Path;
 
+/// The largest checkpoint read back: an agent takes at most
+/// [`AgentConfig::MEMORY_BUDGET`](crate::ddpg::AgentConfig::MEMORY_BUDGET), and its curves and kept
+/// episodes far less; a longer file (or a device) is not a checkpoint.
+pub const MAX_CHECKPOINT_BYTES: u64 = 4 << 30;
+
 /// A whole run's settings (the TOML file of `benthic train --config`).
 ///
 /// ```
@@ -734,7 +739,7 @@ impl Trainer {
 
     /// Loads a checkpoint; an error names the file and says how to go on.
     pub fn load(path: &Path) -> Result<Self, RlError> {
-        let bytes = std::fs::read(path)
+        let bytes = benthic_io::read_limited(path, MAX_CHECKPOINT_BYTES)
             .map_err(|e| RlError::Checkpoint(format!("{}: {e}", path.display())))?;
         Self::decode(&bytes).map_err(|e| {
             RlError::Checkpoint(format!(

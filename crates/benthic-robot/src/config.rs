@@ -263,6 +263,12 @@ pub struct RigConfig {
     pub protocol: Protocol,
 }
 
+/// The fastest camera of a rig (frames per second).
+pub const MAX_FPS: f64 = 1e5;
+
+/// The most camera frames one trial may keep.
+pub const MAX_FRAMES_PER_TRIAL: f64 = 1e6;
+
 fn positive(name: &'static str, v: f64) -> Result<(), RobotError> {
     if v.is_finite() && v > 0.0 {
         Ok(())
@@ -392,6 +398,22 @@ impl RigConfig {
                 "an offset shorter than the plate",
             ));
         }
+        // A faster camera than any real one would film billions of frames (and overflow).
+        if c.fps > MAX_FPS {
+            return Err(RobotError::invalid(
+                "camera.fps",
+                c.fps,
+                "a frame rate in (0, 100000] frames per second",
+            ));
+        }
+        // A position noise larger than the plate is no measurement (and overflows the figures).
+        if c.noise > c.plate_length {
+            return Err(RobotError::invalid(
+                "camera.noise",
+                c.noise,
+                "a noise in [0, camera.plate_length] (m)",
+            ));
+        }
         // The fit uses frames after a transition, within one stance: more frames than a stance
         // lasts would leave no window to fit (and a NaN speed).
         let frames_per_stance = (c.fps / b.switching_frequency).floor();
@@ -452,6 +474,18 @@ impl RigConfig {
                 "protocol.steps",
                 pr.steps as f64,
                 "an integer in [1, 10000]",
+            ));
+        }
+        // Memory: a trial keeps every camera frame of its stances.
+        let frames = pr.steps as f64 * c.fps / b.switching_frequency;
+        if frames > MAX_FRAMES_PER_TRIAL {
+            return Err(RobotError::invalid(
+                "camera.fps",
+                c.fps,
+                &format!(
+                    "at most {MAX_FRAMES_PER_TRIAL:e} frames a trial (protocol.steps x camera.fps / body.switching_frequency = {})",
+                    benthic_model::show(frames)
+                ),
             ));
         }
         if !pr.flying && !pr.rest {

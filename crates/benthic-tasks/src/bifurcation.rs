@@ -1,6 +1,6 @@
 //! One-parameter bifurcation diagrams in gamma (Fig. 3) or alpha0, special points refined.
 
-use crate::map::{MapSettings, GAMMA_MAX};
+use crate::map::{MapSettings, GAMMA_MAX, SPEED_MAX};
 use crate::{check_range, input, Result};
 use benthic_analysis::diagram::{bifurcation_diagram, Diagram, DiagramSettings};
 use benthic_analysis::orbit::Parameter;
@@ -62,7 +62,7 @@ impl BifurcationSettings {
     /// Checks every field.
     pub fn validate(&self) -> Result<()> {
         self.map.validate()?;
-        check_range("v-max", self.v_max, 1e-6, 1e4)?;
+        check_range("v-max", self.v_max, 1e-6, SPEED_MAX)?;
         if self.max_period == 0 || !self.max_period.is_power_of_two() || self.max_period > 64 {
             return Err(input(format!(
                 "invalid max-period = {}: expected 1, 2, 4, ... up to 64",

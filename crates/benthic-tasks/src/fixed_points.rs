@@ -1,6 +1,6 @@
 //! Every fixed point of the step map at one torque (paper eqs. 4-5).
 
-use crate::map::MapSettings;
+use crate::map::{MapSettings, SPEED_MAX};
 use crate::{check_range, Result};
 use benthic_analysis::fixed_points::{fixed_points, FixedPoint, SearchOptions};
 use benthic_model::map::StepMap;
@@ -39,8 +39,8 @@ impl FixedPointSettings {
     /// Checks every field.
     pub fn validate(&self) -> Result<StepMap> {
         let map = self.map.map(self.gamma)?;
-        check_range("v-min", self.v_min, 0.0, 1e4)?;
-        check_range("v-max", self.v_max, self.v_min + 1e-9, 1e4)?;
+        check_range("v-min", self.v_min, 0.0, SPEED_MAX)?;
+        check_range("v-max", self.v_max, self.v_min + 1e-9, SPEED_MAX)?;
         crate::check_count("samples", self.samples, 16, 10_000_000)?;
         Ok(map)
     }

@@ -124,12 +124,7 @@ impl KinematicsSettings {
         }
         for (name, v) in [("px-per-cm", self.px_per_cm), ("fps", self.fps)] {
             if let Some(v) = v {
-                if !(v.is_finite() && v > 0.0) {
-                    return Err(input(format!(
-                        "invalid {name} = {}: expected a finite number > 0",
-                        crate::show(v)
-                    )));
-                }
+                benthic_kinematics::track::check_calibration(name, v)?;
             }
         }
         if !(0.0..=1.0).contains(&self.pcutoff) {

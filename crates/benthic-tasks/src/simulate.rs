@@ -84,9 +84,46 @@ impl SimulateSettings {
                 samples / 1_000_000 * 150
             )));
         }
-        Ok(())
+        self.check_physical()
+    }
+
+    /// Checks the physical parameters by the names the user gave them, and the nondimensional
+    /// torque `gamma = T / (m omega^2 L^2)` that `torque` gives, so that no unit of the run
+    /// (inertia, speed, torque) is zero, infinite or NaN.
+    fn check_physical(&self) -> Result<()> {
+        match (self.mass, self.leg_length, self.frequency) {
+            (Some(m), Some(l), Some(f)) => {
+                check_range("mass", m, PHYSICAL_MIN, PHYSICAL_MAX)?;
+                check_range("leg-length", l, PHYSICAL_MIN, PHYSICAL_MAX)?;
+                check_range("frequency", f, PHYSICAL_MIN, PHYSICAL_MAX)?;
+                if let Some(t) = self.torque {
+                    let unit = m * (f * l) * (f * l);
+                    let gamma = t / unit;
+                    if !(t.is_finite() && t >= 0.0 && gamma <= GAMMA_MAX) {
+                        return Err(input(format!(
+                            "invalid torque = {}: expected a finite number in [0, {}] N m (gamma = T / (m omega^2 L^2) at most {GAMMA_MAX} for this mass, leg length and frequency)",
+                            crate::show(t),
+                            crate::show(GAMMA_MAX * unit)
+                        )));
+                    }
+                }
+                Ok(())
+            }
+            (None, None, None) if self.torque.is_some() => Err(input(
+                "invalid torque: --torque needs --mass, --leg-length and --frequency",
+            )),
+            (None, None, None) => Ok(()),
+            _ => Err(input(
+                "invalid physical parameters: give all of --mass, --leg-length and --frequency, or none",
+            )),
+        }
     }
 }
+
+/// The smallest mass (kg), leg length (m) and frequency (Hz) of a run in SI units.
+pub const PHYSICAL_MIN: f64 = 1e-6;
+/// The largest mass (kg), leg length (m) and frequency (Hz) of a run in SI units.
+pub const PHYSICAL_MAX: f64 = 1e6;
 
 /// A finished simulation with its units.
 pub struct Simulation {

@@ -40,7 +40,7 @@ pub struct Args {
 pub fn config_of(a: &Args) -> Result<RobotSettings> {
     let mut c = match &a.config {
         Some(p) => {
-            let text = std::fs::read_to_string(p)
+            let text = benthic_io::read_text(p)
                 .map_err(|e| input_error(format!("cannot read config {}: {e}", p.display())))?;
             RobotSettings::from_toml(&text)?
         }

@@ -30,7 +30,7 @@ pub struct Args {
 }
 
 fn read(what: &str, p: &Path) -> Result<String> {
-    std::fs::read_to_string(p)
+    benthic_io::read_text(p)
         .map_err(|e| input_error(format!("cannot read {what} {}: {e}", p.display())))
 }
 

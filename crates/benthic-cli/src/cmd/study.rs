@@ -88,7 +88,7 @@ fn count(name: &str, v: i64, max: i64) -> Result<usize> {
 fn base_config(path: Option<&Path>) -> Result<TrainSettings> {
     match path {
         Some(p) => {
-            let text = std::fs::read_to_string(p)
+            let text = benthic_io::read_text(p)
                 .map_err(|e| input_error(format!("cannot read config {}: {e}", p.display())))?;
             Ok(benthic_tasks::from_toml(
                 &format!("invalid config {}", p.display()),

@@ -44,7 +44,7 @@ pub struct Args {
 pub fn config(a: &Args) -> Result<TrainSettings> {
     let mut c = match &a.config {
         Some(p) => {
-            let text = std::fs::read_to_string(p)
+            let text = benthic_io::read_text(p)
                 .map_err(|e| input_error(format!("cannot read config {}: {e}", p.display())))?;
             benthic_tasks::from_toml::<TrainSettings>(
                 &format!("invalid config {}", p.display()),

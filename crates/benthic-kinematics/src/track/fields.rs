@@ -178,7 +178,15 @@ pub(super) fn parse_meta(file: &str, text: &str) -> Result<(Meta, Option<Units>)
         let val = v.split_whitespace().next().unwrap_or("").to_string();
         let num = |name: &str| -> Result<Option<f64>, KinematicsError> {
             match val.parse::<f64>() {
-                Ok(x) if x.is_finite() && x > 0.0 => Ok(Some(x)),
+                Ok(x) if x.is_finite() && x > 0.0 => match super::calibration_problem(name, x) {
+                    None => Ok(Some(x)),
+                    Some(allowed) => Err(KinematicsError::cell(
+                        file,
+                        i + 1,
+                        name,
+                        format!("{:?}: expected {allowed}", short(&val)),
+                    )),
+                },
                 _ => Err(KinematicsError::cell(
                     file,
                     i + 1,

@@ -445,7 +445,7 @@ pub fn read_file(
     opts: &ReadOptions,
 ) -> Result<RawTrack, KinematicsError> {
     let file = path.display().to_string();
-    let text = std::fs::read_to_string(path)
+    let text = benthic_io::read_text(path)
         .map_err(|e| KinematicsError::format(&file, format!("cannot read: {e}")))?;
     read_str(&file, &text, format, opts)
 }
@@ -612,6 +612,51 @@ pub const MAX_CELLS: usize = 20_000_000;
 /// The most frames a regular time grid may hold (frames in the file and filled ones).
 pub const MAX_GRID: usize = 10_000_000;
 
+/// The range of each calibration (an option or a file's `# key = value` note), with its unit:
+/// wide enough for any camera and animal or robot, narrow enough that the nondimensional
+/// positions, times and speeds stay finite and drawable.
+pub const CALIBRATION_RANGES: [(&str, f64, f64, &str); 4] = [
+    ("px-per-cm", 1e-3, 1e5, "pixels per cm"),
+    ("fps", 1e-3, 1e6, "frames per second"),
+    ("leg-length-cm", 1e-3, 1e5, "cm"),
+    ("frequency-hz", 1e-3, 1e4, "Hz"),
+];
+
+/// The allowed range of a calibration named as in [`CALIBRATION_RANGES`] (`_` or `-`).
+fn calibration_range(name: &str) -> (f64, f64, &'static str) {
+    let key = name.replace('_', "-");
+    CALIBRATION_RANGES
+        .iter()
+        .find(|r| r.0 == key)
+        .map_or((f64::MIN_POSITIVE, f64::MAX, ""), |r| (r.1, r.2, r.3))
+}
+
+/// The message for a calibration out of its range, if it is: what is allowed.
+pub(crate) fn calibration_problem(name: &str, v: f64) -> Option<String> {
+    let (lo, hi, unit) = calibration_range(name);
+    if v.is_finite() && (lo..=hi).contains(&v) {
+        None
+    } else {
+        Some(format!(
+            "a finite number in [{}, {}] ({unit})",
+            benthic_model::show(lo),
+            benthic_model::show(hi)
+        ))
+    }
+}
+
+/// Checks a calibration option (`px-per-cm`, `fps`, `leg-length-cm`, `frequency-hz`).
+pub fn check_calibration(name: &str, v: f64) -> Result<f64, KinematicsError> {
+    match calibration_problem(name, v) {
+        None => Ok(v),
+        Some(allowed) => Err(KinematicsError::Invalid {
+            name: name.into(),
+            value: v,
+            allowed,
+        }),
+    }
+}
+
 /// Calibrates, checks and gap-fills a [`RawTrack`].
 pub fn prepare(raw: &RawTrack, o: &PrepareOptions) -> Result<Track, KinematicsError> {
     let file = raw.file.as_str();
@@ -623,12 +668,8 @@ pub fn prepare(raw: &RawTrack, o: &PrepareOptions) -> Result<Track, KinematicsEr
             .join(", ")
     };
     for (name, v) in [("px-per-cm", o.px_per_cm), ("fps", o.fps)] {
-        if let Some(v) = v.filter(|v| !(v.is_finite() && *v > 0.0)) {
-            return Err(KinematicsError::Invalid {
-                name: name.into(),
-                value: v,
-                allowed: "a finite number > 0".into(),
-            });
+        if let Some(v) = v {
+            check_calibration(name, v)?;
         }
     }
     let names = o.parts.names();

@@ -34,6 +34,8 @@ def files(paths, **settings):
 
 
 def _track(name, time, parts, points, confidence, units, y_down):
+    if isinstance(parts, (str, bytes)):
+        raise ValueError(f"{name}: invalid parts = {parts!r}: expected a list of part names")
     points = np.ascontiguousarray(points, dtype=np.float64)
     if points.ndim != 3:
         raise ValueError(f"{name}: points of shape {points.shape}: expected (frames, parts, 2)")
@@ -62,6 +64,11 @@ def from_movement(ds, *, individual=None, units="px", name=None, **settings):
     coordinates: y grows downward (``y_axis`` overrides); the confidence is cut off at
     ``pcutoff`` (0.6), as the CLI cuts DeepLabCut's likelihood. ``name`` defaults to the stem of
     the dataset's source file."""
+    if not all(hasattr(ds, a) for a in ("attrs", "data_vars")) or "position" not in ds:
+        raise ValueError(
+            f"invalid ds = {type(ds).__name__}: expected a movement pose dataset (an xarray "
+            "Dataset with position)"
+        )
     if name is None:
         src = ds.attrs.get("source_file")
         name = pathlib.Path(str(src)).stem if src else "track"

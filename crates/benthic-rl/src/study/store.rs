@@ -188,7 +188,7 @@ impl Sweep {
     pub fn create(dir: &Path, plan: Plan) -> Result<Sweep, SweepError> {
         let manifest = dir.join("sweep.json");
         let text = plan.to_json();
-        match std::fs::read_to_string(&manifest) {
+        match benthic_io::read_text(&manifest) {
             Ok(old) if old == text => {}
             Ok(old) => {
                 let what = serde_json::from_str::<Plan>(&old)
@@ -213,7 +213,7 @@ impl Sweep {
     /// Opens an existing study directory.
     pub fn open(dir: &Path) -> Result<Sweep, SweepError> {
         let manifest = dir.join("sweep.json");
-        let text = std::fs::read_to_string(&manifest).map_err(|e| {
+        let text = benthic_io::read_text(&manifest).map_err(|e| {
             SweepError::Input(format!(
                 "{} is not a sweep directory (cannot read {}: {e})",
                 dir.display(),
@@ -377,7 +377,7 @@ impl Sweep {
 
     fn read_result(&self, spec: &RunSpec) -> Result<Option<RunResult>, SweepError> {
         let p = self.result_path(spec);
-        let text = match std::fs::read_to_string(&p) {
+        let text = match benthic_io::read_text(&p) {
             Ok(t) => t,
             Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Ok(None),
             Err(e) => return Err(io_err(&p)(e)),
@@ -551,7 +551,8 @@ pub fn merge(dirs: &[PathBuf], out: &Path) -> Result<Sweep, SweepError> {
         match found {
             Some((_, s)) if s.dir != target.dir => {
                 let src = s.result_path(spec);
-                let bytes = std::fs::read(&src).map_err(io_err(&src))?;
+                let bytes = benthic_io::read_limited(&src, benthic_io::MAX_TEXT_INPUT)
+                    .map_err(io_err(&src))?;
                 write_atomic(&target.result_path(spec), &bytes)?;
                 let _ = std::fs::remove_file(target.checkpoint_path(spec));
             }
@@ -566,7 +567,8 @@ pub fn merge(dirs: &[PathBuf], out: &Path) -> Result<Sweep, SweepError> {
                     .map(|(s, _)| s);
                 if let Some(s) = best {
                     let src = s.checkpoint_path(spec);
-                    let bytes = std::fs::read(&src).map_err(io_err(&src))?;
+                    let bytes = benthic_io::read_limited(&src, crate::train::MAX_CHECKPOINT_BYTES)
+                        .map_err(io_err(&src))?;
                     write_atomic(&target.checkpoint_path(spec), &bytes)?;
                 }
             }

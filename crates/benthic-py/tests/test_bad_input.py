@@ -1,0 +1,142 @@
+"""Hostile input to the lower-level API (StepMap, Walker, DragBody, Env, VecEnv, the kinematics
+arrays): a clean ValueError of one line, never a crash of the interpreter, a hang, an unbounded
+allocation or a NaN returned in silence. Calls that once crashed or hung run in a subprocess with
+a memory limit and a timeout, so that a regression fails the test instead of killing pytest."""
+
+import resource
+import subprocess
+import sys
+import textwrap
+
+import numpy as np
+import pytest
+
+import benthic
+
+PARTS = ["pelvis", "mouth", "left_foot", "right_foot"]
+
+
+def isolated(expr, timeout=60):
+    """Evaluates `expr` in a fresh interpreter limited to 2 GB of address space; returns
+    ("ok", repr) or (exception type name, message), or ("crash", stderr) / ("hang", "")."""
+    code = textwrap.dedent(
+        """
+        import sys, numpy as np, benthic
+        try:
+            r = eval(sys.argv[1])
+            print("ok"); print(repr(r)[:200])
+        except BaseException as e:
+            print(type(e).__name__); print(str(e))
+        """
+    )
+
+    def limit():
+        resource.setrlimit(resource.RLIMIT_AS, (2 << 30, 2 << 30))
+
+    try:
+        p = subprocess.run(
+            [sys.executable, "-c", code, expr],
+            capture_output=True,
+            text=True,
+            timeout=timeout,
+            preexec_fn=limit,
+        )
+    except subprocess.TimeoutExpired:
+        return "hang", ""
+    if p.returncode != 0:
+        return "crash", p.stderr[-500:]
+    kind, _, message = p.stdout.partition("\n")
+    return kind, message.rstrip("\n")
+
+
+@pytest.mark.parametrize(
+    "expr,message",
+    [
+        # A list of about v_max / pi gaits: aborted the interpreter allocating gigabytes.
+        ("benthic.zero_cost_gaits(2.25, 1e18)", r"invalid v_max = 1e18: expected a finite number in \[0, 10000\]"),
+        # A fixed point about every pi of speed up to 1e12: never returned.
+        ("benthic.StepMap(2.25, 0.1).fixed_points(v_max=1e12, samples=10**7)", r"invalid v_max = 1e12: expected at most 10000"),
+        ("benthic.bifurcation_diagram(v_max=1e300)", r"invalid speed range \[0, 1e300\]: expected 0 <= v_min < v_max <= 10000"),
+        # 10^7 stances (4.4 GB): aborted the interpreter; the limit is benthic simulate's.
+        ("benthic.Walker.alternating(2.25, 0.3, 10**7)", r"invalid steps = 10000000: expected 0 to 100000"),
+        # 10^5 stances x 10^5 samples each: aborted the interpreter allocating 1 TB.
+        ("benthic.Walker.alternating(2.25, 0.3, 10**5).sample(per_stance=100000)", r"invalid per_stance = 100000 for 100000 stances: 10000000001 samples, at most 2000000"),
+        # 1000 frames of 4096 x 4096 (50 GB).
+        ("benthic.VecEnv(1000).render(4096, 4096)", r"invalid render of 1000 environments at 4096 x 4096: 50331 MB of frames, at most 1000 MB"),
+    ],
+)
+def test_no_crash_hang_or_unbounded_allocation(expr, message):
+    kind, text = isolated(expr)
+    assert kind == "ValueError", (kind, text)
+    assert "\n" not in text
+    import re
+
+    assert re.search(message, text), text
+
+
+@pytest.mark.parametrize(
+    "call,message",
+    [
+        # NaN in, NaN out hid the mistake.
+        (lambda: benthic.StepMap(2.25, 0.1).next(float("nan")), r"invalid v = NaN: expected a finite number"),
+        (lambda: benthic.StepMap(2.25, 0.1).next([1.0, float("inf")]), r"invalid v = inf: expected a finite number"),
+        (lambda: benthic.StepMap(2.25, 0.1).next(None), r"invalid v = None"),
+        (lambda: benthic.StepMap(2.25, 0.1).multiplier(float("nan")), r"invalid v = NaN"),
+        (lambda: benthic.StepMap(2.25, 0.1).impact_angle(np.array([np.inf])), r"invalid v = inf"),
+        (lambda: benthic.DragBody().cd_for_kappa(float("nan")), r"invalid kappa = NaN"),
+        (lambda: benthic.DragBody().cd_for_kappa(-1.0), r"invalid kappa = -1: expected a finite number >= 0"),
+        (lambda: benthic.DragBody().force(float("nan")), r"invalid speed = NaN"),
+        (lambda: benthic.stance_motion(0.2, 0.3, 0.8, float("nan")), r"invalid tau = NaN: expected fractions of the stance in \[0, 1\]"),
+        (lambda: benthic.stance_motion(0.2, 0.3, 0.8, 1e300), r"invalid tau = 1e300: expected fractions"),
+        (lambda: benthic.stance_motion(0.2, 0.3, 0.8, [0.0, np.nan]), r"invalid tau = NaN"),
+        (lambda: benthic.Env().command([np.nan, 0, 0, 0]), r"action component NaN: expected a finite number in \[-1, 1\]"),
+        (lambda: benthic.VecEnv(2).command([0, np.inf, 0, 0]), r"action component inf"),
+        (lambda: benthic.Env().action(float("nan"), 1.0, 2.0, 1), r"command torque = NaN, omega = 1, alpha0 = 2: expected within"),
+        (lambda: benthic.Env().action(0.5, 1e-300, 2.0, 1), r"command torque = 0.5, omega = 1e-300, alpha0 = 2: expected within"),
+        # The engine overflowed to NaN positions and returned them.
+        (lambda: benthic.Walker().step(0.3, 1e-300, 2.25, 1), r"invalid gamma = inf: expected a stance that stays finite \(torque 0.3, frequency 1e-300"),
+        (lambda: benthic.Walker.alternating(2.25, 0.3, 5, speed=1e300), r"expected a stance that stays finite"),
+        (lambda: benthic.Walker.alternating(2.25, 0.3, 5, kappa=1e300), r"expected a stance that stays finite"),
+        # A NumPy array's repr spans lines; the message stays on one.
+        (lambda: benthic.Env(obs_scale=np.ones((2, 2))), r"invalid obs_scale = array\(\[\[1., 1.\], \[1., 1.\]\]\): expected four"),
+        # Wrong types to the kinematics arrays.
+        (lambda: benthic.kinematics.reduce(np.zeros((30, 4, 2)), np.arange(30.0), parts="pelvis"), r"invalid parts = 'pelvis': expected a list of part names"),
+        (lambda: benthic.kinematics.from_movement(3), r"invalid ds = int: expected a movement pose dataset"),
+    ],
+)
+def test_bad_values_raise_one_line(call, message):
+    with pytest.raises(ValueError, match=message) as e:
+        call()
+    assert "\n" not in str(e.value)
+
+
+def test_walker_state_is_unchanged_by_a_refused_stance():
+    w = benthic.Walker()
+    w.step(0.3, 1.0, 2.25, 1)
+    before = w.state
+    with pytest.raises(ValueError):
+        w.step(0.3, 1e-300, 2.25, -1)
+    assert w.state == before and len(w) == 1
+
+
+def test_good_values_still_pass():
+    m = benthic.StepMap(2.25, 0.1)
+    assert m.next(0.5) == 0.4143906579363045
+    assert m.next(np.zeros((2, 2))).shape == (2, 2)
+    assert len(benthic.zero_cost_gaits(2.25, 1e4)) > 3000
+    s, a = benthic.stance_motion(0.2, 0.3, 0.8, np.linspace(0, 1, 11))
+    assert np.isfinite(s).all() and np.isfinite(a).all()
+    env = benthic.Env()
+    assert env.command([0.0, 0.0, 0.0, 1.0])[3] == 1
+    np.testing.assert_allclose(env.action(*env.command([0.2, -0.4, 0.6, -1.0])), [0.2, -0.4, 0.6, -1.0])
+    w = benthic.Walker.alternating(2.25, 0.3, 100_000)
+    assert len(w.sample(per_stance=19)["time"]) == 1_900_001
+    assert len(benthic.VecEnv(4).render(64, 48)) == 4
+
+
+def test_a_device_as_an_input_file_is_refused(tmp_path):
+    # /dev/zero never ends: the read stopped only when memory ran out; it stops at 1 GiB.
+    with pytest.raises(ValueError, match=r"/dev/zero: more than 1 GiB: not a file of this kind"):
+        benthic.train(tmp_path / "t", config="/dev/zero")
+    with pytest.raises(ValueError, match=r"more than 1 GiB: not a file of this kind"):
+        benthic.kinematics("/dev/zero")
