@@ -448,6 +448,18 @@ fn every_class_of_bad_input_exits_2_with_one_line() {
             ],
             "invalid camera.noise = 1e300",
         ),
+        // Absurd rig values ran with exit 0 and meaningless numbers.
+        (
+            "an absurd rig mass",
+            vec![
+                "robot".into(),
+                "--config".into(),
+                file(d, "rig4.toml", "[body]\nmass = 1e300\n"),
+                "--out".into(),
+                out("r6"),
+            ],
+            "invalid body.mass = 1e300: expected a number in [1e-9, 1e9] (SI units)",
+        ),
         // A device as an input file: the read grew until memory ran out; it stops at 1 GiB.
         (
             "a device as a settings file",

@@ -269,19 +269,32 @@ pub const MAX_FPS: f64 = 1e5;
 /// The most camera frames one trial may keep.
 pub const MAX_FRAMES_PER_TRIAL: f64 = 1e6;
 
-fn positive(name: &'static str, v: f64) -> Result<(), RobotError> {
-    if v.is_finite() && v > 0.0 {
+/// The widest magnitudes of a rig's physical values (SI units): a mass of 1e300 kg or an inertia
+/// of 1e-300 kg m^2 is no rig, and its run would return numbers without meaning.
+pub const SI_RANGE: (f64, f64) = (1e-9, 1e9);
+
+pub(crate) fn positive(name: &'static str, v: f64) -> Result<(), RobotError> {
+    let (lo, hi) = SI_RANGE;
+    if (lo..=hi).contains(&v) {
         Ok(())
     } else {
-        Err(RobotError::invalid(name, v, "a finite number > 0"))
+        Err(RobotError::invalid(
+            name,
+            v,
+            "a number in [1e-9, 1e9] (SI units)",
+        ))
     }
 }
 
 fn non_negative(name: &'static str, v: f64) -> Result<(), RobotError> {
-    if v.is_finite() && v >= 0.0 {
+    if (0.0..=SI_RANGE.1).contains(&v) {
         Ok(())
     } else {
-        Err(RobotError::invalid(name, v, "a finite number >= 0"))
+        Err(RobotError::invalid(
+            name,
+            v,
+            "a number in [0, 1e9] (SI units)",
+        ))
     }
 }
 

@@ -93,13 +93,7 @@ impl DcGearmotor {
     /// assert!((m.no_load_speed(6.0) - 420.0 * std::f64::consts::PI / 30.0).abs() < 1e-9);
     /// ```
     pub fn new(spec: MotorSpec) -> Result<Self, RobotError> {
-        let pos = |name: &'static str, v: f64| {
-            if v.is_finite() && v > 0.0 {
-                Ok(v)
-            } else {
-                Err(RobotError::invalid(name, v, "a finite number > 0"))
-            }
-        };
+        let pos = |name: &'static str, v: f64| crate::config::positive(name, v).map(|()| v);
         pos("motor.rated_voltage", spec.rated_voltage)?;
         pos("motor.gear_ratio", spec.gear_ratio)?;
         pos("motor.no_load_rpm", spec.no_load_rpm)?;

@@ -307,7 +307,7 @@ fn config_toml_round_trip_and_errors() {
     let e = RigConfig::from_toml("[body]\nmass = -1.0\n").unwrap_err();
     assert_eq!(
         e.to_string(),
-        "invalid body.mass = -1: expected a finite number > 0"
+        "invalid body.mass = -1: expected a number in [1e-9, 1e9] (SI units)"
     );
     let e = RigConfig::from_toml("[protocol]\ngammas = [0.1, 3.0]\n").unwrap_err();
     assert!(e.to_string().contains("gamma = 3"));
