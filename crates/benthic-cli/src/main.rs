@@ -86,7 +86,7 @@ fn main() -> ExitCode {
                 .skip_while(|l| l.is_empty())
                 .take_while(|l| !l.is_empty() && !l.starts_with("Usage:"))
                 .collect();
-            eprintln!("{} (see --help)", line.join(" "));
+            say(&format!("{} (see --help)", line.join(" ")));
             return ExitCode::from(2);
         }
     };
@@ -127,14 +127,19 @@ fn main() -> ExitCode {
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
-        Err(e) if output::is_broken_pipe(&e) => ExitCode::SUCCESS,
+        // The reader went away (`benthic ... | head -1`): the output is incomplete, so it is
+        // said, as any other failed input is, and not passed off as success.
+        Err(e) if output::is_broken_pipe(&e) => {
+            say("error: stdout was closed before all the output was written (broken pipe)");
+            ExitCode::from(2)
+        }
         Err(e) if cmd::is_interrupted(&e) => {
-            eprintln!("stopped: {}", format!("{e:#}").replace('\n', " "));
+            say(&format!("stopped: {}", format!("{e:#}").replace('\n', " ")));
             // 128 + SIGTERM, as a shell reports a process ended by it.
             ExitCode::from(143)
         }
         Err(e) => {
-            eprintln!("error: {}", format!("{e:#}").replace('\n', " "));
+            say(&format!("error: {}", format!("{e:#}").replace('\n', " ")));
             if cmd::is_input_error(&e) {
                 ExitCode::from(2)
             } else {
@@ -142,6 +147,12 @@ fn main() -> ExitCode {
             }
         }
     }
+}
+
+/// One line on stderr; a closed stderr is ignored (`eprintln!` would panic on it).
+fn say(line: &str) {
+    use std::io::Write as _;
+    let _ = writeln!(std::io::stderr().lock(), "{line}");
 }
 
 #[cfg(test)]

@@ -5,7 +5,7 @@ use benthic_io::Written;
 use serde::Serialize;
 
 /// Writes a line to stdout; a closed pipe (`benthic ... | head -1`) becomes an error that `main`
-/// turns into a quiet exit, as Unix tools do, instead of a panic.
+/// reports in one line with exit code 2, instead of a panic.
 #[macro_export]
 macro_rules! outln {
     ($($arg:tt)*) => {{

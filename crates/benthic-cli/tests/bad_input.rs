@@ -515,9 +515,10 @@ fn every_class_of_bad_input_exits_2_with_one_line() {
     );
 }
 
-/// A closed pipe (`benthic iterate ... | head -1`) ends the command quietly, without a panic.
+/// A closed pipe (`benthic iterate ... | head -1`) ends the command with exit code 2 and one line,
+/// without a panic: the output is incomplete.
 #[test]
-fn a_closed_pipe_exits_quietly() {
+fn a_closed_pipe_exits_2_with_one_line() {
     use std::io::Read;
     use std::process::{Command as Std, Stdio};
     let bin = assert_cmd::cargo::cargo_bin("benthic");
@@ -543,7 +544,9 @@ fn a_closed_pipe_exits_quietly() {
         .read_to_string(&mut err)
         .unwrap();
     let status = child.wait().unwrap();
-    assert!(status.success(), "{status:?}: {err}");
+    assert_eq!(status.code(), Some(2), "{status:?}: {err}");
+    assert_eq!(err.trim().lines().count(), 1, "{err}");
+    assert!(err.contains("broken pipe"), "{err}");
     assert!(!err.contains("panicked"), "{err}");
 }
 
