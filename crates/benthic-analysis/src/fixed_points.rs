@@ -55,6 +55,55 @@ impl Default for SearchOptions {
     }
 }
 
+/// The largest speed a search covers: the map has a fixed point about every pi of speed, so a
+/// larger range is a list without bound.
+pub const SPEED_MAX: f64 = 1e4;
+
+impl SearchOptions {
+    /// Checks the range and the sampling: `0 <= v_min < v_max <= SPEED_MAX`, `samples` in
+    /// `16..=10_000_000`.
+    ///
+    /// ```
+    /// use benthic_analysis::fixed_points::SearchOptions;
+    /// assert!(SearchOptions::default().validate().is_ok());
+    /// let far = SearchOptions { v_max: 1e12, ..Default::default() };
+    /// assert_eq!(far.validate().unwrap_err().to_string(), "invalid v_max = 1e12: expected at most 10000");
+    /// ```
+    pub fn validate(&self) -> Result<(), crate::AnalysisError> {
+        use crate::AnalysisError;
+        for (name, v) in [("v_min", self.v_min), ("v_max", self.v_max)] {
+            if !v.is_finite() {
+                return Err(AnalysisError::invalid(name, v, "a finite number"));
+            }
+        }
+        if self.v_max > SPEED_MAX {
+            return Err(AnalysisError::invalid(
+                "v_max",
+                self.v_max,
+                &format!("at most {SPEED_MAX}"),
+            ));
+        }
+        if self.v_min < 0.0 || self.v_max <= self.v_min {
+            return Err(AnalysisError::invalid(
+                "v_min",
+                self.v_min,
+                &format!(
+                    "0 <= v_min < v_max (v_max = {})",
+                    benthic_model::show(self.v_max)
+                ),
+            ));
+        }
+        if !(16..=10_000_000).contains(&self.samples) {
+            return Err(AnalysisError::invalid(
+                "samples",
+                self.samples as f64,
+                "16 to 10000000",
+            ));
+        }
+        Ok(())
+    }
+}
+
 /// The family index `n` of an impact angle `d`: `d` is nearest `(n - 1) pi`.
 pub fn family_of(delta: f64) -> i64 {
     1 + (delta / PI).round() as i64

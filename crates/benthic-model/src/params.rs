@@ -171,9 +171,32 @@ pub fn validate_kappa(kappa: f64) -> Result<f64, ModelError> {
     crate::require_at_least("kappa", kappa, 0.0)
 }
 
+/// A time within a stance, `tau` (fractions of the stance), must lie in `[0, 1]`: outside it the
+/// closed forms are not the stance (and overflow far out).
+pub fn validate_tau(tau: f64) -> Result<f64, ModelError> {
+    if (0.0..=1.0).contains(&tau) {
+        Ok(tau)
+    } else {
+        Err(ModelError::invalid(
+            "tau",
+            tau,
+            "fractions of the stance in [0, 1]",
+        ))
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn tau_is_a_fraction_of_the_stance() {
+        assert_eq!(validate_tau(0.0).unwrap(), 0.0);
+        assert_eq!(validate_tau(1.0).unwrap(), 1.0);
+        for t in [-1e-12, 1.0 + 1e-12, f64::NAN, f64::INFINITY] {
+            assert!(validate_tau(t).is_err(), "{t}");
+        }
+    }
 
     #[test]
     fn round_trip_physical_nondimensional() {

@@ -47,34 +47,13 @@ pub fn fixed_point_dict<'py>(py: Python<'py>, f: &FixedPoint) -> PyResult<Bound<
 }
 
 fn search(map: &StepMap, v_min: f64, v_max: f64, samples: usize) -> PyResult<Vec<FixedPoint>> {
-    finite("v_min", v_min)?;
-    finite("v_max", v_max)?;
-    if v_max > MAX_SPEED {
-        return Err(value_err(format!(
-            "invalid v_max = {}: expected at most {MAX_SPEED}",
-            benthic_model::show(v_max)
-        )));
-    }
-    if v_min < 0.0 || v_max <= v_min {
-        return Err(value_err(format!(
-            "invalid speed range [{}, {}]: expected 0 <= v_min < v_max",
-            benthic_model::show(v_min),
-            benthic_model::show(v_max)
-        )));
-    }
-    if !(16..=10_000_000).contains(&samples) {
-        return Err(value_err(format!(
-            "invalid samples = {samples}: expected 16 to 10000000"
-        )));
-    }
-    Ok(fp::fixed_points(
-        map,
-        SearchOptions {
-            v_min,
-            v_max,
-            samples,
-        },
-    ))
+    let options = SearchOptions {
+        v_min,
+        v_max,
+        samples,
+    };
+    options.validate().map_err(value_err)?;
+    Ok(fp::fixed_points(map, options))
 }
 
 impl PyStepMap {

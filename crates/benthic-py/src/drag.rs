@@ -125,18 +125,7 @@ pub fn stance_motion<'py>(
     benthic_model::params::validate_gamma(gamma).map_err(value_err)?;
     benthic_model::params::validate_kappa(kappa).map_err(value_err)?;
     let sweep = parse_sweep(sweep).map_err(value_err)?;
-    // A fraction of the stance: outside [0, 1] the closed forms are not the stance (and overflow
-    // to NaN far out).
-    let check_tau = |t: f64| {
-        if (0.0..=1.0).contains(&t) {
-            Ok(t)
-        } else {
-            Err(value_err(format!(
-                "invalid tau = {}: expected fractions of the stance in [0, 1]",
-                benthic_model::show(t)
-            )))
-        }
-    };
+    let check_tau = |t: f64| benthic_model::params::validate_tau(t).map_err(value_err);
     if let Ok(t) = tau.extract::<f64>() {
         let m = motion_with_sweep(w0, gamma, kappa, check_tau(t)?, sweep);
         return Ok((

@@ -36,9 +36,8 @@ pub const KAPPA_MAX: f64 = 100.0;
 /// single stance sweeps about 16 turns.
 pub const GAMMA_MAX: f64 = 100.0;
 
-/// The largest post-impact speed a search or diagram covers: the map has a fixed point about
-/// every pi of speed, so a larger range is a list without bound.
-pub const SPEED_MAX: f64 = 1e4;
+/// The largest post-impact speed a search or diagram covers (the analysis library's bound).
+pub use benthic_analysis::fixed_points::SPEED_MAX;
 
 impl MapSettings {
     /// Checks every field.
