@@ -22,7 +22,7 @@ const MAX_PER_STANCE: usize = 100_000;
 const MAX_SAMPLES: usize = benthic_tasks::simulate::MAX_SAMPLES;
 
 /// Most stances of `Walker.alternating` (the `--steps` limit of `benthic simulate`).
-const MAX_STEPS: usize = 100_000;
+const MAX_STEPS: usize = benthic_tasks::simulate::MAX_STEPS;
 
 /// A dict describing one stance (the engine's `Stance`).
 pub fn stance_dict<'py>(py: Python<'py>, s: &Stance) -> PyResult<Bound<'py, PyDict>> {

@@ -13,6 +13,9 @@ use serde::{Deserialize, Serialize};
 /// The most samples one simulation keeps (steps x samples per step; about 150 bytes each).
 pub const MAX_SAMPLES: usize = 2_000_000;
 
+/// The most stances of one simulation.
+pub const MAX_STEPS: usize = 100_000;
+
 /// What to simulate.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
@@ -71,7 +74,7 @@ impl SimulateSettings {
         validate_alpha0(self.alpha0)?;
         check_range("gamma", self.gamma, 0.0, GAMMA_MAX)?;
         check_range("v0", self.v0, 0.0, 1e3)?;
-        check_count("steps", self.steps, 1, 100_000)?;
+        check_count("steps", self.steps, 1, MAX_STEPS)?;
         check_range("inertia-ratio", self.inertia_ratio, 1e-6, 1e6)?;
         check_range("kappa", self.kappa, 0.0, KAPPA_MAX)?;
         check_count("samples-per-step", self.samples_per_step, 1, 10_000)?;
