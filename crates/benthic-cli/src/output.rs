@@ -5,12 +5,13 @@ use benthic_io::Written;
 use serde::Serialize;
 
 /// Writes a line to stdout; a closed pipe (`benthic ... | head -1`) becomes an error that `main`
-/// reports in one line with exit code 2, instead of a panic.
+/// reports in one line with exit code 2, instead of a panic, and any other failed write (a full
+/// disk, `>/dev/full`) an error that names stdout.
 #[macro_export]
 macro_rules! outln {
     ($($arg:tt)*) => {{
         use std::io::Write as _;
-        writeln!(std::io::stdout().lock(), $($arg)*)?
+        writeln!(std::io::stdout().lock(), $($arg)*).map_err($crate::output::stdout_error)?
     }};
 }
 
@@ -19,8 +20,14 @@ macro_rules! outln {
 macro_rules! out {
     ($($arg:tt)*) => {{
         use std::io::Write as _;
-        write!(std::io::stdout().lock(), $($arg)*)?
+        write!(std::io::stdout().lock(), $($arg)*).map_err($crate::output::stdout_error)?
     }};
+}
+
+/// A failed write to stdout, named: the bare system error ("No space left on device") would not
+/// say which file.
+pub fn stdout_error(e: std::io::Error) -> anyhow::Error {
+    anyhow::Error::new(e).context("writing to stdout")
 }
 
 /// Prints a value as pretty JSON on stdout.

@@ -107,6 +107,34 @@ fn every_class_of_bad_input_exits_2_with_one_line() {
             ],
             "points",
         ),
+        // Work: each count in range, their product days of map evaluations.
+        (
+            "orbit diagram of days",
+            vec![
+                "orbit-diagram".into(),
+                "--columns".into(),
+                "19000".into(),
+                "--transient".into(),
+                "10000000".into(),
+                "--out".into(),
+                out("o2"),
+            ],
+            "invalid columns x (transient + samples) = 19000 x 10001000",
+        ),
+        (
+            "basins of days",
+            vec![
+                "basins".into(),
+                "--grid".into(),
+                "4000".into(),
+                "4000".into(),
+                "--max-steps".into(),
+                "10000000".into(),
+                "--out".into(),
+                out("b0"),
+            ],
+            "invalid grid x max-steps = 4000 x 4000 x 10000000",
+        ),
         (
             "too many robot trials",
             vec![
@@ -547,6 +575,24 @@ fn a_closed_pipe_exits_2_with_one_line() {
     assert_eq!(status.code(), Some(2), "{status:?}: {err}");
     assert_eq!(err.trim().lines().count(), 1, "{err}");
     assert!(err.contains("broken pipe"), "{err}");
+    assert!(!err.contains("panicked"), "{err}");
+}
+
+/// A full stdout (`>/dev/full`) fails with one line that names stdout, not a bare system error.
+#[test]
+fn a_full_stdout_fails_with_one_line_naming_it() {
+    let Ok(full) = std::fs::OpenOptions::new().write(true).open("/dev/full") else {
+        return; // not a Linux-like system
+    };
+    let r = std::process::Command::new(assert_cmd::cargo::cargo_bin("benthic"))
+        .args(["iterate", "--gamma", "0.1", "--steps", "10"])
+        .stdout(full)
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&r.stderr);
+    assert_eq!(r.status.code(), Some(1), "{err}");
+    assert_eq!(err.trim().lines().count(), 1, "{err}");
+    assert!(err.starts_with("error: writing to stdout: "), "{err}");
     assert!(!err.contains("panicked"), "{err}");
 }
 

@@ -61,6 +61,9 @@ def isolated(expr, timeout=60):
         ("benthic.Walker.alternating(2.25, 0.3, 10**7)", r"invalid steps = 10000000: expected 0 to 100000"),
         # 10^5 stances x 10^5 samples each: aborted the interpreter allocating 1 TB.
         ("benthic.Walker.alternating(2.25, 0.3, 10**5).sample(per_stance=100000)", r"invalid per_stance = 100000 for 100000 stances: 10000000001 samples, at most 2000000"),
+        # Each count in range, their product days of map evaluations: refused before any work.
+        ("benthic.orbit_diagram(columns=19000, transient=10**7)", r"invalid columns x \(transient \+ samples\) = 19000 x 10001000 = 1.9e11 map evaluations: at most 2e10"),
+        ("benthic.basins(grid=[4000, 4000], max_steps=10**7)", r"invalid grid x max-steps = 4000 x 4000 x 10000000 = 1.6e14 map evaluations: at most 2e10"),
         # 1000 frames of 4096 x 4096 (50 GB).
         ("benthic.VecEnv(1000).render(4096, 4096)", r"invalid render of 1000 environments at 4096 x 4096: 50331 MB of frames, at most 1000 MB"),
     ],
@@ -140,3 +143,18 @@ def test_a_device_as_an_input_file_is_refused(tmp_path):
         benthic.train(tmp_path / "t", config="/dev/zero")
     with pytest.raises(ValueError, match=r"more than 1 GiB: not a file of this kind"):
         benthic.kinematics("/dev/zero")
+
+
+@pytest.mark.parametrize(
+    "call,name",
+    [
+        (lambda: benthic.VecEnv(-1), "num_envs"),
+        (lambda: benthic.Walker.alternating(2.25, 0.3, -5), "steps"),
+    ],
+)
+def test_a_negative_count_names_its_argument(call, name):
+    # PyO3 converts positional counts before the library sees them; its error carries a note
+    # naming the argument (docs/python.md).
+    with pytest.raises(OverflowError) as e:
+        call()
+    assert f"while processing '{name}'" in getattr(e.value, "__notes__", []), e.value

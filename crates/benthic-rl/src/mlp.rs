@@ -30,6 +30,7 @@ pub enum Output {
 
 /// The shape of a network: layer widths (input first, output last) and the output activation.
 #[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct Shape {
     /// Widths `[n_in, hidden..., n_out]`.
     pub sizes: Vec<usize>,
@@ -131,6 +132,7 @@ fn short_list(s: &[usize]) -> String {
 
 /// A network: its shape and flat parameters `[W1, b1, W2, b2, ...]`.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct Mlp<F> {
     /// The shape.
     pub shape: Shape,

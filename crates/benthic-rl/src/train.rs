@@ -160,8 +160,10 @@ pub struct KeptEpisode {
     pub commands: Vec<StepCommand>,
 }
 
-/// The trained policy, saved for `benthic rollout`.
+/// The trained policy, saved for `benthic rollout`. Unknown keys are refused, so a misspelt or
+/// foreign file is not taken for a policy with defaults.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct Policy {
     /// Environment it was trained on.
     pub env: EnvConfig,

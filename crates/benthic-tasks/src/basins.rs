@@ -48,8 +48,8 @@ impl Default for BasinsSettings {
     }
 }
 
-/// The most map evaluations one picture may take (grid cells x steps): about a minute.
-pub const MAX_EVALUATIONS: f64 = 2e10;
+/// The most map evaluations one picture may take (grid cells x steps).
+pub use crate::MAX_EVALUATIONS;
 
 impl BasinsSettings {
     /// Checks every field and returns the map at `gamma`.
@@ -62,13 +62,7 @@ impl BasinsSettings {
         check_range("tol", a.tol, 1e-14, 1.0)?;
         check_count("grid NG", a.grid[0], 2, 4000)?;
         check_count("grid NV", a.grid[1], 2, 4000)?;
-        let evaluations = (a.grid[0] * a.grid[1]) as f64 * a.max_steps as f64;
-        if evaluations > MAX_EVALUATIONS {
-            return Err(crate::input(format!(
-                "invalid grid x max-steps = {} x {} x {} = {evaluations:.1e} map evaluations: at most {MAX_EVALUATIONS:.0e}",
-                a.grid[0], a.grid[1], a.max_steps
-            )));
-        }
+        crate::check_evaluations("grid x max-steps", &[a.grid[0], a.grid[1], a.max_steps])?;
         Ok(map)
     }
 }

@@ -91,6 +91,28 @@ pub fn check_interval(
     Ok(r)
 }
 
+/// The most map evaluations one run of a map-iterating task may take (basins: cells x steps; the
+/// orbit diagram: columns x (transient + samples)). At 3 to 45 ns an evaluation (the drag-free map;
+/// the orbit diagram's Lyapunov exponent included; BENCHMARKS.md) this is one to fifteen minutes,
+/// about ten times that with drag; each count may be in range while their product would run for
+/// days.
+pub const MAX_EVALUATIONS: f64 = 2e10;
+
+/// Checks the work of a run, `factors` (named in `what`, e.g. `"grid x max-steps"`) multiplied, is
+/// at most [`MAX_EVALUATIONS`] map evaluations.
+pub fn check_evaluations(what: &str, factors: &[usize]) -> Result<f64, TaskError> {
+    let evaluations: f64 = factors.iter().map(|&f| f as f64).product();
+    if evaluations <= MAX_EVALUATIONS {
+        Ok(evaluations)
+    } else {
+        let shown: Vec<String> = factors.iter().map(|f| f.to_string()).collect();
+        Err(input(format!(
+            "invalid {what} = {} = {evaluations:.1e} map evaluations: at most {MAX_EVALUATIONS:.0e}",
+            shown.join(" x ")
+        )))
+    }
+}
+
 /// Checks that a count is in `[lo, hi]`.
 pub fn check_count(name: &str, value: usize, lo: usize, hi: usize) -> Result<usize, TaskError> {
     if (lo..=hi).contains(&value) {

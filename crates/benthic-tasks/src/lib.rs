@@ -39,7 +39,9 @@ pub mod study;
 pub mod train;
 pub mod two_param;
 
-pub use error::{check_count, check_interval, check_range, input, TaskError};
+pub use error::{
+    check_count, check_evaluations, check_interval, check_range, input, TaskError, MAX_EVALUATIONS,
+};
 
 /// The result type of every task.
 pub type Result<T, E = TaskError> = std::result::Result<T, E>;

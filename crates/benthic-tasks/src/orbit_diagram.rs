@@ -50,7 +50,8 @@ impl Default for OrbitDiagramSettings {
 }
 
 impl OrbitDiagramSettings {
-    /// Checks every field, the memory the points need included, and returns the map.
+    /// Checks every field, the memory the points need and the total work included, and returns the
+    /// map.
     pub fn validate(&self) -> Result<StepMap> {
         let a = self;
         let map = a.map.map(0.0)?;
@@ -68,6 +69,10 @@ impl OrbitDiagramSettings {
                 points / 125_000
             )));
         }
+        crate::check_evaluations(
+            "columns x (transient + samples)",
+            &[a.columns, a.transient + a.samples],
+        )?;
         if a.max_period == 0 || !a.max_period.is_power_of_two() || a.max_period > 64 {
             return Err(input(format!(
                 "invalid max-period = {}: expected 1, 2, 4, ... up to 64",

@@ -192,6 +192,33 @@ fn a_policy_that_does_not_fit_its_environment_is_refused_naming_the_file() {
     );
 }
 
+#[test]
+fn a_policy_with_unknown_keys_is_refused_naming_the_key() {
+    // A misspelt key would otherwise be dropped and the file taken for a policy without it.
+    for path in [
+        &["obscale"][..],
+        &["actor", "layers"],
+        &["actor", "shape", "activation"],
+    ] {
+        let mut v: serde_json::Value = serde_json::from_str(&seeds()[3]).unwrap();
+        let (last, parents) = path.split_last().unwrap();
+        let mut obj = &mut v;
+        for p in parents {
+            obj = &mut obj[*p];
+        }
+        obj[*last] = serde_json::json!(1);
+        let e = parse_policy("policy.json", &v.to_string())
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.starts_with("invalid policy policy.json")
+                && e.contains(&format!("unknown field `{last}`"))
+                && !e.contains('\n'),
+            "{e}"
+        );
+    }
+}
+
 /// Writes the committed seed corpus of the fuzz targets (`fuzz/seeds/<target>/`): small valid
 /// files of every format. Run by hand when a format changes:
 /// `cargo test -p benthic-tasks --test hostile -- --ignored write_fuzz_seeds`.
