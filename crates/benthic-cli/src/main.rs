@@ -7,9 +7,13 @@ mod output;
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;
 
-/// Models of benthic bipedalism: the step map, its bifurcations, and the figures of the paper.
+/// Models of benthic bipedalism (Giardina and Mahadevan): the step map and its bifurcations, drag,
+/// the learning agent, the robot and the animal tracks.
+///
+/// `benthic reproduce` makes every figure and table of the paper into one folder with an index;
+/// `benthic <command> --help` gives each command's settings, with examples.
 #[derive(Parser)]
-#[command(name = "benthic", version, about, long_about = None)]
+#[command(name = "benthic", version)]
 struct Cli {
     #[command(subcommand)]
     command: Command,

@@ -4,7 +4,9 @@
 //! rate), and the time of a whole training step (act, environment step, one update) of DDPG, TD3
 //! and SAC at the paper's size. It also times the product in the two other forms an update uses
 //! (the delta to the layer below and the depth-64 weight gradient), and the ten products at their
-//! own forms' rates, to say how much of the gap is the GEMMs' and how much the rest.
+//! own forms' rates, to say how much of the gap is the GEMMs' and how much the rest. TD3 and SAC
+//! are given against the DDPG floor and against their own (their products an update at the same
+//! rate).
 //!
 //! `cargo bench -p benthic-rl --bench floor` (`BENTHIC_BENCH_ROUNDS`, default 5). Times are the
 //! thread's own CPU time (`/proc/thread-self/schedstat`, in ns), not wall time, so that on a
@@ -32,6 +34,19 @@ const GEMMS_PER_DDPG_UPDATE: f64 = 10.0;
 /// actor's action), 3 deltas (critic, critic for the action gradient, actor) and 2 weight
 /// gradients (critic, actor).
 const GEMMS_BY_FORM: [f64; 3] = [5.0, 3.0, 2.0];
+
+/// The 64 x 400 x 300 products of one update of `alg`, counted as for DDPG (`td3.rs`, `sac.rs`).
+/// TD3: the target actor (1), both target critics (2), both critics' forward, weight gradient and
+/// delta (6), and the actor's five products every `policy_delay`-th update. SAC: the actor on `s`
+/// and on `s'` (2), both target critics (2), both critics' steps (6), both critics on the sampled
+/// action and their deltas to it (4), the actor's weight gradient and delta (2).
+fn gemms_per_update(alg: Algorithm, policy_delay: usize) -> f64 {
+    match alg {
+        Algorithm::Ddpg => GEMMS_PER_DDPG_UPDATE,
+        Algorithm::Td3 => 9.0 + 5.0 / policy_delay as f64,
+        Algorithm::Sac => 16.0,
+    }
+}
 
 fn data(n: usize, seed: u32) -> Vec<f32> {
     (0..n)
@@ -204,12 +219,14 @@ fn main() {
         floor * 1e3,
         1.0 / floor
     );
-    for ((alg, _), s) in trainers.iter().zip(&best) {
+    for ((alg, t), s) in trainers.iter().zip(&best) {
+        let n = gemms_per_update(*alg, t.config.agent.policy_delay);
         println!(
-            "{alg}: {:.3} ms a training step, {:.0} steps/s, {:.0} % of the DDPG floor's rate",
+            "{alg}: {:.3} ms a training step, {:.0} steps/s, {:.0} % of the DDPG floor's rate, {:.0} % of its own ({n} products an update)",
             s * 1e3,
             1.0 / s,
-            100.0 * floor / s
+            100.0 * floor / s,
+            100.0 * n * gemm / s
         );
     }
 }
