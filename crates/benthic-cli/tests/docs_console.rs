@@ -73,31 +73,32 @@ fn number(token: &str) -> Option<(f64, f64)> {
 }
 
 fn same_output(printed: &[String], shown: &[String]) -> bool {
-    printed.len() == shown.len()
-        && printed.iter().zip(shown).all(|(p, s)| {
-            let (p, s): (Vec<&str>, Vec<&str>) = (
-                p.split_whitespace().collect(),
-                s.split_whitespace().collect(),
-            );
-            p.len() == s.len()
-                && (0..p.len()).all(|i| {
-                    let trim = |t: &str| t.trim_matches(|c| "(),:;".contains(c)).to_string();
-                    let (a, b) = (trim(p[i]), trim(s[i]));
-                    if a == b {
-                        return true;
-                    }
-                    match (number(&a), number(&b)) {
-                        (Some((x, _)), Some((y, _))) if i > 0 && s[i - 1] == "tol" => {
-                            x.abs() < 1e-12 && y.abs() < 1e-12
-                        }
-                        // Counts (no decimal point) are compared exactly, above.
-                        (Some((x, _)), Some((y, unit))) => {
-                            b.contains(['.', 'e', 'E']) && (x - y).abs() <= 1.5 * unit
-                        }
-                        _ => false,
-                    }
-                })
-        })
+    printed.len() == shown.len() && printed.iter().zip(shown).all(|(p, s)| same_line(p, s))
+}
+
+fn same_line(printed: &str, shown: &str) -> bool {
+    let (p, s): (Vec<&str>, Vec<&str>) = (
+        printed.split_whitespace().collect(),
+        shown.split_whitespace().collect(),
+    );
+    p.len() == s.len() && (0..p.len()).all(|i| same_token(p[i], s[i], i > 0 && s[i - 1] == "tol"))
+}
+
+/// Words and counts (no decimal point) exactly; other numbers to one unit of the shown last digit;
+/// a tolerance (`after_tol`) need only be below 1e-12 in both.
+fn same_token(printed: &str, shown: &str, after_tol: bool) -> bool {
+    let trim = |t: &str| t.trim_matches(|c| "(),:;".contains(c)).to_string();
+    let (a, b) = (trim(printed), trim(shown));
+    if a == b {
+        return true;
+    }
+    match (number(&a), number(&b)) {
+        (Some((x, _)), Some((y, _))) if after_tol => x.abs() < 1e-12 && y.abs() < 1e-12,
+        (Some((x, _)), Some((y, unit))) => {
+            b.contains(['.', 'e', 'E']) && (x - y).abs() <= 1.5 * unit
+        }
+        _ => false,
+    }
 }
 
 #[test]

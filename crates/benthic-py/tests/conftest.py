@@ -13,6 +13,18 @@ DATA = pathlib.Path(__file__).parent / "data"
 REPO = pathlib.Path(__file__).resolve().parents[3]
 
 
+def plain_track(path):
+    """A benthic plain track (`# ...` comments, a header `frame,time_s,part_x,part_y,...`) as
+    arrays: (rows as floats with NaN for gaps, part names, points of shape (frames, parts, 2))."""
+    import numpy as np
+
+    lines = [l for l in pathlib.Path(path).read_text().splitlines() if not l.startswith("#")]
+    header = lines[0].split(",")
+    rows = np.array([[float(c) if c else np.nan for c in l.split(",")] for l in lines[1:]])
+    parts = [h[:-2] for h in header[2::2]]
+    return rows, parts, rows[:, 2:].reshape(len(rows), len(parts), 2)
+
+
 def find_cli():
     """The `benthic` binary: $BENTHIC_CLI, else a build under $CARGO_TARGET_DIR or target/, else
     one on PATH; None if there is none."""

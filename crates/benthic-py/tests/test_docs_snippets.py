@@ -6,10 +6,9 @@ in data/synthetic. The guide once named a result key that did not exist."""
 
 import re
 
-import numpy as np
 import pytest
 
-from conftest import REPO
+from conftest import REPO, plain_track
 
 DOC = REPO / "docs" / "python.md"
 SYNTHETIC = REPO / "data" / "synthetic"
@@ -25,13 +24,12 @@ def blocks():
 
 def stand_ins():
     """What the guide's kinematics block expects the user to have."""
-    lines = [l for l in (SYNTHETIC / "skate1_plain.csv").read_text().splitlines() if not l.startswith("#")]
-    rows = np.array([[float(c) if c else np.nan for c in l.split(",")] for l in lines[1:]])
+    rows, _, points = plain_track(SYNTHETIC / "skate1_plain.csv")
     names = {
         "kinovea_export.csv": str(SYNTHETIC / "skate1_kinovea.csv"),
         "video_DLC.h5": str(SYNTHETIC / "skate1_dlc.csv"),
     }
-    return {"points": rows[:, 2:].reshape(len(rows), 4, 2), "time": rows[:, 1]}, names
+    return {"points": points, "time": rows[:, 1]}, names
 
 
 #: `expression  # number` where the comment opens with the value the expression gives.

@@ -4,12 +4,11 @@
 import json
 import subprocess
 
-import numpy as np
 import pytest
 
 import benthic
 import benthic.kinematics as bk
-from conftest import REPO
+from conftest import REPO, plain_track
 from test_tasks import CLI
 
 SKATE1_DLC = REPO / "data" / "synthetic" / "skate1_dlc.csv"
@@ -59,11 +58,7 @@ def test_movement_dlc_file_gives_the_cli_numbers(tmp_path):
 
 
 def test_arrays_give_the_numbers_of_the_file():
-    lines = [l for l in SKATE1_PLAIN.read_text().splitlines() if not l.startswith("#")]
-    header = lines[0].split(",")
-    rows = np.array([[float(c) if c else np.nan for c in l.split(",")] for l in lines[1:]])
-    parts = [h[:-2] for h in header[2::2]]
-    points = rows[:, 2:].reshape(len(rows), len(parts), 2)
+    rows, parts, points = plain_track(SKATE1_PLAIN)
     r = bk.reduce(points, rows[:, 1], parts=parts, px_per_cm=40, name="skate1")
     close(numbers(r.individuals[0]), numbers(benthic.kinematics([SKATE1_PLAIN]).individuals[0]))
     assert r.individuals[0]["individual"] == "skate1"

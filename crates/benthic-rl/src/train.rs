@@ -161,7 +161,7 @@ pub struct KeptEpisode {
 }
 
 /// The trained policy, saved for `benthic rollout`. Unknown keys are refused, so a misspelt or
-/// foreign file is not taken for a policy with defaults.
+/// foreign file is refused, naming the key, instead of read without it.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Policy {
