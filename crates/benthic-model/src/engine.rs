@@ -6,7 +6,9 @@
 //! impact: the velocity component along the new leg is removed. During the stance the body circles
 //! the foot, pushed forward round it by the torque (clockwise round a right foot, counter-clockwise
 //! round a left one) for `1/omega`, with the closed forms of [`crate::stance`] (drag included).
-//! The heading obeys `theta'' = -l T / I` during a stance (docs/model.md section 3).
+//! The heading obeys `theta'' = l T / I` during a stance: the hip's reaction turns the body against
+//! its orbit round the foot, so that angular momentum about the foot is conserved (docs/model.md
+//! section 3).
 //!
 //! Under alternating legs and constant controls the engine's post-impact speeds are those of
 //! [`crate::map::StepMap`] with [`crate::map::ImpactRule::Signed`], and of the paper's eq. (2)
@@ -160,11 +162,11 @@ impl BodyState {
     }
 
     /// Moving forward at `speed` with heading 0 and the decoupling angular velocity
-    /// `theta'_0 = l T / (2 I omega)` for a gait whose first stance is on `first` (docs/model.md section 3).
+    /// `theta'_0 = -l T / (2 I omega)` for a gait whose first stance is on `first` (docs/model.md section 3).
     pub fn decoupled_start(body: &Body, speed: f64, first: &StepCommand) -> Self {
         BodyState {
             velocity: Vec2::new(0.0, speed),
-            heading_rate: first.leg.sign() * first.torque / (2.0 * body.inertia * first.frequency),
+            heading_rate: -first.leg.sign() * first.torque / (2.0 * body.inertia * first.frequency),
             ..BodyState::at_rest()
         }
     }
@@ -268,7 +270,7 @@ impl Walker {
         let radial_end = radial.rotated(sense * m.angle);
         let w_end = m.speed * unit_speed;
         let dt = 1.0 / omega;
-        let spin = -command.leg.sign() * command.torque / body.inertia;
+        let spin = command.leg.sign() * command.torque / body.inertia;
         let end = BodyState {
             time: before.time + dt,
             position: foot + radial_end * len,
@@ -353,7 +355,7 @@ impl Walker {
         let radial0 = (stance.start.position - stance.foot) * (1.0 / len);
         let radial = radial0.rotated(sense * m.angle);
         let t = tau / c.frequency;
-        let spin = -c.leg.sign() * c.torque / body.inertia;
+        let spin = c.leg.sign() * c.torque / body.inertia;
         BodyState {
             time: stance.start.time + t,
             position: stance.foot + radial * len,

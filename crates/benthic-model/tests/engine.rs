@@ -56,16 +56,54 @@ fn heading_returns_to_zero_when_decoupled_and_drifts_linearly_otherwise() {
     for st in &w.stances {
         assert!(st.end.heading.abs() < 1e-12);
     }
-    // Started without spin, each pair of steps turns the body by -gamma / (I/(mL^2)).
+    // Started without spin, each pair of steps turns the body by +gamma / (I/(mL^2)): the first
+    // stance (right foot) spins it counter-clockwise.
     let w = walker(2.25, gamma, 1.0, 20, false, inertia);
     for (i, st) in w.stances.iter().enumerate().skip(1).step_by(2) {
         let pairs = i.div_ceil(2);
-        assert!((st.end.heading + pairs as f64 * gamma / inertia).abs() < 1e-12);
+        assert!((st.end.heading - pairs as f64 * gamma / inertia).abs() < 1e-12);
     }
     // A drifting heading moves the feet: the speeds no longer follow the map.
     let map = StepMap::ideal(2.25, gamma).unwrap();
     let v3 = map.iterate(1.0, 3)[3];
     assert!((w.stances[3].w_start - v3).abs() > 1e-3);
+}
+
+#[test]
+fn angular_momentum_about_the_foot_is_conserved_in_every_stance() {
+    // The foot is a pin and the leg massless, so without drag nothing exerts a torque about the
+    // foot: the orbit's m (rho x v) and the spin I theta' must trade exactly. The torque speeds the
+    // orbit up (clockwise round a right foot), so the spin must change the other way; a spin of
+    // the wrong sign changes the total by 2 T t instead.
+    for decoupled in [true, false] {
+        let (gamma, inertia) = (0.3, 0.6);
+        let w = walker(2.25, gamma, 1.2, 6, decoupled, inertia);
+        let body = w.body;
+        for st in &w.stances {
+            let momentum = |s: &BodyState| {
+                let rho = s.position - st.foot;
+                body.mass * (rho.x * s.velocity.y - rho.y * s.velocity.x)
+                    + body.inertia * s.heading_rate
+            };
+            let start = momentum(&st.start);
+            let orbit_change = {
+                let rho = st.end.position - st.foot;
+                body.mass * (rho.x * st.end.velocity.y - rho.y * st.end.velocity.x)
+            } - {
+                let rho = st.start.position - st.foot;
+                body.mass * (rho.x * st.start.velocity.y - rho.y * st.start.velocity.x)
+            };
+            // The torque's impulse over a stance is T / omega = gamma here (m = L = omega = 1),
+            // clockwise (negative) round a right foot: the orbit's share, which the spin returns.
+            let sense = -st.command.leg.sign();
+            assert!((orbit_change - sense * gamma).abs() < 1e-12, "{orbit_change}");
+            for tau in [0.25, 0.5, 0.75] {
+                let s = w.state_during(st, tau);
+                assert!((momentum(&s) - start).abs() < 1e-12, "tau {tau}");
+            }
+            assert!((momentum(&st.end) - start).abs() < 1e-12);
+        }
+    }
 }
 
 #[test]

@@ -191,10 +191,21 @@ fn stops_cap_the_swept_angle() {
         )
         .unwrap();
     assert!(t.stances[0].swept_angle > 2.15);
-    // Stopping loses energy: the capped robot is slower.
-    let (capped, _) = speed_after(&c, 0.3, 2.8, 4);
-    let (ideal, _) = speed_after(&bare(), 0.3, 2.8, 4);
-    assert!(capped < ideal);
+    // Stopping loses energy: without pads the body stops dead at the stop, so the stance after a
+    // stop hit starts from rest. (Comparing speeds some steps later says nothing: the shortened
+    // stances put the feet elsewhere, and the capped run may then be the faster one.)
+    let capped = Rig::new(c.clone())
+        .unwrap()
+        .run_trial(rig.voltage_for_gamma(0.3), Start::Flying { speed: 2.8 }, 10, 5)
+        .unwrap();
+    let mut after_stop = 0;
+    for w in capped.stances.windows(2) {
+        if w[0].stop_hit {
+            assert_eq!(w[1].post_impact_speed, 0.0, "{:?}", w[1]);
+            after_stop += 1;
+        }
+    }
+    assert!(after_stop > 0);
 }
 
 #[test]
