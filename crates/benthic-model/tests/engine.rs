@@ -96,7 +96,10 @@ fn angular_momentum_about_the_foot_is_conserved_in_every_stance() {
             // The torque's impulse over a stance is T / omega = gamma here (m = L = omega = 1),
             // clockwise (negative) round a right foot: the orbit's share, which the spin returns.
             let sense = -st.command.leg.sign();
-            assert!((orbit_change - sense * gamma).abs() < 1e-12, "{orbit_change}");
+            assert!(
+                (orbit_change - sense * gamma).abs() < 1e-12,
+                "{orbit_change}"
+            );
             for tau in [0.25, 0.5, 0.75] {
                 let s = w.state_during(st, tau);
                 assert!((momentum(&s) - start).abs() < 1e-12, "tau {tau}");
@@ -147,8 +150,39 @@ fn energy_balance_every_step() {
             let balance = st.torque_work - (after - before) - st.impact_loss - st.drag_loss;
             assert!(balance.abs() < 1e-12);
             assert!(st.impact_loss >= -1e-15);
-            if kappa == 0.0 {
-                assert!(st.drag_loss.abs() < 1e-12);
+            // The drag loss is defined by that balance; check it independently as the work of
+            // the drag force, the integral of kappa |w|^3 dt over the stance (m = L = 1; Simpson's
+            // rule over the engine's own states along the stance).
+            let n = 2000;
+            let dt = 1.0 / (st.command.frequency * n as f64);
+            let power = |k: usize| {
+                let w = w.state_during(st, k as f64 / n as f64).velocity.norm();
+                kappa * w * w * w
+            };
+            let simpson: f64 = (0..=n)
+                .map(|k| {
+                    let weight = if k == 0 || k == n {
+                        1.0
+                    } else {
+                        [2.0, 4.0][k % 2]
+                    };
+                    weight * power(k)
+                })
+                .sum::<f64>()
+                * dt
+                / 3.0;
+            assert!(
+                (st.drag_loss - simpson).abs() < 1e-9 * (1.0 + simpson),
+                "drag loss {} against the drag's work {simpson}",
+                st.drag_loss
+            );
+            // Not vacuous: once moving, drag takes a visible share (the first stance starts at rest).
+            if kappa > 0.0 && st.w_start > 0.1 {
+                assert!(
+                    simpson > 1e-4,
+                    "stance at w_start = {}: drag work {simpson}",
+                    st.w_start
+                );
             }
         }
     }
@@ -216,18 +250,26 @@ fn samples_are_continuous_and_end_at_the_stance_end() {
 
 #[test]
 fn metrics_of_the_fast_gait() {
-    // gamma = 0.1, alpha0 = 2.25 on the fast branch: strict alternation, peak angle alpha0.
-    let v = 1.648269625020;
+    // gamma = 0.1, alpha0 = 2.25 on the fast branch (stable: iterating the map converges to it):
+    // strict alternation, peak angle alpha0.
+    let map = StepMap::ideal(2.25, 0.1).unwrap();
+    let v = *map.iterate(1.6, 2000).last().unwrap();
+    assert!((map.next(v) - v).abs() < 1e-13 && (v - 1.648).abs() < 1e-3);
     let w = walker(2.25, 0.1, v, 20, true, 0.7);
     let m = gait_metrics(&w.gait_series(40), 0.05);
     assert!((m.phase_deg.mean - 180.0).abs() < 1e-9, "{:?}", m.phase_deg);
     assert!((m.peak_angle.mean - 2.25).abs() < 1e-9);
-    // Every step covers the chord of the arc s = v + gamma/2.
+    // At a switch both feet are a leg length from the centre of mass, the departing one at
+    // alpha0 - s behind on its side (s = v + gamma/2, the angle swept) and the new one at alpha0 on
+    // the other: the feet are 2 L sin(alpha0 - s/2) apart, every step.
     let s = v + 0.05;
-    let chord = 2.0 * (s / 2.0).sin();
-    assert!((m.step_length.mean - 2.0 * 2.25f64.sin() * 1.0).abs() < 0.5);
+    let foot_to_foot = 2.0 * (2.25 - s / 2.0).sin();
+    assert!(
+        (m.step_length.mean - foot_to_foot).abs() < 1e-9 && m.step_length.sd < 1e-9,
+        "{:?} against {foot_to_foot}",
+        m.step_length
+    );
     assert!(m.lateral_amplitude > 0.0 && m.lateral_amplitude < 1.0);
-    assert!(chord > 0.0);
     // Mean speed between the post-impact speed v and the pre-impact speed v + gamma.
     assert!(m.mean_speed.mean > v && m.mean_speed.mean < v + 0.1);
 }
