@@ -9,7 +9,7 @@ use benthic_tasks::robot::{RobotResult, TrialPoint};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
-/// The little skate's steady speeds (paper Discussion: v* in [1.1, 1.26]).
+/// The little skate's steady speeds (paper Discussion: `skate_speed_low`, `skate_speed_high`).
 fn skate_band() -> (f64, f64) {
     (
         benthic_paper::paper("skate_speed_low"),
@@ -50,6 +50,8 @@ pub struct Fig6c {
     tracks: Vec<Track>,
     title: String,
     note: String,
+    /// The legend of the flying starts: the rig's mean and spread of their speeds.
+    flying: String,
     /// Top of the speed axis: the fastest trial or the skate's band, with room for the note.
     v_top: f64,
 }
@@ -88,12 +90,14 @@ impl Fig6c {
                 .unwrap_or(x)
         };
         let jump = jump_from_rest(&r.points);
-        // Three trajectories: slow from rest, fast from rest (at the jump), a flying start.
-        let mut picks = vec![(near(0.123), "rest")];
+        // Three trajectories: slow from rest at the paper's slow Fig. 6B torque, fast from rest
+        // (at the jump), and a flying start at the slow one's torque (the two coexisting gaits).
+        let slow = near(benthic_tasks::robot::fig6b_gammas()[0]);
+        let mut picks = vec![(slow, "rest")];
         if let Some(j) = jump {
             picks.push((j, "rest"));
         }
-        picks.push((near(0.1), "flying"));
+        picks.push((slow, "flying"));
         let mut tracks = Vec::new();
         for (gamma, kind) in picks {
             if let Some((_, t)) = e
@@ -117,14 +121,15 @@ impl Fig6c {
                 ));
             }
         }
+        let paper_jump = plot::num(benthic_paper::paper("robot_fold_gamma"), 3);
         let note = match jump {
             Some(j) => format!(
-                "from rest the rig reaches the fast gait from target γ = {} (paper: above 0.13)",
+                "from rest the rig reaches the fast gait from target γ = {} (paper: above {paper_jump})",
                 plot::num(j, 3)
             ),
-            None => {
-                "from rest the rig never reaches the fast gait here (paper: above γ = 0.13)".into()
-            }
+            None => format!(
+                "from rest the rig never reaches the fast gait here (paper: above γ = {paper_jump})"
+            ),
         };
         let v_top = r
             .points
@@ -144,6 +149,11 @@ impl Fig6c {
                 if c.motor.back_emf { "on" } else { "off" }
             ),
             note,
+            flying: format!(
+                "flying start {} ± {}",
+                plot::num(c.noise.flying_mean, 3),
+                plot::num(c.noise.flying_sd, 3)
+            ),
         })
     }
 }
@@ -157,13 +167,18 @@ impl Figure for Fig6c {
         let (_, h) = rest.dim_in_pixel();
         let (top, bottom) = rest.split_vertically(h * 64 / 100);
         let mut legend = plot::Legend::new();
+        let (b0, b1) = skate_band();
         legend.push(
             plot::Mark::Patch(plot::BAND),
-            "little skate v* ∈ [1.1, 1.26]",
+            format!(
+                "little skate v* ∈ [{}, {}]",
+                plot::num(b0, 3),
+                plot::num(b1, 3)
+            ),
         );
         plot::branch_legend(&mut legend);
         legend.push(plot::Mark::Dot(STABLE), "from rest");
-        legend.push(plot::Mark::Triangle(ACCENT), "flying start 2.4 ± 0.4");
+        legend.push(plot::Mark::Triangle(ACCENT), self.flying.clone());
         legend.push(plot::Mark::Ring(MUTED), "open: speed not settled");
         legend.push(plot::Mark::Line(MUTED), "line: back to the target γ");
         let area = plot::legend_strip(&top, &legend)?;
@@ -176,7 +191,6 @@ impl Figure for Fig6c {
             .build_cartesian_2d(plot::axis(x0..x1)?, plot::axis(0.0..self.v_top)?)
             .map_err(perr)?;
         plot::axes(&mut chart, "γ = T / (ω² L² m), applied", "speed v / (ω L)")?;
-        let (b0, b1) = skate_band();
         chart
             .draw_series(std::iter::once(Rectangle::new(
                 [(x0, b0), (x1, b1)],

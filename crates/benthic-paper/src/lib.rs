@@ -58,6 +58,16 @@ pub const NUMBERS: &[PaperNumber] = &[
         what: "Fig. 6C: from rest the robot stays slow below gamma ~ 0.13 (alpha0 = 2.15)",
     },
     PaperNumber {
+        id: "robot_fig6b_slow_gamma",
+        value: 0.123,
+        what: "Fig. 6B: two trials from rest, the slow one at gamma = 0.123",
+    },
+    PaperNumber {
+        id: "robot_fig6b_fast_gamma",
+        value: 0.148,
+        what: "Fig. 6B: two trials from rest, the fast one at gamma = 0.148",
+    },
+    PaperNumber {
         id: "critical_cd",
         value: PAPER_CRITICAL_CD,
         what: "Fig. S2: around Cd ~ 1.08 the bistable region disappears",
@@ -129,10 +139,21 @@ pub fn number(id: &str) -> Option<f64> {
     NUMBERS.iter().find(|n| n.id == id).map(|n| n.value)
 }
 
-/// The paper's number with this id, for ids known at compile time (NaN for an unknown id, which
-/// the tests rule out).
+/// The paper's number with this id, for ids known at compile time.
+///
+/// An unknown id is a defect of the caller: debug builds panic with the id, release builds return
+/// NaN. The test `tests/registry_ids.rs` checks every `paper("...")` and `count("...")` call site
+/// of the workspace against [`NUMBERS`], so none ships.
 pub fn paper(id: &str) -> f64 {
-    number(id).unwrap_or(f64::NAN)
+    match number(id) {
+        Some(v) => v,
+        None => {
+            if cfg!(debug_assertions) {
+                panic!("unknown paper number {id:?}: not in benthic_paper::NUMBERS");
+            }
+            f64::NAN
+        }
+    }
 }
 
 /// A count the paper states, for ids known at compile time.
@@ -191,6 +212,15 @@ mod tests {
             assert_eq!(paper(id).fract(), 0.0, "{id}");
         }
         assert_eq!(count("hyperparameter_converged"), 17);
-        assert!(paper("no such number").is_nan());
+        assert!(number("no such number").is_none());
+    }
+
+    #[test]
+    #[cfg(debug_assertions)]
+    #[should_panic(expected = "unknown paper number \"no such number\"")]
+    fn an_unknown_id_panics_in_debug_builds() {
+        // Through a variable: the call-site scan of tests/registry_ids.rs reads literals only.
+        let id = "no such number";
+        paper(id);
     }
 }

@@ -34,6 +34,8 @@ pub fn drag(out: &Path, _quick: bool) -> Result<Vec<Entry>> {
     let a = DragSettings::default();
     let crit = task_drag::critical(&a)?;
     let body = crit.body;
+    // A body constant in the prose, without the round-off of a unit change (0.0115 m -> 1.15 cm).
+    let si = |x: f64| format!("{}", (x * 1e9).round() / 1e9);
     let mut lead = String::from("The result is the critical drag kappa_c = rho Cd A L / (2m), a property of the model alone: beyond it the bistable region is gone.");
     for (s, c) in &crit.by_sweep {
         lead += &format!(" {s} sweep: kappa_c = {:.6};", c.kappa);
@@ -84,7 +86,7 @@ pub fn drag(out: &Path, _quick: bool) -> Result<Vec<Entry>> {
         title: "Fig. S2: bifurcation diagrams with fluid drag, and the critical drag".into(),
         paper: crate::paper::caption("figS2").into(),
         images,
-        body: format!("{lead}{table}\nDefault body (our estimate; the paper does not state it): seawater rho = 1025 kg/m^3, juvenile little skate with L = 1.15 cm, frontal area A = 4 cm^2, mass m = 12 g, so kappa = {:.4} Cd. The critical kappa is the model-level result; Cd_c scales with m / (A L).", body.kappa_per_cd()),
+        body: format!("{lead}{table}\nDefault body (our estimate; the paper does not state it): seawater rho = {} kg/m^3, juvenile little skate with L = {} cm, frontal area A = {} cm^2, mass m = {} g, so kappa = {:.4} Cd. The critical kappa is the model-level result; Cd_c scales with m / (A L).", si(body.fluid_density), si(body.leg_length * 1e2), si(body.frontal_area * 1e4), si(body.mass * 1e3), body.kappa_per_cd()),
         data,
     });
     Ok(entries)

@@ -4,6 +4,7 @@
 use crate::bifurcation::special_points_json;
 use crate::paper::{data_files, Entry};
 use crate::{Result, Written};
+use benthic_analysis::continuation::BranchEnd;
 use benthic_analysis::continuation::SpecialKind;
 use benthic_analysis::diagram::Diagram;
 use benthic_analysis::fixed_points::{fixed_points, SearchOptions};
@@ -12,6 +13,7 @@ use benthic_io::{write_csv, write_json, write_text};
 use benthic_model::map::{zero_cost_gaits, StepMap};
 use benthic_tasks::bifurcation::BifurcationSettings;
 use benthic_tasks::simulate::SimulateSettings;
+use benthic_tasks::TaskError;
 use serde_json::json;
 use std::path::{Path, PathBuf};
 
@@ -40,36 +42,56 @@ fn fig3(out: &Path, alpha0: f64, gamma_max: f64, folder: &str) -> Result<(Diagra
     Ok((d, w))
 }
 
+/// The first special point of a kind and period, or an error naming it and the diagram.
+fn first_special(
+    d: &Diagram,
+    kind: SpecialKind,
+    period: usize,
+    alpha0: &str,
+) -> Result<(f64, f64)> {
+    special(d, kind, period).first().copied().ok_or_else(|| {
+        TaskError::Failed(format!(
+            "the diagram at alpha0 = {alpha0} has no {} of period {period}",
+            kind.label()
+        ))
+        .into()
+    })
+}
+
 /// The table of the paper's numbers beside ours (Fig. 3 and the robot's diagram).
-fn numbers_table(d225: &Diagram, d215: &Diagram) -> String {
-    let fold = |d: &Diagram| special(d, SpecialKind::Fold, 1);
-    let pd = |d: &Diagram| special(d, SpecialKind::PeriodDoubling, 1);
-    let zc = |d: &Diagram| special(d, SpecialKind::ZeroCostFold, 1);
-    let pd2 = |d: &Diagram| special(d, SpecialKind::PeriodDoubling, 2);
-    let first = |v: Vec<(f64, f64)>| v.first().copied().unwrap_or((f64::NAN, f64::NAN));
+fn numbers_table(d225: &Diagram, d215: &Diagram) -> Result<String> {
+    use SpecialKind::{Fold, PeriodDoubling, ZeroCostFold};
+    let at225 = |kind, period| first_special(d225, kind, period, "2.25");
+    let at215 = |kind, period| first_special(d215, kind, period, "2.15");
+    let paper = crate::paper::paper;
     let mut t = String::from("| quantity | paper | benthic |\n|---|---|---|\n");
-    let (g, v) = first(fold(d225));
-    t += &format!("| lower fold (end of bistability), alpha0 = 2.25 | gamma ~ 0.2 | gamma = {g:.12}, v* = {v:.10} |\n");
-    let (g, v) = first(pd(d225));
+    let (g, v) = at225(Fold, 1)?;
     t += &format!(
-        "| period doubling, alpha0 = 2.25 | gamma ~ 0.75 | gamma = {g:.12}, v* = {v:.10} |\n"
+        "| lower fold (end of bistability), alpha0 = 2.25 | gamma ~ {} | gamma = {g:.12}, v* = {v:.10} |\n",
+        paper("fold_gamma")
     );
-    let (g, v) = first(zc(d225));
+    let (g, v) = at225(PeriodDoubling, 1)?;
+    t += &format!(
+        "| period doubling, alpha0 = 2.25 | gamma ~ {} | gamma = {g:.12}, v* = {v:.10} |\n",
+        paper("period_doubling_gamma")
+    );
+    let (g, v) = at225(ZeroCostFold, 1)?;
     t += &format!(
         "| zero-cost gait (upper fold), alpha0 = 2.25 | gamma = 0, v* = 2 alpha0 - pi | gamma = {g:.1e}, v* = {v:.10} (exact {:.10}) |\n",
         2.0 * 2.25 - std::f64::consts::PI
     );
-    let (g, v) = first(pd2(d225));
+    let (g, v) = at225(PeriodDoubling, 2)?;
     t += &format!("| second period doubling (period 2 -> 4), alpha0 = 2.25 | not reported | gamma = {g:.12}, v = {v:.10} |\n");
-    let (g, v) = first(fold(d215));
+    let (g, v) = at215(Fold, 1)?;
     t += &format!(
-        "| lower fold, robot alpha0 = 2.15 | just below 0.13 | gamma = {g:.12}, v* = {v:.10} |\n"
+        "| lower fold, robot alpha0 = 2.15 | just below {} | gamma = {g:.12}, v* = {v:.10} |\n",
+        paper("robot_fold_gamma")
     );
-    let (g, v) = first(pd(d215));
+    let (g, v) = at215(PeriodDoubling, 1)?;
     t += &format!(
         "| period doubling, robot alpha0 = 2.15 | not reported | gamma = {g:.12}, v* = {v:.10} |\n"
     );
-    t
+    Ok(t)
 }
 
 fn zero_cost_table() -> Result<String> {
@@ -205,6 +227,21 @@ fn sim_settings(gamma: f64, v0: f64, steps: usize) -> SimulateSettings {
     }
 }
 
+/// The fast gait at `(alpha0, gamma)`: the fastest stable fixed point of the walking family.
+fn fast_gait(alpha0: f64, gamma: f64) -> Result<f64> {
+    fixed_points(&StepMap::ideal(alpha0, gamma)?, SearchOptions::default())
+        .iter()
+        .filter(|f| f.family == 1 && f.stability.is_stable())
+        .map(|f| f.v)
+        .max_by(f64::total_cmp)
+        .ok_or_else(|| {
+            TaskError::Failed(format!(
+                "no stable walking gait at alpha0 = {alpha0}, gamma = {gamma}"
+            ))
+            .into()
+        })
+}
+
 /// The simulator's entries: the fast gait (path, leg angles, energy, animation), Fig. 2B
 /// snapshots, and the two coexisting gaits at one bistable torque.
 pub fn simulation_entries(out: &Path, _quick: bool) -> Result<Vec<Entry>> {
@@ -212,7 +249,7 @@ pub fn simulation_entries(out: &Path, _quick: bool) -> Result<Vec<Entry>> {
     use benthic_figures::simulate::{ImpactFigure, SnapshotFigure, TrajectoryFigure};
     use benthic_tasks::simulate::run as simulate;
     let gamma = 0.1;
-    let v_fast = 1.648269625020;
+    let v_fast = fast_gait(2.25, gamma)?;
     let dir = out.join("simulate-fast-gait");
     let fast = simulate(&sim_settings(gamma, v_fast, 20))?;
     let w = write_outputs(&fast, &dir, true)?;
@@ -316,7 +353,7 @@ struct ZeroCost {
 pub fn fig3_entries(out: &Path, _quick: bool) -> Result<Vec<Entry>> {
     let (d225, w225) = fig3(out, 2.25, 1.2, "fig3")?;
     let (d215, w215) = fig3(out, 2.15, 1.2, "fig3-robot-alpha0-2.15")?;
-    let table = numbers_table(&d225, &d215);
+    let table = numbers_table(&d225, &d215)?;
     write_text(&out.join("fig3/numbers.md"), &table)?;
     write_json(
         &out.join("fig3/special_points.json"),
@@ -353,10 +390,46 @@ pub fn fig3_entries(out: &Path, _quick: bool) -> Result<Vec<Entry>> {
             title: "Bifurcation diagram at the robot's alpha0 = 2.15".into(),
             paper: crate::paper::caption("fig3-robot").into(),
             images: i2,
-            body: "The same branches as at alpha0 = 2.25, shifted: the lower fold moves to gamma = 0.128 (paper: just below 0.13) and the zero-cost gait to v* = 2 alpha0 - pi = 1.158. The dashed fragment at the top right (gamma > 1.1, v near 3) is a second period-1 family of unstable fixed points that enters the searched speeds (v <= 3) from above; it does not meet the branches below and continues beyond the plotted range.".into(),
+            // fig3() searches the default speed range.
+            body: robot_alpha0_note(&d215, BifurcationSettings::default().v_max)?,
             data: d2,
         },
     ])
+}
+
+/// The note under the diagram at the robot's alpha0: where its folds moved, and the fragments of
+/// unstable period-1 families that enter the searched speeds from above.
+fn robot_alpha0_note(d: &Diagram, v_max: f64) -> Result<String> {
+    let (g_fold, _) = first_special(d, SpecialKind::Fold, 1, "2.15")?;
+    let (_, v_zero) = first_special(d, SpecialKind::ZeroCostFold, 1, "2.15")?;
+    let mut note = format!(
+        "The same branches as at alpha0 = 2.25, shifted: the lower fold moves to gamma = {g_fold:.3} (paper: just below {}) and the zero-cost gait to v* = 2 alpha0 - pi = {v_zero:.3}.",
+        crate::paper::paper("robot_fold_gamma")
+    );
+    // A period-1 branch without special points that leaves through the top of the speed range
+    // and is unstable everywhere: a second family, apart from the branches below.
+    for b in &d.branches {
+        let unstable = b.points.iter().all(|p| !p.stability.is_stable());
+        let from_above = b.ends.0 == BranchEnd::SpeedBound || b.ends.1 == BranchEnd::SpeedBound;
+        if b.period != 1 || !b.special_points.is_empty() || !unstable || !from_above {
+            continue;
+        }
+        let range = |f: &dyn Fn(&benthic_analysis::continuation::BranchPoint) -> f64| {
+            b.points
+                .iter()
+                .map(f)
+                .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), x| {
+                    (lo.min(x), hi.max(x))
+                })
+        };
+        let (g0, g1) = range(&|p| p.param);
+        let (v0, v1) = range(&|p| p.orbit[0]);
+        note += &format!(
+            " The dashed fragment at gamma in [{g0:.2}, {g1:.2}], v in [{v0:.2}, {v1:.2}] is a second period-1 family of unstable fixed points that enters the searched speeds (v <= {}) from above; it does not meet the branches below and continues beyond the plotted range.",
+            benthic_model::show(v_max)
+        );
+    }
+    Ok(note)
 }
 
 /// What `benthic reproduce` makes.

@@ -162,8 +162,9 @@ pub fn table(e: &Experiment) -> String {
     t
 }
 
-/// Where the rig jumps to the fast gait from rest, beside the paper's 0.13.
+/// Where the rig jumps to the fast gait from rest, beside the paper's (`robot_fold_gamma`).
 fn jump_note(r: &RobotResult) -> String {
+    let paper_jump = crate::paper::paper("robot_fold_gamma");
     match benthic_figures::robot::jump_from_rest(&r.points) {
         Some(g) => {
             let applied: Vec<f64> = r
@@ -173,9 +174,9 @@ fn jump_note(r: &RobotResult) -> String {
                 .map(|p| p.applied_gamma)
                 .collect();
             let mean = applied.iter().sum::<f64>() / applied.len().max(1) as f64;
-            format!("The paper sees the jump from rest to the fast gait above gamma = 0.13; on this rig it appears at the target gamma = {g} (applied {mean:.3}): the applied gamma falls short of the target (bearing, pads, motor).")
+            format!("The paper sees the jump from rest to the fast gait above gamma = {paper_jump}; on this rig it appears at the target gamma = {g} (applied {mean:.3}): the applied gamma falls short of the target (bearing, pads, motor).")
         }
-        None => "The paper sees the jump from rest to the fast gait above gamma = 0.13; on this rig no target gamma tried brings most trials from rest to the fast gait.".into(),
+        None => format!("The paper sees the jump from rest to the fast gait above gamma = {paper_jump}; on this rig no target gamma tried brings most trials from rest to the fast gait."),
     }
 }
 
@@ -189,7 +190,9 @@ pub fn entries(out: &Path, quick: bool) -> Result<Vec<Entry>> {
         c.motor.back_emf = emf;
         if quick {
             c.protocol.trials = 3;
-            c.protocol.gammas = vec![0.05, 0.1, 0.123, 0.148, 0.2];
+            // A few torques either side of the paper's, and the paper's Fig. 6B pair.
+            let [slow, fast] = benthic_tasks::robot::fig6b_gammas();
+            c.protocol.gammas = vec![0.05, 0.1, slow, fast, 0.2];
         }
         let r = benthic_tasks::robot::run(&c)?;
         let e = &r.experiment;
@@ -203,6 +206,7 @@ pub fn entries(out: &Path, quick: bool) -> Result<Vec<Entry>> {
         let img = |name: &str| rel(&dir.join(name));
         let data = data_files(out, &w);
         if !emf {
+            let [slow, fast] = benthic_tasks::robot::fig6b_gammas();
             entries.push(Entry {
                 title: "Fig. 6C: robot speeds against gamma (simulated rig)".into(),
                 paper: crate::paper::caption("fig6c").into(),
@@ -214,7 +218,7 @@ pub fn entries(out: &Path, quick: bool) -> Result<Vec<Entry>> {
                 title: "Fig. 6B: bottom view of two trials from rest (simulated rig)".into(),
                 paper: crate::paper::caption("fig6b").into(),
                 images: vec![img("fig6b.png")],
-                body: format!("The paper's pair is gamma = 0.123 (slow) and 0.148 (fast). Here: {} from rest; the second is the first trial from rest at a target gamma >= 0.148 that reaches the fast gait. Stance legs thick with the contact filled, swing legs thin; left blue, right orange; grey plates: the 10 x 6 cm body.", r.snapshots.iter().map(|(g, t)| format!("gamma = {g}, v = {:.3}", t.measured_speed.unwrap_or(f64::NAN))).collect::<Vec<_>>().join(" and ")),
+                body: format!("The paper's pair is gamma = {slow} (slow) and {fast} (fast). Here: {} from rest; the second is the first trial from rest at a target gamma >= {fast} that reaches the fast gait. Stance legs thick with the contact filled, swing legs thin; left blue, right orange; grey plates: the 10 x 6 cm body.", r.snapshots.iter().map(|(g, t)| format!("gamma = {g}, v = {:.3}", t.measured_speed.unwrap_or(f64::NAN))).collect::<Vec<_>>().join(" and ")),
                 data: vec![],
             });
         } else {

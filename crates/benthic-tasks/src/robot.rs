@@ -19,11 +19,11 @@ pub struct RobotResult {
     pub model: Diagram,
     /// The upper end of the gamma axis of Fig. 6C.
     pub gamma_max: f64,
-    /// The two trials from rest of Fig. 6B: one at gamma = 0.123 that stays on the slow gait,
-    /// and the first trial from rest at gamma >= 0.148 that reaches the fast gait (the paper's
-    /// pair is 0.123 and 0.148; on the simulated rig the jump from rest comes at a larger
+    /// The two trials from rest of Fig. 6B ([`fig6b_gammas`]): one at the paper's slow gamma
+    /// that stays on the slow gait, and the first trial from rest at a gamma >= the paper's fast
+    /// one that reaches the fast gait (on the simulated rig the jump from rest comes at a larger
     /// target gamma, because the applied gamma falls short of the target). If no trial from rest
-    /// reaches the fast gait, the second is a run at 0.148.
+    /// reaches the fast gait, the second is a run at the paper's fast gamma.
     pub snapshots: Vec<(f64, Trial)>,
     /// Every trial with a measured speed, as Fig. 6C plots it.
     pub points: Vec<TrialPoint>,
@@ -79,8 +79,14 @@ pub fn settled(t: &Trial) -> bool {
     hi - lo <= SETTLE_RELATIVE * mean.abs() + SETTLE_ABSOLUTE
 }
 
-/// The torques of the paper's Fig. 6B trials.
-pub const FIG6B_GAMMAS: [f64; 2] = [0.123, 0.148];
+/// The torques of the paper's Fig. 6B trials, slow and fast (registry ids
+/// `robot_fig6b_slow_gamma`, `robot_fig6b_fast_gamma`).
+pub fn fig6b_gammas() -> [f64; 2] {
+    [
+        benthic_paper::paper("robot_fig6b_slow_gamma"),
+        benthic_paper::paper("robot_fig6b_fast_gamma"),
+    ]
+}
 
 /// Runs the protocol, with no progress reports.
 pub fn run(c: &RobotSettings) -> Result<RobotResult> {
@@ -145,19 +151,20 @@ pub fn run_with(c: &RobotSettings, progress: &dyn Progress) -> Result<RobotResul
         rig.run_trial(rig.voltage_for_gamma(g), Start::Rest, p.steps, p.seed)
             .map(|t| (g, t))
     };
-    let slow = from_rest(FIG6B_GAMMAS[0])?;
+    let [slow_gamma, fast_gamma] = fig6b_gammas();
+    let slow = from_rest(slow_gamma)?;
     let fast = experiment
         .trials
         .iter()
         .find(|(g, t)| {
-            *g >= FIG6B_GAMMAS[1]
+            *g >= fast_gamma
                 && t.start.kind() == "rest"
                 && t.measured_speed.is_some_and(|v| v > fast_threshold)
         })
         .cloned();
     let fast = match fast {
         Some(t) => t,
-        None => from_rest(FIG6B_GAMMAS[1])?,
+        None => from_rest(fast_gamma)?,
     };
     Ok(RobotResult {
         experiment,
