@@ -242,3 +242,53 @@ fn files_written_by_sleap_io_reduce_to_the_plain_numbers() {
     assert_eq!(raw.format, Format::Dlc);
     assert_eq!(&raw.time[..3], &[0.0, 1.0, 2.0]);
 }
+
+/// A Kinovea CSV export of 30 frames at 25 fps with its bare `"Time"` in one of Kinovea's
+/// time codes, written as Kinovea writes it (`round(ms)` divided down, seven significant digits).
+fn kinovea_in(unit: TimeUnit) -> String {
+    let mut text = String::from("\"Time\",\"pelvis/0/X\",\"pelvis/0/Y\"\r\n");
+    for k in 0..30 {
+        let ms = 40.0 * k as f64;
+        let t = match unit {
+            TimeUnit::S => ms / 1000.0,
+            TimeUnit::Ms => ms,
+            TimeUnit::Us => ms * 1000.0,
+            TimeUnit::HundredthMin => ms / 600.0,
+            TimeUnit::TenThousandthH => ms / 360.0,
+            TimeUnit::Frames => k as f64,
+        };
+        let t = format!("{:.6e}", t).parse::<f64>().unwrap();
+        text.push_str(&format!("\"{t}\",\"{}\",\"2\"\r\n", k as f64 * 0.5));
+    }
+    text
+}
+
+#[test]
+fn kinovea_time_codes_are_read_when_named_and_refused_when_ambiguous() {
+    for unit in TimeUnit::ALL {
+        let text = kinovea_in(unit);
+        let read = |time_unit| {
+            let o = ReadOptions { time_unit, ..cm() };
+            track::read_str("k.csv", &text, None, &o).map_err(|e| e.to_string())
+        };
+        // Named: every time is 40 ms a frame (frame numbers stay frames, for --fps).
+        let r = read(Some(unit)).unwrap();
+        assert_eq!(r.time_is_frames, unit == TimeUnit::Frames, "{unit:?}");
+        let per = if r.time_is_frames { 1.0 } else { 0.04 };
+        for (k, t) in r.time.iter().enumerate() {
+            // Seven significant digits.
+            let want = per * k as f64;
+            assert!((t - want).abs() <= 1e-6 * want, "{unit:?}: {t} at {k}");
+        }
+        // Not named: seconds and milliseconds are detected, the others refused, asking for it.
+        match (unit, read(None)) {
+            (TimeUnit::S | TimeUnit::Ms, Ok(r)) => assert!((r.time[1] - 0.04).abs() < 1e-12),
+            (TimeUnit::S | TimeUnit::Ms, Err(e)) => panic!("{unit:?}: {e}"),
+            (_, Ok(r)) => panic!("{unit:?} read as {:?}", &r.time[..3]),
+            (_, Err(e)) => {
+                one_line(&e, "k.csv", 1, "Time");
+                assert!(e.contains("--time-unit s, ms, us, hundredth-min"), "{e}");
+            }
+        }
+    }
+}

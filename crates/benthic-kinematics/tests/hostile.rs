@@ -170,15 +170,17 @@ fn a_body_part_named_twice_is_refused() {
 }
 
 #[test]
-fn dlc_likelihoods_outside_0_1_are_refused() {
-    for p in ["1.5", "-0.1"] {
-        let dlc = format!("scorer,S,S,S\nbodyparts,a,a,a\ncoords,x,y,likelihood\n0,1,2,{p}\n");
-        let e = read(&dlc, None).unwrap_err();
-        assert_eq!(
-            e,
-            format!("h.csv: row 4, column a likelihood: likelihood {p} is not in [0, 1]")
-        );
-    }
+fn dlc_likelihoods_above_1_are_read_and_negative_ones_refused() {
+    // SLEAP's scores, written in DeepLabCut's layout by movement, exceed 1.
+    let dlc =
+        |p: &str| format!("scorer,S,S,S\nbodyparts,a,a,a\ncoords,x,y,likelihood\n0,1,2,{p}\n");
+    let raw = read(&dlc("1.5"), None).unwrap();
+    assert_eq!(raw.parts[0].points, vec![Some([1.0, 2.0])]);
+    let e = read(&dlc("-0.1"), None).unwrap_err();
+    assert_eq!(
+        e,
+        "h.csv: row 4, column a likelihood: likelihood -0.1 is negative"
+    );
 }
 
 #[test]

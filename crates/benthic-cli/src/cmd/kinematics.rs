@@ -62,7 +62,7 @@ pub struct Args {
     /// The animal of a multi-animal file: DeepLabCut's individual or SLEAP's track (--track).
     #[arg(long, visible_alias = "track", value_name = "NAME")]
     pub individual: Option<String>,
-    /// Unit of a time column whose header does not say (Kinovea) [default: from the frame interval].
+    /// Unit of a time column whose header does not say (Kinovea's time format) [default: s or ms from the frame interval].
     #[arg(long, value_enum)]
     pub time_unit: Option<TimeUnitArg>,
     /// Coordinate units of files whose header does not say (Kinovea's exports).
@@ -102,13 +102,21 @@ pub enum FormatArg {
     Plain,
 }
 
-/// `--time-unit` values.
+/// `--time-unit` values (Kinovea's time-code preferences).
 #[derive(clap::ValueEnum, Debug, Clone, Copy, PartialEq)]
 pub enum TimeUnitArg {
     /// Seconds.
     S,
     /// Milliseconds.
     Ms,
+    /// Microseconds.
+    Us,
+    /// Hundredths of a minute.
+    HundredthMin,
+    /// Ten-thousandths of an hour.
+    TenThousandthH,
+    /// Frame numbers (give --fps).
+    Frames,
 }
 
 /// `--units` values.
@@ -170,6 +178,10 @@ impl TryFrom<&Args> for KinematicsSettings {
             time_unit: a.time_unit.map(|t| match t {
                 TimeUnitArg::S => TimeUnit::S,
                 TimeUnitArg::Ms => TimeUnit::Ms,
+                TimeUnitArg::Us => TimeUnit::Us,
+                TimeUnitArg::HundredthMin => TimeUnit::HundredthMin,
+                TimeUnitArg::TenThousandthH => TimeUnit::TenThousandthH,
+                TimeUnitArg::Frames => TimeUnit::Frames,
             }),
             units: a.units.map(|u| match u {
                 UnitsArg::Px => LengthUnit::Px,
@@ -197,6 +209,7 @@ impl TryFrom<&Args> for KinematicsSettings {
 /// Runs the subcommand.
 pub fn run(a: &Args) -> Result<()> {
     if let Some(dir) = &a.synth {
+        super::output_folder(dir)?;
         let mut w = Written::default();
         for (name, text) in synth::dataset() {
             let p = dir.join(name);
@@ -208,8 +221,9 @@ pub fn run(a: &Args) -> Result<()> {
     }
     let r = task::run(&KinematicsSettings::try_from(a)?)?;
     for line in &r.warnings {
-        eprintln!("{line}");
+        crate::errln!("{line}");
     }
+    super::output_folder(&a.out)?;
     let w = benthic_report::kinematics::write_outputs(&r.individuals, &a.out)?;
     if a.json {
         print_json(

@@ -2,7 +2,9 @@
 //! pandas frame with `to_csv`): three header rows `scorer`, `bodyparts`, `coords` and then per body
 //! part `x, y, likelihood` in pixels of the image (y down), the first column being the frame
 //! index. Points with likelihood below the cut-off ([`ReadOptions::pcutoff`]) are missing, and so
-//! is a likelihood of 0 at any cut-off (`0.0,0.0,0.0`, as files re-saved by pandas have them).
+//! is a likelihood of 0 at any cut-off (`0.0,0.0,0.0`, as files re-saved by pandas have them). A
+//! likelihood may exceed 1 (SLEAP's scores, written in this layout by movement's `to_dlc_file`);
+//! a negative one is refused.
 //! The scorer row is not read beyond its first cell, so pandas' `.1`, `.2` suffixes there do not
 //! matter.
 //!
@@ -10,7 +12,8 @@
 //! DeepLabCut CSV sleap-io writes) have the image path as the index
 //! (`labeled-data/<video>/img0042.png`): the frame is the number at the end of the file name. Their
 //! likelihood cells, when present, are empty: a point with x and y and no likelihood is a labelled
-//! point. The three-column index of DeepLabCut 2.3's labelled data is not read.
+//! point. The three-column index of DeepLabCut 2.3's labelled data is not read: it is refused with
+//! the pandas line that re-saves it with one column.
 //!
 //! Multi-animal files (maDLC) have four header rows: `scorer`, `individuals`, `bodyparts`,
 //! `coords`. [`ReadOptions::individual`] picks the animal (needed when there are several; the
@@ -20,6 +23,7 @@
 use super::fields::{check_width, list, number, short, split_rows};
 use super::{Format, Meta, RawPart, RawTrack, ReadOptions, TrackReader, Units};
 use crate::KinematicsError;
+use std::collections::HashMap;
 
 /// Reader of DeepLabCut's CSV (single- or multi-animal).
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
@@ -78,8 +82,9 @@ fn read_dlc(file: &str, text: &str, opts: &ReadOptions) -> Result<RawTrack, Kine
         let (ind_line, ind_row) = rows[1].clone();
         check_width(file, ind_line, &ind_row, &coords)?;
         let mut names: Vec<String> = Vec::new();
+        let mut seen = std::collections::HashSet::new();
         for n in &ind_row[1..] {
-            if !names.contains(n) {
+            if seen.insert(n.as_str()) {
                 names.push(n.clone());
             }
         }
@@ -123,28 +128,37 @@ fn read_dlc(file: &str, text: &str, opts: &ReadOptions) -> Result<RawTrack, Kine
         y: usize,
         p: Option<usize>,
     }
+    // DeepLabCut 2.3's labelled data: a three-column index (`labeled-data`, video, image) leaves
+    // the first cells of the header rows empty.
+    if coords.get(1).is_some_and(|c| c.is_empty()) {
+        return Err(KinematicsError::cell(
+            file,
+            coords_line,
+            "2",
+            "an empty coords cell after the first: a multi-column index (DeepLabCut 2.3's labelled data: labeled-data, video, image) is not read; re-save the file with a one-column index (pandas: df.index = [\"/\".join(i) for i in df.index]; df.to_csv(...))",
+        ));
+    }
     let mut cols: Vec<Col> = Vec::new();
     let mut unique: Vec<Col> = Vec::new();
+    // The entry of each name in `cols` and `unique`: pairing stays linear in the columns.
+    let mut index: [HashMap<String, usize>; 2] = [HashMap::new(), HashMap::new()];
     for (j, c) in coords.iter().enumerate().skip(1) {
         let name = parts_row.get(j).cloned().unwrap_or_default();
-        let list_of = match &chosen {
-            Some((_, ind, pick)) if ind[j] == *pick => &mut cols,
-            Some((_, ind, _)) if ind[j] == "single" => &mut unique,
+        let (list_of, index_of) = match &chosen {
+            Some((_, ind, pick)) if ind[j] == *pick => (&mut cols, &mut index[0]),
+            Some((_, ind, _)) if ind[j] == "single" => (&mut unique, &mut index[1]),
             Some(_) => continue,
-            None => &mut cols,
+            None => (&mut cols, &mut index[0]),
         };
-        let entry = match list_of.iter().position(|k| k.name == name) {
-            Some(i) => i,
-            None => {
-                list_of.push(Col {
-                    name: name.clone(),
-                    x: usize::MAX,
-                    y: usize::MAX,
-                    p: None,
-                });
-                list_of.len() - 1
-            }
-        };
+        let entry = *index_of.entry(name.clone()).or_insert_with(|| {
+            list_of.push(Col {
+                name: name.clone(),
+                x: usize::MAX,
+                y: usize::MAX,
+                p: None,
+            });
+            list_of.len() - 1
+        });
         let col = &mut list_of[entry];
         let twice = || {
             KinematicsError::cell(
@@ -173,7 +187,7 @@ fn read_dlc(file: &str, text: &str, opts: &ReadOptions) -> Result<RawTrack, Kine
     }
     // A unique body part keeps its name unless the individual has a part of that name.
     for u in unique {
-        if !cols.iter().any(|c| c.name == u.name) {
+        if !index[0].contains_key(&u.name) {
             cols.push(u);
         }
     }
@@ -210,12 +224,14 @@ fn read_dlc(file: &str, text: &str, opts: &ReadOptions) -> Result<RawTrack, Kine
                     let column = format!("{} likelihood", c.name);
                     // Empty in labelled data: a labelled point (missing if x or y is).
                     let p = number(file, *row, &column, cell(j), false)?.or(Some(1.0));
-                    if let Some(p) = p.filter(|p| !(0.0..=1.0).contains(p)) {
+                    // Not capped at 1: SLEAP's scores written in this layout (movement's
+                    // `to_dlc_file`) exceed it.
+                    if let Some(p) = p.filter(|p| *p < 0.0) {
                         return Err(KinematicsError::cell(
                             file,
                             *row,
                             &column,
-                            format!("likelihood {p} is not in [0, 1]"),
+                            format!("likelihood {p} is negative"),
                         ));
                     }
                     p

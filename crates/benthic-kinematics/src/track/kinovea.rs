@@ -10,14 +10,18 @@
 //! * The header is `"Time"` (localised in some versions: `"Tiempo (ms)"`, `"Temps (ms)"`, ...),
 //!   then `"<object>/<point key>/X"` and `.../Y`; a plain trajectory's key is `0`, and it is named
 //!   by its object (`pelvis`); other keys keep theirs (`line/a`). Older layouts `<name>/X (cm)`,
-//!   `<name> X`, `<name>_X`, `<name>.X` are read too.
+//!   `<name> X`, `<name>_X`, `<name>.X` are read too. Parentheses in a name are kept
+//!   (`"fin (L)/0/X"` is `fin (L)`): only a length unit after the axis is a unit.
 //! * Every cell is quoted, numbers too; a missing value is an empty unquoted cell. Rows are the
 //!   union of every object's times, so an object absent at a time has empty cells there.
 //! * The decimal separator follows the locale; with a decimal comma the separator is `;` (a tab
 //!   is accepted too). The `csv` crate reads the quotes.
-//! * Time is in seconds by default (a preference sets milliseconds) and a bare `"Time"` does not
-//!   say which: a unit in parentheses decides, else [`ReadOptions::time_unit`], else the sampling
-//!   interval ([`super::detect_time_unit`]).
+//! * A bare `"Time"` is in the unit of Kinovea's time-code preference (`Metadata.GetNumericalTime`):
+//!   seconds rounded to the millisecond (the default), frame numbers, milliseconds, microseconds,
+//!   hundredths of a minute or ten-thousandths of an hour, and the header does not say which: a
+//!   unit in parentheses decides, else [`ReadOptions::time_unit`], else the sampling interval
+//!   decides between seconds and milliseconds when only one gives a plausible frame rate
+//!   ([`super::detect_time_unit`]); any other file is refused, asking for `--time-unit`.
 //! * Coordinates are in calibrated units, or pixels without a calibration, and the header does not
 //!   say which: a unit in parentheses decides, else [`ReadOptions::units`] (`--units`); without
 //!   either the file is refused. Kinovea's axes point up.
@@ -101,9 +105,10 @@ fn time_unit(h: &str) -> Result<Option<TimeUnit>, String> {
     match split_unit(h).as_deref() {
         Some("s") => Ok(Some(TimeUnit::S)),
         Some("ms") => Ok(Some(TimeUnit::Ms)),
+        Some("us" | "µs" | "μs") => Ok(Some(TimeUnit::Us)),
         None => Ok(None),
         Some(u) => Err(format!(
-            "unknown time unit {:?}: expected ms or s",
+            "unknown time unit {:?}: expected s, ms or us",
             super::fields::short(u)
         )),
     }
@@ -117,15 +122,24 @@ fn kinematics_dialog(header: &[String]) -> String {
 }
 
 /// Splits `"name/X (px)"` into `("name", 'x', Some("px"))` and `"pelvis/0/X"` into
-/// `("pelvis", 'x', None)` (a trajectory's only point, key `0`, is named by its object).
+/// `("pelvis", 'x', None)` (a trajectory's only point, key `0`, is named by its object). Only a
+/// known length unit in parentheses at the end, after the axis, is a unit; other parentheses are
+/// part of the name as written (`"fin (L)/0/X"` is `fin (L)`).
 fn split_header(h: &str) -> Coordinate {
-    let (base, unit) = match (h.find('('), h.rfind(')')) {
-        (Some(a), Some(b)) if b > a => (
-            format!("{}{}", &h[..a], &h[b + 1..]).trim().to_string(),
-            Some(h[a + 1..b].trim().to_string()),
-        ),
-        _ => (h.trim().to_string(), None),
-    };
+    let h = h.trim();
+    let with_unit = h.strip_suffix(')').and_then(|r| {
+        let a = r.rfind('(')?;
+        let unit = r[a + 1..].trim();
+        super::fields::unit_of(unit)?;
+        split_axis(&r[..a]).map(|(name, axis)| (name, axis, Some(unit.to_string())))
+    });
+    with_unit.or_else(|| split_axis(h).map(|(name, axis)| (name, axis, None)))
+}
+
+/// Splits `"name/X"` (or `_`, `.`, `-`, ` ` before the axis; `"name/0/X"`) into the name and
+/// the axis.
+fn split_axis(base: &str) -> Option<(String, char)> {
+    let base = base.trim();
     let lower = base.to_ascii_lowercase();
     let mut chars = lower.chars().rev();
     let axis = chars.next()?;
@@ -138,7 +152,7 @@ fn split_header(h: &str) -> Coordinate {
     if name.is_empty() {
         return None;
     }
-    Some((name.to_string(), axis, unit))
+    Some((name.to_string(), axis))
 }
 
 /// The unit in parentheses of a header, lower case.

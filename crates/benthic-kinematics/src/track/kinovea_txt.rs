@@ -19,14 +19,13 @@
 //! with a comma): a comma in a number is a decimal comma. Trailing spaces, blank lines and CRLF are
 //! allowed; blocks may have different lengths and start times, and the frames are the union of
 //! their times. Two blocks of the same name are refused. Time and coordinate units are not
-//! written: as for the CSV export ([`super::kinovea`]), time is detected from the sampling
-//! interval unless [`ReadOptions::time_unit`] says, and [`ReadOptions::units`] must give the
-//! coordinate unit. y points up.
+//! written: as for the CSV export ([`super::kinovea`]), the time is in the unit of Kinovea's
+//! time-code preference, [`ReadOptions::time_unit`] (any of [`super::TimeUnit`]) or else the
+//! sampling interval ([`super::detect_time_unit`], which refuses what it cannot tell) decides,
+//! and [`ReadOptions::units`] must give the coordinate unit. y points up.
 
 use super::fields::{resolve_units, short};
-use super::{
-    detect_time_unit, Format, Meta, RawPart, RawTrack, ReadOptions, TimeUnit, TrackReader,
-};
+use super::{detect_time_unit, Format, Meta, RawPart, RawTrack, ReadOptions, TrackReader};
 use crate::KinematicsError;
 
 /// Reader of Kinovea's text trajectory export.
@@ -65,6 +64,8 @@ fn number(file: &str, row: usize, column: &str, c: &str) -> Result<Option<f64>, 
 
 fn read_txt(file: &str, text: &str, opts: &ReadOptions) -> Result<RawTrack, KinematicsError> {
     let mut blocks: Vec<Block> = Vec::new();
+    // The line of each block's name (a hash map: linear in the blocks).
+    let mut lines: std::collections::HashMap<String, usize> = std::collections::HashMap::new();
     let mut header_row = 1;
     for (i, line) in text.trim_start_matches('\u{feff}').lines().enumerate() {
         let row = i + 1;
@@ -82,18 +83,18 @@ fn read_txt(file: &str, text: &str, opts: &ReadOptions) -> Result<RawTrack, Kine
                 header_row = row;
                 continue;
             }
-            if let Some(b) = blocks.iter().find(|b| b.name == rest) {
+            if let Some(line) = lines.get(rest) {
                 return Err(KinematicsError::cell(
                     file,
                     row,
                     &short(rest),
                     format!(
-                        "trajectory {:?} appears twice (also at row {}): rename one in Kinovea and export again",
+                        "trajectory {:?} appears twice (also at row {line}): rename one in Kinovea and export again",
                         short(rest),
-                        b.line
                     ),
                 ));
             }
+            lines.insert(rest.to_string(), row);
             blocks.push(Block {
                 name: rest.to_string(),
                 line: row,
@@ -206,11 +207,16 @@ fn read_txt(file: &str, text: &str, opts: &ReadOptions) -> Result<RawTrack, Kine
         }
     }
     let mut time: Vec<f64> = times.iter().map(|p| p.0).collect();
-    let unit = opts
-        .time_unit
-        .or_else(|| detect_time_unit(&time))
-        .unwrap_or(TimeUnit::S);
-    time.iter_mut().for_each(|t| *t *= unit.seconds());
+    let unit = match opts.time_unit {
+        Some(u) => u,
+        None => {
+            detect_time_unit(&time).map_err(|m| KinematicsError::cell(file, header_row, "t", m))?
+        }
+    };
+    let time_is_frames = unit.seconds().is_none();
+    if let Some(s) = unit.seconds() {
+        time.iter_mut().for_each(|t| *t *= s);
+    }
     let units = resolve_units(
         file,
         blocks[0].line,
@@ -225,7 +231,7 @@ fn read_txt(file: &str, text: &str, opts: &ReadOptions) -> Result<RawTrack, Kine
         header_row,
         time_column: "t".into(),
         time,
-        time_is_frames: false,
+        time_is_frames,
         rows: times.iter().map(|p| p.1).collect(),
         parts,
         units,

@@ -221,34 +221,82 @@ pub struct RawTrack {
     pub meta: Meta,
 }
 
-/// The unit of a time column whose header does not say it (Kinovea writes seconds or
-/// milliseconds, as a preference sets, under a bare `"Time"`).
+/// The unit of a time column whose header does not say it: Kinovea writes its bare `"Time"` in
+/// the unit of its time-code preference (`Metadata.GetNumericalTime`): seconds rounded to the
+/// millisecond (the default), frame numbers, milliseconds, microseconds, hundredths of a minute or
+/// ten-thousandths of an hour.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "lowercase")]
 pub enum TimeUnit {
     /// Seconds.
+    #[serde(rename = "s")]
     S,
     /// Milliseconds.
+    #[serde(rename = "ms")]
     Ms,
+    /// Microseconds.
+    #[serde(rename = "us")]
+    Us,
+    /// Hundredths of a minute (0.6 s).
+    #[serde(rename = "hundredth-min")]
+    HundredthMin,
+    /// Ten-thousandths of an hour (0.36 s).
+    #[serde(rename = "ten-thousandth-h")]
+    TenThousandthH,
+    /// Frame numbers (the frame rate is needed).
+    #[serde(rename = "frames")]
+    Frames,
 }
 
 impl TimeUnit {
-    /// Its symbol: `s` or `ms`.
+    /// Every unit, in the order messages list them.
+    pub const ALL: [TimeUnit; 6] = [
+        TimeUnit::S,
+        TimeUnit::Ms,
+        TimeUnit::Us,
+        TimeUnit::HundredthMin,
+        TimeUnit::TenThousandthH,
+        TimeUnit::Frames,
+    ];
+
+    /// Its name as `--time-unit` spells it: `s`, `ms`, `us`, `hundredth-min`,
+    /// `ten-thousandth-h`, `frames`.
     pub fn name(self) -> &'static str {
         match self {
             TimeUnit::S => "s",
             TimeUnit::Ms => "ms",
+            TimeUnit::Us => "us",
+            TimeUnit::HundredthMin => "hundredth-min",
+            TimeUnit::TenThousandthH => "ten-thousandth-h",
+            TimeUnit::Frames => "frames",
         }
     }
 
-    /// Seconds per unit.
-    pub fn seconds(self) -> f64 {
+    /// Seconds per unit (`None` for frame numbers).
+    pub fn seconds(self) -> Option<f64> {
         match self {
-            TimeUnit::S => 1.0,
-            TimeUnit::Ms => 1e-3,
+            TimeUnit::S => Some(1.0),
+            TimeUnit::Ms => Some(1e-3),
+            TimeUnit::Us => Some(1e-6),
+            TimeUnit::HundredthMin => Some(0.6),
+            TimeUnit::TenThousandthH => Some(0.36),
+            TimeUnit::Frames => None,
         }
     }
+
+    /// The names for a message: `s, ms, us, hundredth-min, ten-thousandth-h or frames`.
+    pub fn choices() -> String {
+        let names: Vec<&str> = TimeUnit::ALL.iter().map(|u| u.name()).collect();
+        format!(
+            "{} or {}",
+            names[..names.len() - 1].join(", "),
+            names[names.len() - 1]
+        )
+    }
 }
+
+/// The frame rates (frames per second) a bare time column is taken to have when its unit is
+/// detected ([`detect_time_unit`]): from a time-lapse at 1 fps to a high-speed camera at 10000.
+pub const PLAUSIBLE_FPS: (f64, f64) = (1.0, 10_000.0);
 
 /// A coordinate unit by name, for files whose header does not say it (Kinovea's exports).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
@@ -310,8 +358,9 @@ impl RawTrack {
                 ),
             ));
         }
-        for (i, name) in names.iter().enumerate() {
-            if name.trim().is_empty() || names[..i].contains(name) {
+        let mut seen = std::collections::HashSet::new();
+        for name in names {
+            if name.trim().is_empty() || !seen.insert(name.as_str()) {
                 return Err(KinematicsError::format(
                     source,
                     format!(
@@ -412,30 +461,97 @@ pub fn confident(likelihood: f64, pcutoff: f64) -> bool {
     likelihood > 0.0 && likelihood >= pcutoff
 }
 
-/// The unit of bare times from their sampling interval: a median interval below 0.5 is in
-/// seconds (above 2 frames per second), else in milliseconds (below 2000 frames per second).
+/// The unit of bare times from their median sampling interval `d`: seconds when `d` seconds is a
+/// frame rate in [`PLAUSIBLE_FPS`] and `d` milliseconds is not, milliseconds the other way round.
+/// Anything else is refused with a message (to be given `--time-unit`): an interval that fits
+/// both (0.1 to 1: 1-10 fps in seconds or 1000-10000 fps in milliseconds, and frame numbers) or
+/// neither (microseconds), and times that read as seconds but are not whole milliseconds (Kinovea
+/// rounds its seconds to the millisecond) while they are whole hundredths of a minute or
+/// ten-thousandths of an hour (Kinovea's other time codes, whose intervals look like seconds).
+/// Fewer than two distinct times: seconds (too few frames are refused later).
 ///
 /// ```
 /// use benthic_kinematics::track::{detect_time_unit, TimeUnit};
-/// assert_eq!(detect_time_unit(&[0.0, 0.04, 0.08, 0.12]), Some(TimeUnit::S));
-/// assert_eq!(detect_time_unit(&[0.0, 40.0, 80.0, 120.0]), Some(TimeUnit::Ms));
-/// assert_eq!(detect_time_unit(&[3.0]), None);
+/// assert_eq!(detect_time_unit(&[0.0, 0.04, 0.08, 0.12]), Ok(TimeUnit::S));
+/// assert_eq!(detect_time_unit(&[0.0, 40.0, 80.0, 120.0]), Ok(TimeUnit::Ms));
+/// assert_eq!(detect_time_unit(&[3.0]), Ok(TimeUnit::S));
+/// // Frame numbers, microseconds, hundredths of a minute (Kinovea's round(ms) / 600).
+/// assert!(detect_time_unit(&[0.0, 1.0, 2.0, 3.0]).is_err());
+/// assert!(detect_time_unit(&[0.0, 36363.64, 72727.27, 109090.9]).is_err());
+/// assert!(detect_time_unit(&[0.0, 0.06, 0.1216667, 0.1816667]).is_err());
 /// ```
-pub fn detect_time_unit(times: &[f64]) -> Option<TimeUnit> {
+pub fn detect_time_unit(times: &[f64]) -> Result<TimeUnit, String> {
+    // Four significant digits, for the message.
+    let show = |x: f64| {
+        if !(x.is_finite() && x > 0.0) {
+            return benthic_model::show(x);
+        }
+        let p = 10f64.powi(3 - x.log10().floor() as i32);
+        benthic_model::show((x * p).round() / p)
+    };
     let mut d: Vec<f64> = times
         .windows(2)
         .map(|w| w[1] - w[0])
         .filter(|d| d.is_finite() && *d > 0.0)
         .collect();
     if d.is_empty() {
-        return None;
+        return Ok(TimeUnit::S);
     }
     d.sort_by(f64::total_cmp);
-    Some(if d[d.len() / 2] < 0.5 {
-        TimeUnit::S
-    } else {
-        TimeUnit::Ms
-    })
+    let d = d[d.len() / 2];
+    let (lo, hi) = PLAUSIBLE_FPS;
+    let fps = |unit: TimeUnit| 1.0 / (d * unit.seconds().unwrap_or(1.0));
+    let plausible = |unit: TimeUnit| (lo..=hi).contains(&fps(unit));
+    let give = format!(
+        "give --time-unit {} (Kinovea's time format preference; frames also needs --fps)",
+        TimeUnit::choices()
+    );
+    let rates = format!(
+        "{} fps if seconds, {} fps if milliseconds",
+        show(fps(TimeUnit::S)),
+        show(fps(TimeUnit::Ms))
+    );
+    let range = format!(
+        "{}-{} fps",
+        benthic_model::show(lo),
+        benthic_model::show(hi)
+    );
+    match (plausible(TimeUnit::S), plausible(TimeUnit::Ms)) {
+        (true, false) => {
+            // Whole multiples of 1/per (within the 7 significant digits Kinovea writes).
+            let whole = |per: f64| {
+                times.iter().all(|t| {
+                    let v = t * per;
+                    (v - v.round()).abs() <= 2e-6 * v.abs().max(1.0)
+                })
+            };
+            // Kinovea writes round(ms) / 600 for hundredths of a minute, round(ms) / 360 for
+            // ten-thousandths of an hour: whole milliseconds once multiplied back.
+            let other = [
+                (TimeUnit::HundredthMin, 600.0, "hundredths of a minute"),
+                (TimeUnit::TenThousandthH, 360.0, "ten-thousandths of an hour"),
+            ]
+            .into_iter()
+            .find(|(_, per, _)| times.len() > 2 && !whole(1000.0) && whole(*per));
+            match other {
+                Some((unit, _, what)) => Err(format!(
+                    "the time unit is not written, and the times (median interval {}) are whole milliseconds as {what} rather than as seconds, as Kinovea's {} time format writes them: {give}",
+                    show(d),
+                    unit.name()
+                )),
+                None => Ok(TimeUnit::S),
+            }
+        }
+        (false, true) => Ok(TimeUnit::Ms),
+        (true, true) => Err(format!(
+            "the time unit is not written, and the median interval {} fits both seconds and milliseconds at {range} ({rates}; frame numbers look like this too): {give}",
+            show(d)
+        )),
+        (false, false) => Err(format!(
+            "the time unit is not written, and the median interval {} is a frame rate within {range} neither in seconds nor in milliseconds ({rates}): {give}",
+            show(d)
+        )),
+    }
 }
 
 /// Reads a file of the given format (`None`: detect it).
@@ -445,9 +561,29 @@ pub fn read_file(
     opts: &ReadOptions,
 ) -> Result<RawTrack, KinematicsError> {
     let file = path.display().to_string();
-    let text = benthic_io::read_text(path)
-        .map_err(|e| KinematicsError::format(&file, format!("cannot read: {e}")))?;
+    let text = benthic_io::read_text(path).map_err(|e| {
+        if is_hdf5(path) {
+            KinematicsError::format(&file, HDF5_REFUSAL)
+        } else {
+            KinematicsError::format(&file, format!("cannot read: {e}"))
+        }
+    })?;
     read_str(&file, &text, format, opts)
+}
+
+/// The signature at the start of an HDF5 file.
+const HDF5_SIGNATURE: [u8; 8] = [0x89, b'H', b'D', b'F', b'\r', b'\n', 0x1a, b'\n'];
+
+/// The refusal of an HDF5 file, with the two ways docs/kinematics.md gives.
+const HDF5_REFUSAL: &str = "an HDF5 file (DeepLabCut .h5, SLEAP .analysis.h5 or .slp) is not read here: load it in Python with movement, benthic.kinematics.from_movement(movement.io.load_poses.from_dlc_file(\"video.h5\", fps=30), px_per_cm=40) (or from_sleap_file; docs/python.md), or convert a DeepLabCut .h5 once with pandas: python -c \"import pandas, sys; pandas.read_hdf(sys.argv[1]).to_csv(sys.argv[2])\" video.h5 video.csv (SLEAP: File > Export Analysis CSV)";
+
+/// Whether the file starts with the HDF5 signature (at offset 0, as DeepLabCut and SLEAP write).
+fn is_hdf5(path: &std::path::Path) -> bool {
+    use std::io::Read;
+    let mut head = [0u8; 8];
+    std::fs::File::open(path)
+        .and_then(|mut f| f.read_exact(&mut head))
+        .is_ok_and(|()| head == HDF5_SIGNATURE)
 }
 
 /// Reads text of the given format (`None`: detect it); `file` names it in errors.
@@ -660,13 +796,8 @@ pub fn check_calibration(name: &str, v: f64) -> Result<f64, KinematicsError> {
 /// Calibrates, checks and gap-fills a [`RawTrack`].
 pub fn prepare(raw: &RawTrack, o: &PrepareOptions) -> Result<Track, KinematicsError> {
     let file = raw.file.as_str();
-    let available = || {
-        raw.parts
-            .iter()
-            .map(|p| p.name.clone())
-            .collect::<Vec<_>>()
-            .join(", ")
-    };
+    // At most a few hundred characters: a file may have many thousand parts.
+    let available = || fields::list(&raw.parts.iter().map(|p| p.name.clone()).collect::<Vec<_>>());
     for (name, v) in [("px-per-cm", o.px_per_cm), ("fps", o.fps)] {
         if let Some(v) = v {
             check_calibration(name, v)?;

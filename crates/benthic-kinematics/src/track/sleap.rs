@@ -15,6 +15,7 @@
 use super::fields::{check_width, list, number, short, split_rows};
 use super::{Format, Meta, RawPart, RawTrack, ReadOptions, TrackReader, Units};
 use crate::KinematicsError;
+use std::collections::{HashMap, HashSet};
 
 /// Reader of SLEAP's analysis CSV.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
@@ -40,10 +41,15 @@ fn read_sleap(file: &str, text: &str, opts: &ReadOptions) -> Result<RawTrack, Ki
     let Some((header_row, header)) = rows.first().cloned() else {
         return Err(KinematicsError::format(file, "empty file"));
     };
+    // The first column of each header (hash map: linear in the columns).
+    let mut position: HashMap<&str, usize> = HashMap::new();
+    for (j, h) in header.iter().enumerate() {
+        position.entry(h.as_str()).or_insert(j);
+    }
     let column = |name: &str| {
-        header
-            .iter()
-            .position(|h| h == name)
+        position
+            .get(name)
+            .copied()
             .ok_or_else(|| KinematicsError::MissingColumn {
                 file: file.into(),
                 row: header_row,
@@ -55,9 +61,10 @@ fn read_sleap(file: &str, text: &str, opts: &ReadOptions) -> Result<RawTrack, Ki
     let frame_col = column("frame_idx")?;
     // Nodes in the order of their x columns, paired with their y columns by name.
     let mut nodes: Vec<(String, usize, usize)> = Vec::new();
+    let mut seen: HashSet<&str> = HashSet::new();
     for (j, h) in header.iter().enumerate() {
         if let Some(name) = h.strip_suffix(".x") {
-            if nodes.iter().any(|n| n.0 == name) {
+            if !seen.insert(name) {
                 return Err(KinematicsError::cell(
                     file,
                     header_row,
@@ -66,11 +73,11 @@ fn read_sleap(file: &str, text: &str, opts: &ReadOptions) -> Result<RawTrack, Ki
                 ));
             }
             let y = format!("{name}.y");
-            let jy = header.iter().position(|k| *k == y).ok_or_else(|| {
+            let jy = position.get(y.as_str()).copied().ok_or_else(|| {
                 KinematicsError::MissingColumn {
                     file: file.into(),
                     row: header_row,
-                    column: y.clone(),
+                    column: short(&y),
                     found: list(&header),
                 }
             })?;
@@ -87,9 +94,10 @@ fn read_sleap(file: &str, text: &str, opts: &ReadOptions) -> Result<RawTrack, Ki
     }
     let body = &rows[1..];
     let mut tracks: Vec<&str> = Vec::new();
+    let mut known: HashSet<&str> = HashSet::new();
     for (row, cells) in body {
         check_width(file, *row, cells, &header)?;
-        if !tracks.contains(&cells[track_col].as_str()) {
+        if known.insert(cells[track_col].as_str()) {
             tracks.push(&cells[track_col]);
         }
     }

@@ -1,9 +1,12 @@
 //! The column table shared by the Kinovea and plain readers: notes and lines before one header
 //! row, a time (or frame) column, and an x and a y column per body part.
 
-use super::fields::{check_width, list, number, parse_meta, resolve_units, split_rows, unit_of};
+use super::fields::{
+    check_width, list, number, parse_meta, resolve_units, short, split_rows, unit_of,
+};
 use super::{detect_time_unit, Format, RawPart, RawTrack, ReadOptions, TimeUnit, Units};
 use crate::KinematicsError;
+use std::collections::{HashMap, HashSet};
 
 /// A body part's coordinate column from its header: `(part, 'x' or 'y', unit if given)`.
 pub(super) type Coordinate = Option<(String, char, Option<String>)>;
@@ -86,49 +89,44 @@ pub(super) fn read(
             ));
         }
     }
-    // Pair x and y columns by part name.
+    // Pair x and y columns by part name (hash maps: linear in the columns).
     let mut parts: Vec<(String, usize, usize, Option<String>)> = Vec::new();
-    let mut xs: Vec<(String, usize, Option<String>)> = Vec::new();
+    let mut paired: HashSet<String> = HashSet::new();
+    let mut xs: HashMap<String, (usize, Option<String>)> = HashMap::new();
     for (j, h) in header.iter().enumerate() {
         if j == time_col || h.eq_ignore_ascii_case("frame") || h.eq_ignore_ascii_case("time_s") {
             continue;
         }
-        let parsed = (t.coordinate)(h);
-        if let Some((name, axis, _)) = &parsed {
-            let seen_x = xs.iter().any(|(n, _, _)| n == name);
-            let paired = parts.iter().any(|(n, _, _, _)| n == name);
-            if paired || (*axis == 'x' && seen_x) {
-                return Err(KinematicsError::cell(
-                    file,
-                    header_row,
-                    h,
-                    format!("body part {name:?} is named twice in the header"),
-                ));
-            }
+        let Some((name, axis, unit)) = (t.coordinate)(h) else {
+            continue;
+        };
+        if paired.contains(&name) || (axis == 'x' && xs.contains_key(&name)) {
+            return Err(KinematicsError::cell(
+                file,
+                header_row,
+                h,
+                format!("body part {:?} is named twice in the header", short(&name)),
+            ));
         }
-        match parsed {
-            Some((name, 'x', unit)) => xs.push((name, j, unit)),
-            Some((name, _, _)) => {
-                if let Some(k) = xs.iter().position(|(n, _, _)| *n == name) {
-                    let (n, jx, unit) = xs.remove(k);
-                    parts.push((n, jx, j, unit));
-                } else {
-                    return Err(KinematicsError::MissingColumn {
-                        file: file.into(),
-                        row: header_row,
-                        column: format!("{name} x (before {h:?})"),
-                        found: list(&header),
-                    });
-                }
-            }
-            None => {}
+        if axis == 'x' {
+            xs.insert(name, (j, unit));
+        } else if let Some((jx, unit)) = xs.remove(&name) {
+            paired.insert(name.clone());
+            parts.push((name, jx, j, unit));
+        } else {
+            return Err(KinematicsError::MissingColumn {
+                file: file.into(),
+                row: header_row,
+                column: format!("{} x (before {:?})", short(&name), short(h)),
+                found: list(&header),
+            });
         }
     }
-    if let Some((name, _, _)) = xs.first() {
+    if let Some((name, _)) = xs.iter().min_by_key(|(_, (j, _))| *j) {
         return Err(KinematicsError::MissingColumn {
             file: file.into(),
             row: header_row,
-            column: format!("{name} y"),
+            column: format!("{} y", short(name)),
             found: list(&header),
         });
     }
@@ -190,12 +188,17 @@ pub(super) fn read(
             });
         }
     }
+    let mut time_is_frames = time_is_frames;
     if !time_is_frames {
-        let unit = header_unit
-            .or(opts.time_unit)
-            .or_else(|| detect_time_unit(&time))
-            .unwrap_or(TimeUnit::S);
-        time.iter_mut().for_each(|x| *x *= unit.seconds());
+        let unit = match header_unit.or(opts.time_unit) {
+            Some(u) => u,
+            None => detect_time_unit(&time)
+                .map_err(|m| KinematicsError::cell(file, header_row, &time_header, m))?,
+        };
+        match unit.seconds() {
+            Some(s) => time.iter_mut().for_each(|x| *x *= s),
+            None => time_is_frames = true,
+        }
     }
     let mut meta = meta;
     if meta.y_down.is_none() {
