@@ -5,6 +5,7 @@ use crate::continuation::{
     continue_both_ways, fixed_point_tangent, follow_period_doublings, mark_zero_cost_folds, Branch,
     ContinuationSettings, OrbitProblem, SpecialKind, SpecialPoint,
 };
+use crate::fixed_points::SPEED_MAX;
 use crate::fixed_points::{fixed_points, SearchOptions};
 use crate::orbit::Parameter;
 use crate::AnalysisError;
@@ -39,6 +40,49 @@ impl DiagramSettings {
             max_period: 2,
             seeds: 16,
         }
+    }
+}
+
+impl DiagramSettings {
+    /// Checks every setting, naming the first one out of range: a finite parameter range, speeds
+    /// `0 <= v_min < v_max <= SPEED_MAX`, a period 1, 2, 4, ... up to 64, 1 to 10000 seeds, steps
+    /// `0 < h_init <= h_max`, 10 to 10^7 points a branch. [`bifurcation_diagram`] calls it.
+    pub fn validate(&self) -> Result<(), AnalysisError> {
+        let c = &self.continuation;
+        let invalid = |name, value: f64, allowed| Err(AnalysisError::invalid(name, value, allowed));
+        if !c.p_min.is_finite() {
+            return invalid("p_min", c.p_min, "a finite number");
+        }
+        if !(c.p_max.is_finite() && c.p_max > c.p_min) {
+            return invalid("p_max", c.p_max, "a finite number above p_min");
+        }
+        if !(c.v_min.is_finite() && c.v_min >= 0.0) {
+            return invalid("v_min", c.v_min, "a finite speed >= 0");
+        }
+        if !(c.v_max.is_finite() && c.v_max > c.v_min && c.v_max <= SPEED_MAX) {
+            return invalid(
+                "v_max",
+                c.v_max,
+                &format!("a speed above v_min, at most {SPEED_MAX}"),
+            );
+        }
+        let p = self.max_period;
+        if p == 0 || !p.is_power_of_two() || p > 64 {
+            return invalid("max_period", p as f64, "1, 2, 4, ... up to 64");
+        }
+        if !(1..=10_000).contains(&self.seeds) {
+            return invalid("seeds", self.seeds as f64, "1 to 10000");
+        }
+        if !(c.h_init.is_finite() && c.h_init > 0.0) {
+            return invalid("h_init", c.h_init, "a finite step > 0");
+        }
+        if !(c.h_max.is_finite() && c.h_max >= c.h_init) {
+            return invalid("h_max", c.h_max, "a finite step >= h_init");
+        }
+        if !(10..=10_000_000).contains(&c.max_points) {
+            return invalid("max_points", c.max_points as f64, "10 to 10000000");
+        }
+        Ok(())
     }
 }
 
@@ -155,21 +199,8 @@ pub fn bifurcation_diagram(
     map: &StepMap,
     settings: &DiagramSettings,
 ) -> Result<Diagram, AnalysisError> {
+    settings.validate()?;
     let c = settings.continuation;
-    if c.p_max <= c.p_min || c.p_max.is_nan() || !c.p_min.is_finite() || !c.p_max.is_finite() {
-        return Err(AnalysisError::invalid(
-            "parameter range",
-            c.p_max,
-            "a finite upper end above the lower end",
-        ));
-    }
-    if c.v_max <= c.v_min || !c.v_max.is_finite() || !c.v_min.is_finite() {
-        return Err(AnalysisError::invalid(
-            "v_max",
-            c.v_max,
-            "a finite speed above v_min",
-        ));
-    }
     let param = settings.parameter;
     let base = OrbitProblem {
         map: *map,
@@ -227,4 +258,34 @@ pub fn bifurcation_diagram(
         parameter: param,
         branches,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::DiagramSettings;
+
+    /// Each setting out of range is refused by name (before any continuation), and the defaults
+    /// pass.
+    #[test]
+    fn settings_out_of_range_are_refused_by_name() {
+        type Case = (&'static str, fn(&mut DiagramSettings));
+        let cases: [Case; 9] = [
+            ("p_min", |s| s.continuation.p_min = f64::NAN),
+            ("p_max", |s| s.continuation.p_max = s.continuation.p_min),
+            ("v_min", |s| s.continuation.v_min = -1.0),
+            ("v_max", |s| s.continuation.v_max = 1e300),
+            ("max_period", |s| s.max_period = 3),
+            ("seeds", |s| s.seeds = 0),
+            ("h_init", |s| s.continuation.h_init = f64::NAN),
+            ("h_max", |s| s.continuation.h_max = s.continuation.h_init / 2.0),
+            ("max_points", |s| s.continuation.max_points = usize::MAX),
+        ];
+        for (name, set) in cases {
+            let mut s = DiagramSettings::gamma(1.2, 3.0);
+            set(&mut s);
+            let e = s.validate().unwrap_err().to_string();
+            assert!(e.contains(&format!("invalid {name} = ")), "{name}: {e}");
+        }
+        DiagramSettings::gamma(1.2, 3.0).validate().unwrap();
+    }
 }

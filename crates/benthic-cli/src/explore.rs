@@ -75,7 +75,7 @@ pub fn run(a: &Args) -> Result<()> {
                 dir.join(MODULE).display()
             )));
         }
-        eprintln!("building the explorer: {}", script.display());
+        crate::errln!("building the explorer: {}", script.display());
         let status = std::process::Command::new(&script)
             .status()
             .with_context(|| format!("cannot run {}", script.display()))?;

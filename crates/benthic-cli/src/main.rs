@@ -153,10 +153,9 @@ fn main() -> ExitCode {
     }
 }
 
-/// One line on stderr; a closed stderr is ignored (`eprintln!` would panic on it).
+/// One line on stderr; a closed stderr is ignored (`eprintln!` would panic on it): see [`errln!`].
 fn say(line: &str) {
-    use std::io::Write as _;
-    let _ = writeln!(std::io::stderr().lock(), "{line}");
+    crate::errln!("{line}");
 }
 
 #[cfg(test)]

@@ -24,6 +24,16 @@ macro_rules! out {
     }};
 }
 
+/// Writes a line to stderr; a failed write (a closed or full stderr, `2>/dev/full`) is ignored,
+/// where `eprintln!` would panic: stderr only carries messages, never the results.
+#[macro_export]
+macro_rules! errln {
+    ($($arg:tt)*) => {{
+        use std::io::Write as _;
+        let _ = writeln!(std::io::stderr().lock(), $($arg)*);
+    }};
+}
+
 /// A failed write to stdout, named: the bare system error ("No space left on device") would not
 /// say which file.
 pub fn stdout_error(e: std::io::Error) -> anyhow::Error {
@@ -34,6 +44,16 @@ pub fn stdout_error(e: std::io::Error) -> anyhow::Error {
 pub fn print_json<T: Serialize + ?Sized>(value: &T) -> Result<()> {
     crate::outln!("{}", serde_json::to_string_pretty(value)?);
     Ok(())
+}
+
+/// A number of a text table to `decimals` places, or `-` where it is undefined (the cost of
+/// transport at zero speed, 0/0): the same as the `null` of the JSON output, never `inf`/`NaN`.
+pub fn cell(x: f64, decimals: usize) -> String {
+    if x.is_finite() {
+        format!("{x:.decimals$}")
+    } else {
+        "-".to_string()
+    }
 }
 
 /// Whether an error is a closed stdout (the reader went away).
@@ -47,7 +67,7 @@ pub fn is_broken_pipe(e: &anyhow::Error) -> bool {
 /// Lists written files on stderr (stdout is kept for `--json`).
 pub fn report(written: &Written) {
     for p in &written.0 {
-        eprintln!("wrote {}", p.display());
+        crate::errln!("wrote {}", p.display());
     }
 }
 

@@ -15,7 +15,6 @@ use numpy::ndarray::Array2;
 use numpy::{IntoPyArray, PyArray1};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
-use std::f64::consts::PI;
 
 /// The post-impact speed map `v_i = |cos d_i| (v_{i-1} + gamma)`, `d_i = 2 alpha0 - v_{i-1} -
 /// gamma/2 - pi` (paper eq. 2), with optional fluid drag `kappa` (docs/model.md section 4).
@@ -366,49 +365,14 @@ pub fn bifurcation_diagram<'py>(
 ) -> PyResult<Bound<'py, PyDict>> {
     let map = PyStepMap::new(alpha0, gamma, kappa, sweep, impact)?.inner;
     let param = parse_parameter(parameter)?;
+    // The CLI's ranges (`benthic bifurcation`); kappa, which only Python continues here, up to 1.
+    let task = benthic_tasks::bifurcation::BifurcationSettings::default();
     let (lo, hi) = match param {
-        Parameter::Gamma => (0.0, 1.2),
-        Parameter::Alpha0 => (0.0, PI),
+        Parameter::Gamma => (0.0, task.gamma_max()),
+        Parameter::Alpha0 => (task.alpha0_range()[0], task.alpha0_range()[1]),
         Parameter::Kappa => (0.0, 1.0),
     };
     let (p_min, p_max) = (p_min.unwrap_or(lo), p_max.unwrap_or(hi));
-    for (name, x) in [
-        ("p_min", p_min),
-        ("p_max", p_max),
-        ("v_min", v_min),
-        ("v_max", v_max),
-        ("h_init", h_init),
-        ("h_max", h_max),
-    ] {
-        finite(name, x)?;
-    }
-    if v_min < 0.0 || v_max <= v_min || v_max > MAX_SPEED {
-        return Err(value_err(format!(
-            "invalid speed range [{}, {}]: expected 0 <= v_min < v_max <= {MAX_SPEED}",
-            benthic_model::show(v_min),
-            benthic_model::show(v_max)
-        )));
-    }
-    if !(1..=8).contains(&max_period) {
-        return Err(value_err(format!(
-            "invalid max_period = {max_period}: expected 1 to 8"
-        )));
-    }
-    if !(1..=10_000).contains(&seeds) {
-        return Err(value_err(format!(
-            "invalid seeds = {seeds}: expected 1 to 10000"
-        )));
-    }
-    if !(h_init > 0.0 && h_max >= h_init) {
-        return Err(value_err(format!(
-            "invalid steps h_init = {h_init}, h_max = {h_max}: expected 0 < h_init <= h_max"
-        )));
-    }
-    if !(10..=10_000_000).contains(&max_points) {
-        return Err(value_err(format!(
-            "invalid max_points = {max_points}: expected 10 to 10000000"
-        )));
-    }
     let settings = DiagramSettings {
         parameter: param,
         continuation: ContinuationSettings {

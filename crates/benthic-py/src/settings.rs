@@ -252,7 +252,7 @@ mod tests {
         ]))
         .unwrap();
         assert_eq!(s.map.alpha0, 2.15);
-        assert_eq!(s.gamma_max, 1.0);
+        assert_eq!(s.gamma_max, Some(1.0));
         assert_eq!(s.v_max, BifurcationSettings::default().v_max);
         let e = BifurcationSettings::deserialize(map(vec![("gama", Val::Float(1.0))]))
             .unwrap_err()

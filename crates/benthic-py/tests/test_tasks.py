@@ -71,7 +71,13 @@ def test_settings_are_the_tasks_serde_form():
     # The settings round-trip as keywords; defaults() gives them all.
     again = benthic.bifurcation(**s)
     same(again.to_dict(), d.to_dict())
-    assert benthic.defaults("bifurcation")["gamma_max"] == 1.2
+    # gamma_max and gamma are unset by default: each belongs to one `param` (1.2 with gamma, 0.1
+    # with alpha0), and setting the other one's is refused rather than ignored.
+    defaults = benthic.defaults("bifurcation")
+    assert defaults["gamma_max"] is None and defaults["gamma"] is None
+    assert max(max(b["param"]) for b in benthic.bifurcation().branches) == 1.2
+    with pytest.raises(ValueError, match="invalid gamma-max = 1 with param = alpha0"):
+        benthic.bifurcation(param="alpha0", gamma_max=1.0)
     assert set(benthic.defaults("two-param")) >= {"plane", "grid", "gamma_range"}
     # Every capability with settings has its defaults, nested sections as dicts.
     assert benthic.defaults("train")["episodes"] == 5000

@@ -321,8 +321,9 @@ impl AgentConfig {
                 return bad(n, v, "a learning rate in (0, 1]");
             }
         }
-        if !pos(self.adam_eps) {
-            return bad("adam_eps", self.adam_eps, "a finite number > 0");
+        // Adam divides by `sqrt(v) + eps`: past 1 the step no longer follows the gradient's scale.
+        if !(pos(self.adam_eps) && self.adam_eps <= 1.0) {
+            return bad("adam_eps", self.adam_eps, "a number in (0, 1]");
         }
         for (n, v) in [
             ("beta1", self.beta1),
@@ -340,13 +341,15 @@ impl AgentConfig {
         if !(self.noise_theta.is_finite() && (0.0..=1.0).contains(&self.noise_theta)) {
             return bad("noise_theta", self.noise_theta, "a number in [0, 1]");
         }
-        for (n, v) in [
-            ("noise_sigma", self.noise_sigma),
-            ("weight_decay", self.weight_decay),
-        ] {
-            if !(v.is_finite() && v >= 0.0) {
-                return bad(n, v, "a finite number >= 0");
-            }
+        // The exploration noise is added to actions in [-1, 1] (the paper's study: 0.1 to 0.3): a
+        // scale past 10 only saturates them, and an absurd one (1e308) overflowed to a NaN action.
+        if !(self.noise_sigma.is_finite() && (0.0..=10.0).contains(&self.noise_sigma)) {
+            return bad("noise_sigma", self.noise_sigma, "a number in [0, 10]");
+        }
+        // The L2 factor (MATLAB's default 1e-4) scales the weights in every gradient: past 1 it
+        // outweighs the loss, and an absurd one (1e300) overflowed the weights to NaN mid-run.
+        if !(self.weight_decay.is_finite() && (0.0..=1.0).contains(&self.weight_decay)) {
+            return bad("weight_decay", self.weight_decay, "a number in [0, 1]");
         }
         if self.batch_size == 0 || self.batch_size > 100_000 {
             return bad("batch_size", self.batch_size as f64, "1 to 100000");
@@ -951,4 +954,30 @@ pub(crate) fn actor_step_through_critic(st: &mut AgentState, sc: &mut Scratch, b
         &mut st.actor_opt,
         Some((&mut st.actor_target, tau)),
     );
+}
+
+#[cfg(test)]
+mod tests {
+    use super::AgentConfig;
+
+    /// Absurd agent settings are refused by name before training (they once passed and training
+    /// failed mid-run with a NaN action).
+    #[test]
+    fn absurd_agent_settings_are_refused_by_name() {
+        type Case = (&'static str, fn(&mut AgentConfig));
+        let cases: [Case; 5] = [
+            ("weight_decay = 1e300", |c| c.weight_decay = 1e300),
+            ("noise_sigma = 1.7e308", |c| c.noise_sigma = 1.7e308),
+            ("adam_eps = 1e300", |c| c.adam_eps = 1e300),
+            ("actor_lr = 1e30", |c| c.actor_lr = 1e30),
+            ("tau = 2", |c| c.tau = 2.0),
+        ];
+        for (want, set) in cases {
+            let mut c = AgentConfig::default();
+            set(&mut c);
+            let e = c.validate().unwrap_err().to_string();
+            assert!(e.contains(&format!("invalid {want}")), "{want}: {e}");
+        }
+        AgentConfig::default().validate().unwrap();
+    }
 }

@@ -196,7 +196,12 @@ fn stops_cap_the_swept_angle() {
     // stances put the feet elsewhere, and the capped run may then be the faster one.)
     let capped = Rig::new(c.clone())
         .unwrap()
-        .run_trial(rig.voltage_for_gamma(0.3), Start::Flying { speed: 2.8 }, 10, 5)
+        .run_trial(
+            rig.voltage_for_gamma(0.3),
+            Start::Flying { speed: 2.8 },
+            10,
+            5,
+        )
         .unwrap();
     let mut after_stop = 0;
     for w in capped.stances.windows(2) {

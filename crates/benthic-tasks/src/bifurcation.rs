@@ -1,10 +1,15 @@
 //! One-parameter bifurcation diagrams in gamma (Fig. 3) or alpha0, special points refined.
 
 use crate::map::{MapSettings, GAMMA_MAX, SPEED_MAX};
-use crate::{check_range, input, Result};
+use crate::{check_range, input, show, Result};
 use benthic_analysis::diagram::{bifurcation_diagram, Diagram, DiagramSettings};
 use benthic_analysis::orbit::Parameter;
 use serde::{Deserialize, Serialize};
+
+/// The upper end of the gamma range when `gamma_max` is not given (Fig. 3).
+pub const DEFAULT_GAMMA_MAX: f64 = 1.2;
+/// The fixed torque of an alpha0 continuation when `gamma` is not given.
+pub const DEFAULT_GAMMA: f64 = 0.1;
 
 /// What to continue.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -15,10 +20,12 @@ pub struct BifurcationSettings {
     pub map: MapSettings,
     /// The continuation parameter: `gamma` or `alpha0`.
     pub param: Parameter,
-    /// Upper end of the gamma range (with `param = gamma`).
-    pub gamma_max: f64,
-    /// Fixed torque (with `param = alpha0`).
-    pub gamma: f64,
+    /// Upper end of the gamma range (with `param = gamma`; default [`DEFAULT_GAMMA_MAX`]). Given
+    /// with `param = alpha0`, where it has no effect, it is refused.
+    pub gamma_max: Option<f64>,
+    /// Fixed torque (with `param = alpha0`; default [`DEFAULT_GAMMA`]). Given with
+    /// `param = gamma`, where it has no effect, it is refused.
+    pub gamma: Option<f64>,
     /// Parameter range `[lo, hi]` (with `param = alpha0`; default `[1.65, 3.1]`).
     pub range: Option<[f64; 2]>,
     /// Highest speed followed (3 keeps the walking family; raise it for pirouettes).
@@ -32,8 +39,8 @@ impl Default for BifurcationSettings {
         BifurcationSettings {
             map: MapSettings::default(),
             param: Parameter::Gamma,
-            gamma_max: 1.2,
-            gamma: 0.1,
+            gamma_max: None,
+            gamma: None,
             range: None,
             v_max: 3.0,
             max_period: 2,
@@ -49,9 +56,19 @@ impl BifurcationSettings {
                 alpha0,
                 ..MapSettings::default()
             },
-            gamma_max,
+            gamma_max: Some(gamma_max),
             ..BifurcationSettings::default()
         }
+    }
+
+    /// The upper end of the gamma range continued (with `param = gamma`).
+    pub fn gamma_max(&self) -> f64 {
+        self.gamma_max.unwrap_or(DEFAULT_GAMMA_MAX)
+    }
+
+    /// The fixed torque (with `param = alpha0`).
+    pub fn gamma(&self) -> f64 {
+        self.gamma.unwrap_or(DEFAULT_GAMMA)
     }
 
     /// The alpha0 range continued (with `param = alpha0`).
@@ -71,15 +88,29 @@ impl BifurcationSettings {
         }
         match self.param {
             Parameter::Gamma => {
-                check_range("gamma-max", self.gamma_max, 1e-6, GAMMA_MAX)?;
+                check_range("gamma-max", self.gamma_max(), 1e-6, GAMMA_MAX)?;
                 if let Some([lo, hi]) = self.range {
                     return Err(input(format!(
-                        "invalid range = {lo} {hi} with param = gamma: the range is for param = alpha0 (use gamma-max)"
+                        "invalid range = {} {} with param = gamma: the range is for param = alpha0 (use gamma-max)",
+                        show(lo),
+                        show(hi)
+                    )));
+                }
+                if let Some(g) = self.gamma {
+                    return Err(input(format!(
+                        "invalid gamma = {} with param = gamma: the fixed gamma is for param = alpha0 (use gamma-max for the range of gamma)",
+                        show(g)
                     )));
                 }
             }
             Parameter::Alpha0 => {
-                check_range("gamma", self.gamma, 0.0, GAMMA_MAX)?;
+                if let Some(g) = self.gamma_max {
+                    return Err(input(format!(
+                        "invalid gamma-max = {} with param = alpha0: gamma-max is for param = gamma (use gamma for the fixed torque, range for alpha0)",
+                        show(g)
+                    )));
+                }
+                check_range("gamma", self.gamma(), 0.0, GAMMA_MAX)?;
                 let pi = std::f64::consts::PI;
                 crate::check_interval("range", self.alpha0_range(), 1e-6, pi - 1e-6, 1e-6)?;
             }
@@ -102,11 +133,11 @@ pub fn run(s: &BifurcationSettings) -> Result<Diagram> {
             let [lo, hi] = s.alpha0_range();
             d.continuation.p_min = lo;
             d.continuation.p_max = hi;
-            (s.map.map(s.gamma)?.with_alpha0(lo), d)
+            (s.map.map(s.gamma())?.with_alpha0(lo), d)
         }
         _ => (
             s.map.map(0.0)?,
-            DiagramSettings::gamma(s.gamma_max, s.v_max),
+            DiagramSettings::gamma(s.gamma_max(), s.v_max),
         ),
     };
     settings.max_period = s.max_period;

@@ -3,7 +3,7 @@
 //! section 4). The cusp's `kappa_c` is the model's result; its `Cd` depends on the assumed body.
 
 use crate::map::KAPPA_MAX;
-use crate::{check_range, input, Progress, Result};
+use crate::{check_range, input, show, Progress, Result};
 use benthic_analysis::critical::{critical_drag, Cusp};
 use benthic_analysis::diagram::{bifurcation_diagram, Diagram, DiagramSettings};
 use benthic_model::drag::{
@@ -56,16 +56,58 @@ impl Default for DragSettings {
     }
 }
 
+/// Fluid densities allowed (kg/m^3): a rarefied gas to far denser than mercury (seawater 1025).
+pub const RHO_RANGE: (f64, f64) = (1e-3, 1e5);
+/// Frontal areas allowed (m^2): a micrometre-sized body to a 100 m^2 one (the skate 4e-4).
+pub const AREA_RANGE: (f64, f64) = (1e-12, 1e2);
+/// Body masses allowed (kg): a microgram to 100 t (the skate 0.012).
+pub const MASS_RANGE: (f64, f64) = (1e-9, 1e5);
+/// Leg lengths allowed (m): a micrometre to 100 m (the skate 0.0115).
+pub const LEG_LENGTH_RANGE: (f64, f64) = (1e-6, 1e2);
+/// Drag coefficients allowed, given or derived from a kappa.
+pub const CD_RANGE: (f64, f64) = (0.0, 1e4);
+/// The body's `kappa / Cd = rho A L / (2 m)` allowed (the skate's about 0.2): outside it, any
+/// kappa of the model corresponds to an absurd Cd, or any Cd to an absurd kappa.
+pub const KAPPA_PER_CD_RANGE: (f64, f64) = (1e-6, 1e4);
+
+/// Checks one physical value; the message names it, its range and its unit, in short numbers.
+fn check_physical(name: &str, value: f64, (lo, hi): (f64, f64), unit: &str) -> Result<f64> {
+    if value.is_finite() && value >= lo && value <= hi {
+        Ok(value)
+    } else {
+        Err(input(format!(
+            "invalid {name} = {}: expected a finite number in [{}, {}] ({unit})",
+            show(value),
+            show(lo),
+            show(hi)
+        )))
+    }
+}
+
 impl DragSettings {
-    /// The validated body.
+    /// The validated body: each of rho, area, mass and leg length in its range, and the
+    /// `kappa / Cd` they imply in [`KAPPA_PER_CD_RANGE`].
     pub fn body(&self) -> Result<DragBody> {
-        Ok(DragBody::new(
-            self.rho,
-            0.0,
-            self.area,
-            self.mass,
-            self.leg_length,
-        )?)
+        check_physical("rho", self.rho, RHO_RANGE, "kg/m^3")?;
+        check_physical("area", self.area, AREA_RANGE, "m^2")?;
+        check_physical("mass", self.mass, MASS_RANGE, "kg")?;
+        check_physical("leg-length", self.leg_length, LEG_LENGTH_RANGE, "m")?;
+        let body = DragBody::new(self.rho, 0.0, self.area, self.mass, self.leg_length)?;
+        let per_cd = body.kappa_per_cd();
+        let (lo, hi) = KAPPA_PER_CD_RANGE;
+        if !(per_cd.is_finite() && (lo..=hi).contains(&per_cd)) {
+            return Err(input(format!(
+                "invalid body rho = {}, area = {}, mass = {}, leg-length = {}: its kappa/Cd = rho A L / (2 m) = {}: expected a finite number in [{}, {}]",
+                show(self.rho),
+                show(self.area),
+                show(self.mass),
+                show(self.leg_length),
+                show(per_cd),
+                show(lo),
+                show(hi)
+            )));
+        }
+        Ok(body)
     }
 
     /// Checks every field and returns the `(Cd, kappa)` pairs, each checked as the user gave it.
@@ -78,14 +120,17 @@ impl DragSettings {
             Some(ks) => ks
                 .iter()
                 .map(|&k| {
-                    check_range("kappa", k, 0.0, KAPPA_MAX).map(|k| (body.cd_for_kappa(k), k))
+                    check_range("kappa", k, 0.0, KAPPA_MAX)?;
+                    let cd = body.cd_for_kappa(k);
+                    check_derived_cd(&format!("kappa = {}", show(k)), cd)?;
+                    Ok((cd, k))
                 })
                 .collect::<Result<_>>()?,
             None => self
                 .cd
                 .iter()
                 .map(|&cd| {
-                    check_range("cd", cd, 0.0, 1e4)?;
+                    check_physical("cd", cd, CD_RANGE, "dimensionless")?;
                     let k = body.with_cd(cd).kappa();
                     check_range("kappa (from cd)", k, 0.0, KAPPA_MAX)?;
                     Ok((cd, k))
@@ -99,6 +144,21 @@ impl DragSettings {
             )));
         }
         Ok(pairs)
+    }
+}
+
+/// Checks a Cd derived from `what` (a kappa, the cusp's kappa_c) for the body.
+fn check_derived_cd(what: &str, cd: f64) -> Result<f64> {
+    let (lo, hi) = CD_RANGE;
+    if cd.is_finite() && cd >= lo && cd <= hi {
+        Ok(cd)
+    } else {
+        Err(input(format!(
+            "invalid {what} for this body: it gives Cd = {}: expected a Cd in [{}, {}] (change the kappa or the body's rho, area, mass, leg-length)",
+            show(cd),
+            show(lo),
+            show(hi)
+        )))
     }
 }
 
@@ -153,6 +213,12 @@ pub fn critical(s: &DragSettings) -> Result<CriticalDrag> {
         .find(|(m, _)| *m == s.sweep)
         .cloned()
         .ok_or_else(|| input(format!("invalid sweep = {}", s.sweep)))?;
+    for (m, cusp) in &by_sweep {
+        check_derived_cd(
+            &format!("critical kappa_c = {} ({m} sweep)", show(cusp.kappa)),
+            body.cd_for_kappa(cusp.kappa),
+        )?;
+    }
     Ok(CriticalDrag {
         alpha0: s.alpha0,
         body,

@@ -63,6 +63,7 @@ impl TryFrom<&Args> for BasinsSettings {
 /// Runs the subcommand.
 pub fn run(a: &Args) -> Result<()> {
     let r = task::run(&BasinsSettings::try_from(a)?)?;
+    super::output_folder(&a.out)?;
     let w = benthic_report::basins::write_outputs(&r, &a.out)?;
     if a.json {
         let mut j = benthic_report::basins::summary_json(&r);

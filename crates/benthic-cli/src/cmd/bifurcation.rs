@@ -19,12 +19,12 @@ pub struct Args {
     /// Continuation parameter: gamma or alpha0.
     #[arg(long, default_value_t = Parameter::Gamma)]
     pub param: Parameter,
-    /// Upper end of the gamma range (with --param gamma).
-    #[arg(long, default_value_t = 1.2)]
-    pub gamma_max: f64,
-    /// Fixed torque (with --param alpha0).
-    #[arg(long, default_value_t = 0.1)]
-    pub gamma: f64,
+    /// Upper end of the gamma range (with --param gamma; default 1.2).
+    #[arg(long)]
+    pub gamma_max: Option<f64>,
+    /// Fixed torque (with --param alpha0; default 0.1).
+    #[arg(long)]
+    pub gamma: Option<f64>,
     /// Parameter range LO HI (with --param alpha0; default 1.65 3.1).
     #[arg(long, num_args = 2, value_names = ["LO", "HI"])]
     pub range: Option<Vec<f64>>,
@@ -62,6 +62,7 @@ impl TryFrom<&Args> for BifurcationSettings {
 /// Runs the subcommand.
 pub fn run(a: &Args) -> Result<()> {
     let d = task::run(&BifurcationSettings::try_from(a)?)?;
+    super::output_folder(&a.out)?;
     let written = benthic_report::bifurcation::write(&d, &a.out, a.v_max)?;
     if a.json {
         return print_json(&benthic_report::bifurcation::summary_json(&d, &written));

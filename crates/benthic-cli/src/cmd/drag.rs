@@ -5,6 +5,7 @@
 use crate::output::{print_json, report, Bar};
 use anyhow::Result;
 use benthic_model::drag::{SEAWATER_DENSITY, SKATE_FRONTAL_AREA, SKATE_LEG_LENGTH, SKATE_MASS};
+use benthic_model::show;
 use benthic_model::stance::SweepModel;
 use benthic_report::drag::{case_row, critical_json, PAPER_CRITICAL_CD};
 use benthic_tasks::drag::{self as task, DragSettings};
@@ -84,11 +85,22 @@ impl TryFrom<&Args> for DragSettings {
     }
 }
 
+/// A derived number to 6 decimals where that shows it (as before), else in the short form: a tiny
+/// or huge `kappa/Cd` is not printed as `0.000000` or 300 digits.
+fn show6(x: f64) -> String {
+    if x.is_finite() && (1e-4..1e6).contains(&x.abs()) {
+        format!("{x:.6}")
+    } else {
+        show(x)
+    }
+}
+
 /// Runs the subcommand.
 pub fn run(a: &Args) -> Result<()> {
     let s = DragSettings::try_from(a)?;
     if a.critical {
         let c = task::critical(&s)?;
+        super::output_folder(&a.out)?;
         let w = benthic_report::drag::write_critical(&c, &a.out)?;
         if a.json {
             return print_json(&critical_json(&c));
@@ -97,16 +109,18 @@ pub fn run(a: &Args) -> Result<()> {
         let body = &c.body;
         crate::outln!(
             "critical drag ({sweep} sweep, alpha0 = {}): kappa_c = {:.12}  (cusp at gamma = {:.10}, v = {:.10})",
-            a.alpha0, k.kappa, k.gamma, k.v
+            show(a.alpha0), k.kappa, k.gamma, k.v
         );
         crate::outln!(
-            "for the body rho = {} kg/m^3, A = {} m^2, m = {} kg, L = {} m (kappa/Cd = {:.6}): Cd_c = {:.6} (paper: ~{PAPER_CRITICAL_CD})",
-            body.fluid_density, body.frontal_area, body.mass, body.leg_length, body.kappa_per_cd(), body.cd_for_kappa(k.kappa)
+            "for the body rho = {} kg/m^3, A = {} m^2, m = {} kg, L = {} m (kappa/Cd = {}): Cd_c = {} (paper: ~{PAPER_CRITICAL_CD})",
+            show(body.fluid_density), show(body.frontal_area), show(body.mass), show(body.leg_length),
+            show6(body.kappa_per_cd()), show6(body.cd_for_kappa(k.kappa))
         );
         report(&w);
         return Ok(());
     }
     let r = task::run_with(&s, &Bar::new("drag"))?;
+    super::output_folder(&a.out)?;
     let w = benthic_report::drag::write_outputs(&r, &a.out)?;
     if a.json {
         let mut v = benthic_report::drag::summary_json(&r);
@@ -114,7 +128,7 @@ pub fn run(a: &Args) -> Result<()> {
         return print_json(&v);
     }
     let body = &r.critical.body;
-    crate::outln!("body: kappa = {:.6} x Cd", body.kappa_per_cd());
+    crate::outln!("body: kappa = {} x Cd", show6(body.kappa_per_cd()));
     crate::outln!(
         "{:>8} {:>10} {:>14} {:>14} {:>14}",
         "Cd",

@@ -72,7 +72,7 @@ pub fn run(a: &Args) -> Result<()> {
         );
         for f in fps {
             crate::outln!(
-                "{:>16.12} {:>12.6} {:>9} {:>7} {:>5} {:>10.4}",
+                "{:>16.12} {:>12.6} {:>9} {:>7} {:>5} {:>10}",
                 f.v,
                 f.multiplier,
                 format!("{:?}", f.stability).to_lowercase(),
@@ -82,7 +82,7 @@ pub fn run(a: &Args) -> Result<()> {
                 } else {
                     "simple"
                 },
-                f.cost_of_transport
+                crate::output::cell(f.cost_of_transport, 4)
             );
         }
         Ok(())

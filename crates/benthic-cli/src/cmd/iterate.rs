@@ -61,14 +61,14 @@ pub fn run(a: &Args) -> Result<()> {
         );
         for r in records {
             crate::outln!(
-                "{:>5} {:>14.10} {:>14.10} {:>14.10} {:>12.6} {:>12.6} {:>10.4}",
+                "{:>5} {:>14.10} {:>14.10} {:>14.10} {:>12.6} {:>12.6} {:>10}",
                 r.index,
                 r.v_start,
                 r.v_pre,
                 r.v_post,
                 r.impact_loss,
                 r.torque_work,
-                r.cost_of_transport
+                crate::output::cell(r.cost_of_transport, 4)
             );
         }
         Ok(())

@@ -46,14 +46,27 @@ pub fn is_interrupted(e: &anyhow::Error) -> bool {
     })
 }
 
-/// Whether an error is the user's input (exit code 2) rather than a failure (exit code 1).
+/// Makes the output folder `out` the user named; one that cannot be made (a file in its place, a
+/// parent that cannot hold folders such as `/proc`) is their input (exit code 2). A file that
+/// cannot be written in it afterwards (a full disk) is a failure (exit code 1).
+pub fn output_folder(out: &std::path::Path) -> anyhow::Result<()> {
+    std::fs::create_dir_all(out).map_err(|e| {
+        input_error(format!(
+            "cannot make the output folder {}: {e}: expected a folder that can be created",
+            out.display()
+        ))
+    })
+}
+
+/// Whether an error is the user's input (exit code 2) rather than a failure (exit code 1). A
+/// failed write of an output file ([`benthic_io::IoError`]) is a failure: the output folder
+/// itself is checked first, by [`output_folder`].
 pub fn is_input_error(e: &anyhow::Error) -> bool {
     e.chain().any(|c| {
         c.downcast_ref::<benthic_tasks::TaskError>()
             .is_some_and(|t| t.is_input())
             || c.downcast_ref::<benthic_report::ReportError>()
-                .is_some_and(|t| t.is_input())
-            || c.is::<benthic_io::IoError>()
+                .is_some_and(|t| t.is_input() && !matches!(t, benthic_report::ReportError::Io(_)))
             || c.downcast_ref::<benthic_rl::study::SweepError>()
                 .is_some_and(|e| !matches!(e, benthic_rl::study::SweepError::Io(_)))
             || c.is::<InputError>()

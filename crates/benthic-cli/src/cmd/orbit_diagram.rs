@@ -66,6 +66,7 @@ pub fn run(a: &Args) -> Result<()> {
         &OrbitDiagramSettings::try_from(a)?,
         &Bar::new("orbit-diagram"),
     )?;
+    super::output_folder(&a.out)?;
     let w = benthic_report::orbit_diagram::write_outputs(&r, &a.out)?;
     if a.json {
         let mut j = benthic_report::orbit_diagram::summary_json(&r);

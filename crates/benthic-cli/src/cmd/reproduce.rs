@@ -62,9 +62,10 @@ pub fn run(a: &Args) -> Result<()> {
         }
         return Ok(());
     }
+    super::output_folder(&a.out)?;
     let r = task::run(&s, &Bar::new("reproduce"))?;
     for i in &r.index {
-        eprintln!("wrote {}", i.display());
+        crate::errln!("wrote {}", i.display());
     }
     Ok(())
 }

@@ -67,6 +67,7 @@ pub fn run(a: &Args) -> Result<()> {
     let c = config_of(a)?;
     let r = task::run_with(&c, &Bar::new("robot"))?;
     let e = &r.experiment;
+    super::output_folder(&a.out)?;
     let w = benthic_report::robot::write_outputs(&r, &a.out)?;
     if a.json {
         let mut v = benthic_report::robot::summary_json(e);

@@ -65,7 +65,7 @@ impl TryFrom<&Args> for RolloutSettings {
         };
         let commands = parse_actions(&path.display().to_string(), &read("actions", path)?)?;
         if commands.len() > env.max_steps {
-            eprintln!(
+            crate::errln!(
                 "note: {} actions, the episode ends after max_steps = {}",
                 commands.len(),
                 env.max_steps

@@ -90,6 +90,7 @@ impl TryFrom<&Args> for SimulateSettings {
 /// Runs the subcommand.
 pub fn run(a: &Args) -> Result<()> {
     let sim = task::run(&SimulateSettings::try_from(a)?)?;
+    super::output_folder(&a.out)?;
     let written = benthic_report::simulate::write_outputs(&sim, &a.out, !a.no_gif)?;
     if a.json {
         let mut v = benthic_report::simulate::summary_json(&sim);

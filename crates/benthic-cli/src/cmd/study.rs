@@ -130,7 +130,7 @@ pub fn run(a: &Args) -> Result<()> {
         let r = task::merge(&m.dirs, &m.out)?;
         let w = benthic_report::study::write_outputs(&r)?;
         report(&w);
-        eprintln!(
+        crate::errln!(
             "merged {} directories: {} of {} runs",
             m.dirs.len(),
             r.report.finished,
@@ -158,7 +158,7 @@ pub fn run(a: &Args) -> Result<()> {
     let sweep = task::open(&out, start)?;
     if !sources.is_empty() {
         let n = task::reuse(&sweep, &sources)?;
-        eprintln!(
+        crate::errln!(
             "took {n} finished run{} from {}",
             if n == 1 { "" } else { "s" },
             a.reuse
@@ -170,7 +170,7 @@ pub fn run(a: &Args) -> Result<()> {
     }
     let state = task::shard_state(&sweep, shard);
     if state.finished > 0 || state.resumed > 0 {
-        eprintln!(
+        crate::errln!(
             "{} runs already finished, {} resume from checkpoints, {} to start",
             state.finished,
             state.resumed,
@@ -199,7 +199,7 @@ pub fn run(a: &Args) -> Result<()> {
         Event::Started { .. } => {}
     })?;
     pb.finish_and_clear();
-    eprintln!(
+    crate::errln!(
         "{} runs of {} ({planned} planned, shard {shard}) in {:.1} s on {threads} thread{}",
         r.runs_done,
         study.name(),
@@ -209,9 +209,10 @@ pub fn run(a: &Args) -> Result<()> {
     let w = benthic_report::study::write_outputs(&r)?;
     report(&w);
     if !r.report.complete {
-        eprintln!(
+        crate::errln!(
             "{} of {} runs finished: merge the other shards with `benthic study merge`",
-            r.report.finished, r.report.planned
+            r.report.finished,
+            r.report.planned
         );
     }
     if a.json {

@@ -100,7 +100,7 @@ pub fn run(a: &Args) -> Result<()> {
         ));
     })?;
     pb.finish_and_clear();
-    eprintln!(
+    crate::errln!(
         "{} episodes, {} env steps in {:.1} s ({:.0} steps/s with one update each)",
         r.trainer.episode,
         r.env_steps,
@@ -113,6 +113,6 @@ pub fn run(a: &Args) -> Result<()> {
         return print_json(&summary);
     }
     report(&w);
-    eprintln!("{}", serde_json::to_string_pretty(&summary)?);
+    crate::errln!("{}", serde_json::to_string_pretty(&summary)?);
     Ok(())
 }

@@ -76,6 +76,7 @@ impl TryFrom<&Args> for TwoParamSettings {
 /// Runs the subcommand.
 pub fn run(a: &Args) -> Result<()> {
     let t = task::run_with(&TwoParamSettings::try_from(a)?, &Bar::new("two-param"))?;
+    super::output_folder(&a.out)?;
     let w = benthic_report::two_param::write_outputs(&t, &a.out)?;
     if a.json {
         let mut v = benthic_report::two_param::summary_json(&t);
