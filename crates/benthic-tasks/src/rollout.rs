@@ -151,3 +151,25 @@ pub fn run(s: &RolloutSettings) -> Result<RolloutResult> {
         truncated,
     })
 }
+
+/// The bifurcation diagram an episode's steps are drawn on (the explorer's policy view): Fig. 3's
+/// diagram at the episode's median placement angle, its gamma axis wide enough for every torque
+/// the episode applied (at least Fig. 3's, at most the tasks' `GAMMA_MAX`). Returns the angle and
+/// the diagram.
+pub fn episode_diagram(r: &RolloutResult) -> Result<(f64, benthic_analysis::diagram::Diagram)> {
+    use crate::bifurcation::{BifurcationSettings, DEFAULT_GAMMA_MAX};
+    let mut alphas: Vec<f64> = r.rows.iter().map(|s| s.alpha0).collect();
+    if alphas.is_empty() {
+        return Err(input("the episode has no step"));
+    }
+    alphas.sort_by(f64::total_cmp);
+    let alpha0 = alphas[alphas.len() / 2];
+    let gamma_max = r
+        .rows
+        .iter()
+        .map(|s| s.gamma)
+        .fold(DEFAULT_GAMMA_MAX, f64::max)
+        .min(crate::map::GAMMA_MAX);
+    let d = crate::bifurcation::run(&BifurcationSettings::fig3(alpha0, gamma_max))?;
+    Ok((alpha0, d))
+}

@@ -244,14 +244,15 @@ pub fn run_with(a: &TwoParamSettings, progress: &dyn Progress) -> Result<TwoPara
         a.max_period,
     )?;
     progress.update(1, 2, "regime map");
-    let xs = linspace(a.gamma_range[0], a.gamma_range[1], a.grid[0]);
-    let ys = linspace(r[0], r[1], a.grid[1]);
-    let settings = RegimeSettings {
-        v_range: (0.0, a.v_max),
-        v0: a.v0,
-        ..Default::default()
-    };
-    let cells = regime_map(&base, Parameter::Gamma, &xs, second, &ys, &settings);
+    let (xs, ys) = grid_axes(a, a.grid);
+    let cells = regime_map(
+        &base,
+        Parameter::Gamma,
+        &xs,
+        second,
+        &ys,
+        &regime_settings(a),
+    );
     progress.update(2, 2, "done");
     Ok(TwoParam {
         map: base,
@@ -263,8 +264,132 @@ pub fn run_with(a: &TwoParamSettings, progress: &dyn Progress) -> Result<TwoPara
     })
 }
 
+/// The regime grid's axes: gamma across, the second parameter down.
+fn grid_axes(a: &TwoParamSettings, [nx, ny]: [usize; 2]) -> (Vec<f64>, Vec<f64>) {
+    let r = a.second_range();
+    (
+        linspace(a.gamma_range[0], a.gamma_range[1], nx),
+        linspace(r[0], r[1], ny),
+    )
+}
+
+/// How each regime cell is computed.
+fn regime_settings(a: &TwoParamSettings) -> RegimeSettings {
+    RegimeSettings {
+        v_range: (0.0, a.v_max),
+        v0: a.v0,
+        ..Default::default()
+    }
+}
+
+/// A result's regime map recomputed on another grid one row at a time, its curves kept: what an
+/// interactive front end shows while it refines (the browser explorer). Its cells are those
+/// [`run`] computes for that grid, bit for bit.
+pub struct Refinement {
+    settings: TwoParamSettings,
+    next: TwoParam,
+}
+
+impl Refinement {
+    /// Starts recomputing `done`'s regime map (made by [`run`] with `settings`) on `grid`.
+    pub fn new(settings: &TwoParamSettings, done: &TwoParam, grid: [usize; 2]) -> Result<Self> {
+        let settings = TwoParamSettings {
+            grid,
+            ..settings.clone()
+        };
+        settings.validate()?;
+        let (xs, ys) = grid_axes(&settings, grid);
+        Ok(Refinement {
+            next: TwoParam {
+                map: done.map,
+                second: done.second,
+                curves: done.curves.clone(),
+                cells: Vec::with_capacity(xs.len() * ys.len()),
+                xs,
+                ys,
+            },
+            settings,
+        })
+    }
+
+    /// Computes the next row of cells; returns the fraction of the rows done (1 when finished).
+    pub fn next_row(&mut self) -> f64 {
+        let n = self.next.xs.len();
+        let row = self.next.cells.len() / n;
+        if let Some(&y) = self.next.ys.get(row) {
+            let t = &mut self.next;
+            t.cells.extend(regime_map(
+                &t.map,
+                Parameter::Gamma,
+                &t.xs,
+                t.second,
+                &[y],
+                &regime_settings(&self.settings),
+            ));
+        }
+        self.fraction()
+    }
+
+    /// The fraction of the rows done.
+    pub fn fraction(&self) -> f64 {
+        self.next.cells.len() as f64 / (self.next.xs.len() * self.next.ys.len()) as f64
+    }
+
+    /// Whether every row is done.
+    pub fn is_finished(&self) -> bool {
+        self.next.cells.len() == self.next.xs.len() * self.next.ys.len()
+    }
+
+    /// The refined result; an error if a row is not done yet.
+    pub fn into_result(self) -> Result<TwoParam> {
+        if self.is_finished() {
+            Ok(self.next)
+        } else {
+            Err(crate::TaskError::Failed(format!(
+                "the refinement has {} of {} rows",
+                self.next.cells.len() / self.next.xs.len(),
+                self.next.ys.len()
+            )))
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
+    use super::*;
+
+    /// A coarse result refined row by row has the cells `run` computes on the finer grid.
+    #[test]
+    fn a_refinement_gives_the_cells_of_a_direct_run() {
+        let coarse = TwoParamSettings {
+            grid: [4, 3],
+            ..TwoParamSettings::default()
+        };
+        let done = run(&coarse).unwrap();
+        let mut r = Refinement::new(&coarse, &done, [7, 5]).unwrap();
+        r.next_row();
+        let e = Refinement::new(&coarse, &done, [7, 5]).unwrap().into_result();
+        assert!(e.err().unwrap().to_string().contains("0 of 5 rows"));
+        let mut fractions = vec![r.fraction()];
+        while !r.is_finished() {
+            fractions.push(r.next_row());
+        }
+        let refined = r.into_result().unwrap();
+        assert_eq!(fractions, vec![0.2, 0.4, 0.6, 0.8, 1.0]);
+        let direct = run(&TwoParamSettings {
+            grid: [7, 5],
+            ..coarse.clone()
+        })
+        .unwrap();
+        assert_eq!(refined.xs, direct.xs);
+        assert_eq!(refined.ys, direct.ys);
+        assert_eq!(refined.cells, direct.cells);
+        assert_eq!(refined.curves.len(), direct.curves.len());
+        // A grid out of range is refused by name.
+        let e = Refinement::new(&coarse, &done, [1, 5]).err().unwrap();
+        assert!(e.to_string().contains("grid NX"), "{e}");
+    }
+
     #[test]
     fn plane_names_round_trip() {
         benthic_model::assert_names_round_trip!(super::Plane, "plane");

@@ -12,8 +12,6 @@
 pub mod state;
 
 use benthic_analysis::diagram::Diagram;
-use benthic_analysis::orbit::Parameter;
-use benthic_analysis::regime::{regime_map, RegimeSettings};
 use benthic_analysis::Stability;
 use benthic_figures::bifurcation::DiagramFigure;
 use benthic_figures::cobweb::CobwebFigure;
@@ -50,7 +48,7 @@ fn err(e: impl std::fmt::Display) -> String {
 struct RegimeJob {
     settings: TwoParamSettings,
     done: Option<TwoParam>,
-    next: Option<(usize, TwoParam)>,
+    next: Option<two_param::Refinement>,
 }
 
 /// The explorer's state and the results it keeps between redraws.
@@ -227,14 +225,14 @@ impl Explorer {
         Ok((BasinsResultFigure(r), info))
     }
 
-    /// Starts the regime map of the (gamma, alpha0) plane at the current drag and sweep model.
+    /// Starts the regime map of the (gamma, alpha0) plane at the current drag and sweep model
+    /// (its seed line is the current alpha0, which `two_param::run` keeps within the plane).
     pub fn regime_start(&mut self) -> Result<()> {
-        let [nx, ny] = REGIME_GRIDS[0];
         let settings = TwoParamSettings {
-            alpha0: self.state.alpha0.clamp(1.8, 2.7),
+            alpha0: self.state.alpha0,
             kappa: self.state.kappa,
             sweep: self.state.sweep,
-            grid: [nx, ny],
+            grid: REGIME_GRIDS[0],
             ..TwoParamSettings::default()
         };
         settings.validate().map_err(err)?;
@@ -269,42 +267,18 @@ impl Explorer {
         if level + 1 >= REGIME_GRIDS.len() {
             return Ok(1.0);
         }
-        let [nx, ny] = REGIME_GRIDS[level + 1];
-        let s = &job.settings;
-        let (row, next) = job.next.get_or_insert_with(|| {
-            let r = s.second_range();
-            (
-                0,
-                TwoParam {
-                    map: done.map,
-                    second: done.second,
-                    curves: done.curves.clone(),
-                    xs: benthic_analysis::grid::linspace(s.gamma_range[0], s.gamma_range[1], nx),
-                    ys: benthic_analysis::grid::linspace(r[0], r[1], ny),
-                    cells: Vec::with_capacity(nx * ny),
-                },
-            )
-        });
-        // The cells exactly as `two_param::run` computes them, one row at a time.
-        let cell_settings = RegimeSettings {
-            v_range: (0.0, s.v_max),
-            v0: s.v0,
-            ..Default::default()
+        let mut refinement = match job.next.take() {
+            Some(r) => r,
+            None => {
+                two_param::Refinement::new(&job.settings, done, REGIME_GRIDS[level + 1])
+                    .map_err(err)?
+            }
         };
-        let y = next.ys[*row];
-        next.cells.extend(regime_map(
-            &next.map,
-            Parameter::Gamma,
-            &next.xs,
-            next.second,
-            &[y],
-            &cell_settings,
-        ));
-        *row += 1;
-        let frac = (level + 1) as f64 + *row as f64 / ny as f64;
-        if *row == ny {
-            let (_, t) = job.next.take().expect("set above");
-            job.done = Some(t);
+        let frac = (level + 1) as f64 + refinement.next_row();
+        if refinement.is_finished() {
+            job.done = Some(refinement.into_result().map_err(err)?);
+        } else {
+            job.next = Some(refinement);
         }
         Ok(progress(frac))
     }
@@ -323,19 +297,7 @@ impl Explorer {
     pub fn load_policy(&mut self, name: &str, text: &str) -> Result<Value> {
         let policy = rollout::parse_policy(name, text).map_err(err)?;
         let r = rollout::run(&RolloutSettings::Policy(policy)).map_err(err)?;
-        // The diagram at the episode's median placement angle, its steps drawn on it.
-        let mut alphas: Vec<f64> = r.rows.iter().map(|s| s.alpha0).collect();
-        alphas.sort_by(f64::total_cmp);
-        let alpha0 = alphas[alphas.len() / 2];
-        let gmax = r.rows.iter().map(|s| s.gamma).fold(GAMMA_MAX, f64::max);
-        let s = BifurcationSettings {
-            map: benthic_tasks::map::MapSettings {
-                alpha0,
-                ..Default::default()
-            },
-            ..BifurcationSettings::fig3(alpha0, gmax.min(benthic_tasks::map::GAMMA_MAX))
-        };
-        let d = bifurcation::run(&s).map_err(err)?;
+        let (alpha0, d) = rollout::episode_diagram(&r).map_err(err)?;
         let out = json!({
             "steps": r.rows,
             "total_reward": r.total_reward,
