@@ -42,7 +42,8 @@ fn content_type(path: &Path) -> &'static str {
     }
 }
 
-/// The file a request path names under `root`, or None for anything that leaves it.
+/// The file a request path names under `root`, or None for anything that leaves it: a `..`, or
+/// a symbolic link that points out of `root` (only files whose real path is inside are served).
 fn resolve(root: &Path, url: &str) -> Option<PathBuf> {
     let path = url.split(['?', '#']).next().unwrap_or("/");
     let rel = Path::new(path.trim_start_matches('/'));
@@ -50,11 +51,13 @@ fn resolve(root: &Path, url: &str) -> Option<PathBuf> {
         return None;
     }
     let file = root.join(rel);
-    Some(if file.is_dir() {
+    let file = if file.is_dir() {
         file.join("index.html")
     } else {
         file
-    })
+    };
+    let real = file.canonicalize().ok()?;
+    real.starts_with(root.canonicalize().ok()?).then_some(real)
 }
 
 /// `benthic explore`.
@@ -116,14 +119,30 @@ mod tests {
     #[test]
     fn requests_stay_inside_the_page_directory() {
         let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../web");
+        let real = root.canonicalize().unwrap();
         assert_eq!(
             resolve(&root, "/?alpha0=2.25").unwrap(),
-            root.join("index.html")
+            real.join("index.html")
         );
-        assert_eq!(resolve(&root, "/app.js#x").unwrap(), root.join("app.js"));
-        for bad in ["/../Cargo.toml", "/pkg/../../x", "/./app.js"] {
+        assert_eq!(resolve(&root, "/app.js#x").unwrap(), real.join("app.js"));
+        for bad in [
+            "/../Cargo.toml",
+            "/pkg/../../x",
+            "/./app.js",
+            "/no-such-file",
+        ] {
             assert!(resolve(&root, bad).is_none(), "{bad}");
         }
+        // A symbolic link out of the served folder is not followed; one inside it is.
+        let dir = tempfile::tempdir().unwrap();
+        std::fs::write(dir.path().join("index.html"), "page").unwrap();
+        let outside = tempfile::tempdir().unwrap();
+        std::fs::write(outside.path().join("secret"), "key").unwrap();
+        std::os::unix::fs::symlink(outside.path().join("secret"), dir.path().join("leak")).unwrap();
+        std::os::unix::fs::symlink(dir.path().join("index.html"), dir.path().join("alias"))
+            .unwrap();
+        assert!(resolve(dir.path(), "/leak").is_none());
+        assert!(resolve(dir.path(), "/alias").is_some());
         assert_eq!(content_type(Path::new("a.wasm")), "application/wasm");
     }
 }
