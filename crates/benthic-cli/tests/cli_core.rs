@@ -174,6 +174,13 @@ fn bad_input_exits_2_with_one_line() {
         &["bifurcation", "--max-period", "3", "--out", "/tmp/never"],
         "max-period = 3",
     );
+    // The diagrams' drags and ranges do not apply to --critical: refused, not ignored.
+    for extra in [["--cd", "0.5"], ["--kappa", "0.1"], ["--gamma-max", "1"]] {
+        bad(
+            &["drag", "--critical", extra[0], extra[1]],
+            "the argument '--critical' cannot be used with",
+        );
+    }
     bad(&["fixed-points", "--gamma", "abc"], "invalid value 'abc'");
     bad(
         &["fixed-points", "--gamma", "0.1", "--frobnicate"],

@@ -54,8 +54,9 @@ pub struct Args {
     /// Highest speed of the diagrams.
     #[arg(long, default_value_t = 3.0)]
     pub v_max: f64,
-    /// Only locate the critical drag (the cusp) and print it.
-    #[arg(long)]
+    /// Only locate the critical drag (the cusp) and print it (the diagrams' drags and ranges do
+    /// not apply, and giving them is refused).
+    #[arg(long, conflicts_with_all = ["cd", "kappa", "gamma_max", "v_max"])]
     pub critical: bool,
     /// Output folder.
     #[arg(long, default_value = "out/drag")]
