@@ -111,9 +111,24 @@ pub fn kwargs_val(kwargs: Option<&Bound<'_, PyDict>>) -> PyResult<Val> {
     }
 }
 
-/// Deserializes a value into `T`; `what` names the settings in the message.
+/// Deserializes a value into `T`; `what` names the settings in the message, and the setting
+/// whose value has the wrong type is named by its path (`train: agent.actor_lr: invalid type:
+/// string "x", expected f64`).
 pub fn from_val<T: DeserializeOwned>(what: &str, v: Val) -> PyResult<T> {
-    T::deserialize(v).map_err(|e| value_err(format!("{what}: {e}")))
+    deserialize_named(what, v).map_err(value_err)
+}
+
+/// [`from_val`]'s deserialization and message, apart from Python.
+fn deserialize_named<T: DeserializeOwned>(what: &str, v: Val) -> Result<T, String> {
+    serde_path_to_error::deserialize(v).map_err(|e| {
+        let path = e.path().to_string();
+        let e = e.into_inner();
+        if path == "." || path.is_empty() {
+            format!("{what}: {e}")
+        } else {
+            format!("{what}: {path}: {e}")
+        }
+    })
 }
 
 /// The settings `T` from Python keywords (see the module documentation).
@@ -254,6 +269,16 @@ mod tests {
         assert_eq!(s.map.alpha0, 2.15);
         assert_eq!(s.gamma_max, Some(1.0));
         assert_eq!(s.v_max, BifurcationSettings::default().v_max);
+        // A value of the wrong type is named by its path.
+        let e = deserialize_named::<BifurcationSettings>(
+            "bifurcation",
+            map(vec![("v_max", Val::Str("x".into()))]),
+        )
+        .unwrap_err();
+        assert!(
+            e.contains("bifurcation: v_max: invalid type: string \"x\""),
+            "{e}"
+        );
         let e = BifurcationSettings::deserialize(map(vec![("gama", Val::Float(1.0))]))
             .unwrap_err()
             .to_string();

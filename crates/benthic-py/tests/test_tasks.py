@@ -321,3 +321,12 @@ def test_result_access():
     with pytest.raises(KeyError):
         sim["nothing"]
     assert "simulate" in repr(sim)
+
+
+def test_a_value_of_the_wrong_type_is_named_by_its_path(tmp_path):
+    with pytest.raises(ValueError, match=r'^train: agent\.actor_lr: invalid type: string "x", expected f64'):
+        benthic.train(str(tmp_path / "t"), agent={"actor_lr": "x"})
+    with pytest.raises(ValueError, match=r"^train: episodes: invalid type: boolean `true`"):
+        benthic.train(str(tmp_path / "t"), episodes=True)
+    with pytest.raises(ValueError, match=r"^bifurcation: v_max: invalid type: string"):
+        benthic.bifurcation(v_max="3")
