@@ -255,6 +255,7 @@ pub fn synthetic_tracks(folder: PathBuf) -> PyResult<Vec<PathBuf>> {
 /// Keywords: the train settings (`seed`, `episodes`, `checkpoint_every`, `average_window`,
 /// `eval_every` and the sections `env`, `agent`, `gait` as dicts: the serde form of the train
 /// TOML), or `config` (a path to that TOML; `seed` and `episodes` still override it);
+/// `algorithm="ddpg" | "td3" | "sac"` overrides the agent's, as `benthic train --algorithm` does;
 /// `resume=True` continues from `out/checkpoint.bin` (only `episodes` may extend it).
 /// `progress(episode, total, stats)` is called after every episode with the GIL held (`stats`:
 /// `reward`, `average`, `gait`, `steps_per_second`); the training itself runs without the GIL.
@@ -289,13 +290,15 @@ pub fn train(
             t::train::Start::Resume(episodes),
         )
     } else {
-        let s = match config {
+        // `benthic train --algorithm`: overrides the agent's (the file's or the keywords').
+        let algorithm = take(&mut m, "algorithm");
+        let mut s = match config {
             Some(p) => {
                 let seed = take(&mut m, "seed");
                 let episodes = take(&mut m, "episodes");
                 if !m.is_empty() {
                     return Err(value_err(
-                        "train: give config (a TOML file) or the settings as keywords, not both (seed and episodes may override the file)",
+                        "train: give config (a TOML file) or the settings as keywords, not both (seed, episodes and algorithm may override the file)",
                     ));
                 }
                 let mut s: t::train::TrainSettings = t::from_toml(
@@ -313,6 +316,9 @@ pub fn train(
             }
             None => crate::settings::from_val("train", Val::Map(m))?,
         };
+        if let Some(v) = algorithm {
+            s.agent.algorithm = crate::settings::from_val("train algorithm", v)?;
+        }
         t::check_count("episodes", s.episodes, 1, 10_000_000).map_err(task_err)?;
         s.validate().map_err(value_err)?;
         (s, t::train::Start::Fresh)

@@ -330,3 +330,11 @@ def test_a_value_of_the_wrong_type_is_named_by_its_path(tmp_path):
         benthic.train(str(tmp_path / "t"), episodes=True)
     with pytest.raises(ValueError, match=r"^bifurcation: v_max: invalid type: string"):
         benthic.bifurcation(v_max="3")
+
+
+def test_train_takes_the_algorithm_as_the_cli_does(tmp_path):
+    # benthic train --algorithm td3: the agent's algorithm, without the agent dict.
+    r = benthic.train(str(tmp_path / "t"), algorithm="td3", episodes=1)
+    assert r.settings["agent"]["algorithm"] == "td3"
+    with pytest.raises(ValueError, match="train algorithm"):
+        benthic.train(str(tmp_path / "u"), algorithm="ppo", episodes=1)

@@ -443,7 +443,8 @@ def train(
     progress: Optional[Any] = None,
     **settings: Any,
 ) -> Result:
-    """``benthic train``: DDPG into ``out``; ``progress(episode, total, stats)`` per episode."""
+    """``benthic train``: DDPG, TD3 or SAC (``algorithm=``, or ``agent={"algorithm": ...}``) into
+    ``out``; ``progress(episode, total, stats)`` per episode."""
     ...
 def rollout(
     *,
@@ -461,10 +462,13 @@ def study(
     shard: Optional[str] = None,
     threads: Optional[int] = None,
     merge: Optional[Sequence[Any]] = None,
+    reuse: Optional[Sequence[Any]] = None,
     progress: Optional[Any] = None,
     **settings: Any,
 ) -> Result:
-    """``benthic study`` (alias ``sweep``) and ``study merge``; ``progress(event, run, info)``."""
+    """``benthic study`` (alias ``sweep``) and ``study merge``; ``reuse``: finished study
+    folders whose runs of the same settings are taken instead of rerun (``--reuse``);
+    ``progress(event, run, info)``."""
     ...
 def reproduce(
     out: Optional[Any] = None,
