@@ -219,19 +219,25 @@ fn a_policy_with_unknown_keys_is_refused_naming_the_key() {
     }
 }
 
-/// Writes the committed seed corpus of the fuzz targets (`fuzz/seeds/<target>/`): small valid
-/// files of every format. Run by hand when a format changes:
-/// `cargo test -p benthic-tasks --test hostile -- --ignored write_fuzz_seeds`.
+/// The committed seed corpus of the fuzz targets (`fuzz/seeds/<target>/`) is what the formats
+/// write now: small valid files of every format, so the fuzzers start from inputs that parse. A
+/// format change fails this test; `BENTHIC_BLESS=1 cargo test -p benthic-tasks --test hostile
+/// fuzz_seeds` rewrites the seeds.
 #[test]
-#[ignore]
-fn write_fuzz_seeds() {
+fn fuzz_seeds_are_what_the_formats_write() {
     use benthic_kinematics::synth::{self, Rig};
     use benthic_rl::study::{Plan, Study, Sweep};
     let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../fuzz/seeds");
+    let bless = std::env::var_os("BENTHIC_BLESS").is_some();
+    let stale = std::cell::RefCell::new(Vec::new());
     let put = |target: &str, name: &str, bytes: &[u8]| {
         let d = root.join(target);
-        std::fs::create_dir_all(&d).unwrap();
-        std::fs::write(d.join(name), bytes).unwrap();
+        if bless {
+            std::fs::create_dir_all(&d).unwrap();
+            std::fs::write(d.join(name), bytes).unwrap();
+        } else if std::fs::read(d.join(name)).ok().as_deref() != Some(bytes) {
+            stale.borrow_mut().push(format!("{target}/{name}"));
+        }
     };
     // Tracks: the first 30 frames of a noisy synthetic track in each format.
     let rig = Rig::default();
@@ -278,9 +284,18 @@ fn write_fuzz_seeds() {
         "sweep.json",
         &[&[0u8][..], plan.to_json().as_bytes()].concat(),
     );
+    // The run's wall-clock `seconds` is the one field no two runs share: compared without it.
+    let mut result: serde_json::Value = serde_json::from_slice(&result).unwrap();
+    result["seconds"] = serde_json::json!(0.0);
+    let result = serde_json::to_vec(&result).unwrap();
     put("study_dir", "run.json", &[&[1u8][..], &result].concat());
     put("study_dir", "checkpoint.bin", &[&[2u8][..], &ck].concat());
     std::fs::remove_dir_all(&dir).unwrap();
+    let stale = stale.into_inner();
+    assert!(
+        stale.is_empty(),
+        "fuzz seeds differ from what the formats write: {stale:?} (BENTHIC_BLESS=1 rewrites them)"
+    );
 }
 
 fn tempfile_dir() -> std::path::PathBuf {
