@@ -93,7 +93,7 @@ impl Body {
         require_positive("mass", mass)?;
         require_positive("inertia", inertia)?;
         require_positive("leg_length", leg_length)?;
-        require_at_least("kappa", kappa, 0.0)?;
+        crate::params::validate_kappa(kappa)?;
         Ok(Body {
             mass,
             inertia,

@@ -340,25 +340,78 @@ mod tests {
         assert!((p.d_alpha0 - fd).abs() < 1e-8);
     }
 
+    /// RK4 on the stance ODE `dw/dtau = gamma - kappa w|w|`, with the swept angle `ds/dtau = w` and
+    /// the energy drag dissipates, `dE/dtau = kappa |w|^3` (drag force per unit mass times speed),
+    /// over one stance from `w0`: `(w(1), s(1), E(1))`.
+    fn stance_by_rk4(w0: f64, gamma: f64, kappa: f64, n: usize) -> (f64, f64, f64) {
+        let f = |w: f64| [gamma - kappa * w * w.abs(), w, kappa * w.abs().powi(3)];
+        let h = 1.0 / n as f64;
+        let mut y = [w0, 0.0, 0.0];
+        for _ in 0..n {
+            let k1 = f(y[0]);
+            let k2 = f(y[0] + 0.5 * h * k1[0]);
+            let k3 = f(y[0] + 0.5 * h * k2[0]);
+            let k4 = f(y[0] + h * k3[0]);
+            for j in 0..3 {
+                y[j] += h / 6.0 * (k1[j] + 2.0 * k2[j] + 2.0 * k3[j] + k4[j]);
+            }
+        }
+        (y[0], y[1], y[2])
+    }
+
     #[test]
-    fn energy_balance_every_step() {
-        for &kappa in &[0.0, 0.3] {
+    fn energy_bookkeeping_against_the_integrated_stance() {
+        // Each entry of the record from an independent computation: the stance ODE integrated
+        // numerically (speed, angle, and the drag dissipation as the integral of the drag power
+        // kappa |w|^3), the torque's work as gamma times the angle, and the inelastic impact losing
+        // the speed component along the new leg, (v sin d)^2 / 2.
+        for &(alpha0, gamma, kappa) in &[(2.25, 0.2, 0.0), (2.25, 0.2, 0.3), (2.0, 0.6, 1.5)] {
             let m = StepMap::new(
-                2.25,
-                0.2,
+                alpha0,
+                gamma,
                 kappa,
                 SweepModel::Consistent,
                 ImpactRule::Magnitude,
             )
             .unwrap();
-            for r in m.run(0.0, 30) {
-                let balance = r.torque_work - (r.ke_pre - r.ke_start) - r.drag_loss;
-                assert!(balance.abs() < 1e-14);
-                assert!(r.impact_loss >= -1e-15);
-                if kappa == 0.0 {
+            let records = m.run(0.0, 30);
+            let mut v = 0.0;
+            for r in &records {
+                let (w, s, dissipated) = stance_by_rk4(v, gamma, kappa, 2000);
+                let d = 2.0 * alpha0 - s - PI;
+                let case = format!(
+                    "alpha0={alpha0} gamma={gamma} kappa={kappa} step {}",
+                    r.index
+                );
+                assert_eq!(r.v_start, v, "{case}");
+                assert!((r.v_pre - w).abs() < 1e-11, "{case}");
+                assert!((r.swept_angle - s).abs() < 1e-11, "{case}");
+                assert!((r.delta - d).abs() < 1e-11, "{case}");
+                assert!((r.v_post - d.cos().abs() * w).abs() < 1e-11, "{case}");
+                assert!((r.ke_start - 0.5 * v * v).abs() < 1e-11, "{case}");
+                assert!((r.ke_pre - 0.5 * w * w).abs() < 1e-11, "{case}");
+                assert!((r.torque_work - gamma * s).abs() < 1e-11, "{case}");
+                assert!((r.drag_loss - dissipated).abs() < 1e-10, "{case}");
+                let lost = 0.5 * (w * d.sin()).powi(2);
+                assert!((r.impact_loss - lost).abs() < 1e-11, "{case}");
+                assert!(
+                    (r.displacement - 2.0 * (0.5 * s).sin().abs()).abs() < 1e-11,
+                    "{case}"
+                );
+                v = r.v_post;
+            }
+            // The walker gets going: the run is not a trivial one at rest.
+            assert!(
+                records[29].v_post > 0.05,
+                "alpha0={alpha0} gamma={gamma} kappa={kappa}: {}",
+                records[29].v_post
+            );
+            if kappa == 0.0 {
+                // Without drag the closed forms of eq. (2): w = v + gamma, s = v + gamma/2.
+                for r in &records {
+                    assert!((r.v_pre - (r.v_start + gamma)).abs() < 1e-14);
+                    assert!((r.swept_angle - (r.v_start + 0.5 * gamma)).abs() < 1e-14);
                     assert!(r.drag_loss.abs() < 1e-14);
-                } else {
-                    assert!(r.drag_loss > 0.0);
                 }
             }
         }
@@ -414,6 +467,12 @@ mod tests {
     fn validation() {
         assert!(StepMap::ideal(0.0, 0.1).is_err());
         assert!(StepMap::ideal(2.0, -0.1).is_err());
+        let e = StepMap::ideal(2.0, 1e7).unwrap_err().to_string();
+        assert!(e.starts_with("invalid gamma = 1e7: "), "{e}");
+        let e = StepMap::new(2.0, 0.1, 1e7, SweepModel::Consistent, ImpactRule::Magnitude)
+            .unwrap_err()
+            .to_string();
+        assert!(e.starts_with("invalid kappa = 1e7: "), "{e}");
         assert!(StepMap::new(
             2.0,
             0.1,

@@ -4,7 +4,7 @@
 //! the nondimensional time is `tau = omega t`, speeds are in units of `omega L` and torques in units
 //! of `m omega^2 L^2`.
 
-use crate::{require_finite, require_positive, ModelError};
+use crate::{require_positive, ModelError};
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
 
@@ -113,7 +113,8 @@ pub struct NondimParams {
 }
 
 impl NondimParams {
-    /// Validated nondimensional parameters: `gamma >= 0`, `alpha0` in `(0, pi)`, `I/(mL^2) > 0`.
+    /// Validated nondimensional parameters: `gamma` in `[0, GAMMA_MAX]`, `alpha0` in `(0, pi)`,
+    /// `I/(mL^2) > 0`.
     pub fn new(gamma: f64, alpha0: f64, inertia_ratio: f64) -> Result<Self, ModelError> {
         validate_gamma(gamma)?;
         validate_alpha0(alpha0)?;
@@ -160,15 +161,41 @@ pub fn validate_alpha0(alpha0: f64) -> Result<f64, ModelError> {
     }
 }
 
-/// `gamma` must be finite and non-negative.
-pub fn validate_gamma(gamma: f64) -> Result<f64, ModelError> {
-    require_finite("gamma", gamma)?;
-    crate::require_at_least("gamma", gamma, 0.0)
+/// The largest nondimensional torque `gamma` accepted (docs/model.md section 1): past `gamma ~ 1.5`
+/// the walking orbits are already chaotic, and at 100 a single stance sweeps about 16 turns.
+///
+/// Together with [`KAPPA_MAX`] it keeps every stance finite: the closed forms of [`crate::stance`]
+/// grow like `sinh(sqrt(gamma kappa))`, which at `gamma = kappa = 100` is `sinh(100) ~ 1e43`, far
+/// from the overflow of `f64` at `sinh(710)` (reached near `gamma kappa = 5e5`).
+pub const GAMMA_MAX: f64 = 100.0;
+
+/// The largest drag `kappa = rho Cd A L / (2 m)` accepted (docs/model.md section 4): far past the
+/// critical `kappa_c ~ 0.21` where bistability ends. See [`GAMMA_MAX`] for why the pair stays finite.
+pub const KAPPA_MAX: f64 = 100.0;
+
+/// Checks that `value` is finite and in `[0, max]`. The wording keeps `>= 0` first, as the
+/// unbounded checks had it.
+fn require_bounded(name: &'static str, value: f64, max: f64) -> Result<f64, ModelError> {
+    if value.is_finite() && (0.0..=max).contains(&value) {
+        Ok(value)
+    } else {
+        Err(ModelError::invalid(
+            name,
+            value,
+            &format!("a finite number >= 0 and at most {max}"),
+        ))
+    }
 }
 
-/// The drag parameter `kappa = rho Cd A L / (2 m)` must be finite and non-negative.
+/// `gamma` must be finite and in `[0, GAMMA_MAX]` ([`GAMMA_MAX`]).
+pub fn validate_gamma(gamma: f64) -> Result<f64, ModelError> {
+    require_bounded("gamma", gamma, GAMMA_MAX)
+}
+
+/// The drag parameter `kappa = rho Cd A L / (2 m)` must be finite and in `[0, KAPPA_MAX]`
+/// ([`KAPPA_MAX`]).
 pub fn validate_kappa(kappa: f64) -> Result<f64, ModelError> {
-    crate::require_at_least("kappa", kappa, 0.0)
+    require_bounded("kappa", kappa, KAPPA_MAX)
 }
 
 /// A time within a stance, `tau` (fractions of the stance), must lie in `[0, 1]`: outside it the
@@ -207,6 +234,42 @@ mod tests {
         assert!((back.inertia - p.inertia).abs() < 1e-18);
         assert!((p.to_nondim_speed(p.to_physical_speed(1.7)) - 1.7).abs() < 1e-15);
         assert!((p.torque_for_gamma(nd.gamma) - p.torque).abs() < 1e-18);
+    }
+
+    #[test]
+    fn gamma_and_kappa_are_bounded() {
+        // The ends of the range are accepted, exactly.
+        assert_eq!(validate_gamma(0.0).unwrap(), 0.0);
+        assert_eq!(validate_gamma(GAMMA_MAX).unwrap(), GAMMA_MAX);
+        assert_eq!(validate_kappa(0.0).unwrap(), 0.0);
+        assert_eq!(validate_kappa(KAPPA_MAX).unwrap(), KAPPA_MAX);
+        // 1e7 once went through and came out as NaN; it is refused by name, with the range.
+        assert_eq!(
+            validate_gamma(1e7).unwrap_err().to_string(),
+            "invalid gamma = 1e7: expected a finite number >= 0 and at most 100"
+        );
+        assert_eq!(
+            validate_kappa(1e7).unwrap_err().to_string(),
+            "invalid kappa = 1e7: expected a finite number >= 0 and at most 100"
+        );
+        // Just past each end, and the non-finite values.
+        let just_above = |x: f64| f64::from_bits(x.to_bits() + 1);
+        for bad in [
+            -1e-300,
+            just_above(100.0),
+            f64::NAN,
+            f64::INFINITY,
+            -f64::INFINITY,
+        ] {
+            let e = validate_gamma(bad).unwrap_err().to_string();
+            assert!(e.starts_with("invalid gamma = "), "{e}");
+            let e = validate_kappa(bad).unwrap_err().to_string();
+            assert!(e.starts_with("invalid kappa = "), "{e}");
+        }
+        // The nondimensional parameters use the same check.
+        let e = NondimParams::new(1e7, 2.0, 1.0).unwrap_err();
+        assert!(e.to_string().starts_with("invalid gamma = 1e7"), "{e}");
+        assert!(NondimParams::new(GAMMA_MAX, 2.0, 1.0).is_ok());
     }
 
     #[test]

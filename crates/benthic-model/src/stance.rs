@@ -119,9 +119,26 @@ fn forward_phase<S: Scalar>(u0: S, accel: S, kappa: S, tau: S) -> StanceMotion<S
     StanceMotion { speed, angle }
 }
 
-/// Time for `du/dtau = -decel - kappa u^2` to bring `u0 > 0` to rest (`decel > 0`).
+/// Time for `du/dtau = -decel - kappa u^2` to bring `u0 > 0` to rest (`decel > 0`):
+/// `u0 / decel * atan(sqrt w) / sqrt w` with `w = u0^2 kappa / decel`. Where `w` or `u0 / decel`
+/// overflows (a vanishing torque, `decel` near 1e-300 or subnormal, under drag) it is evaluated as
+/// `atan(u0 sqrt(kappa) / sqrt(decel)) / (sqrt(kappa) sqrt(decel))`: the long finite time it is,
+/// not `inf * 0` (which once made such a stance stop at once and push the body forward). Elsewhere
+/// the first form, so every other number keeps its bits.
 fn time_to_stop<S: Scalar>(u0: S, decel: S, kappa: S) -> S {
-    u0 / decel * atan_ratio(u0 * u0 * kappa / decel)
+    // No drag: `u0 / decel` (dual numbers divide through the reciprocal, so `0 / decel` would be
+    // NaN for a subnormal `decel`).
+    if kappa.re() == 0.0 {
+        return u0 / decel;
+    }
+    let w = u0 * u0 * kappa / decel;
+    let ratio = u0 / decel;
+    if w.re().is_finite() && ratio.re().is_finite() {
+        ratio * atan_ratio(w)
+    } else {
+        let (rk, rd) = (kappa.sqrt(), decel.sqrt());
+        (u0 * rk / rd).atan() / (rk * rd)
+    }
 }
 
 /// The stance from tangential speed `w0` under torque `gamma` and drag `kappa`, at time `tau`

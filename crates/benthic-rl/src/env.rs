@@ -500,8 +500,11 @@ mod tests {
 
     #[test]
     fn termination_and_truncation() {
-        // alpha0 = pi/2, right leg, a long stance: the body swings round the foot at x = 1 and
-        // crosses x > 1 once it has swept more than pi/2.
+        // alpha0 = pi/2, right leg every stance, gamma = 1: each foot lands one leg length to the
+        // right of the body, (-1, 0) from the foot, and the body swings clockwise round it. A
+        // stance entered at speed w sweeps s = w + 1/2 and moves the body by (1 - cos s, sin s),
+        // ending at speed w + 1 along (sin s, cos s); the next impact keeps only the component
+        // along y (perpendicular to the new leg), (w + 1) cos s.
         let cfg = EnvConfig {
             max_steps: 3,
             ..EnvConfig::default()
@@ -514,21 +517,40 @@ mod tests {
             frequency: 1.0,
             alpha0: PI / 2.0,
         };
-        // gamma = 1: s = 0.5, x = 1 - cos 0.5 = 0.122 < 1.
+        let (mut x, mut y, mut w) = (0.0f64, 0.0f64, 0.0f64);
+        let mut by_hand = || {
+            let s = w + 0.5;
+            x += 1.0 - s.cos();
+            y += s.sin();
+            w = (w + 1.0) * s.cos();
+            (x, y)
+        };
+        let check = |r: &StepResult, (x, y): (f64, f64)| {
+            assert!(
+                (r.obs[0] - x).abs() < 1e-12 && (r.obs[1] - y).abs() < 1e-12,
+                "{:?} vs ({x}, {y})",
+                r.obs
+            );
+        };
+        // First: s = 0.5, x = 1 - cos 0.5 = 0.122, inside the bound.
         let r = env.step_command(&c).unwrap();
+        check(&r, by_hand());
         assert!(!r.terminated && !r.truncated);
-        // Second: w_start = 1 * cos(d), sweeps more; keep going until it ends.
+        // Second: entered at cos 0.5 = 0.878, s = 1.378, x = 0.931: still inside, and 2 < 3 steps.
         let r2 = env.step_command(&c).unwrap();
-        let r3 = env.step_command(&c);
-        if r2.terminated {
-            assert!(r2.obs[0].abs() > 1.0);
-            assert!(r3.is_err());
-        } else {
-            let r3 = r3.unwrap();
-            assert_eq!(r3.truncated, r3.obs[0].abs() <= 1.0);
-            assert_eq!(r3.terminated, r3.obs[0].abs() > 1.0);
-            assert!(env.step_command(&c).is_err());
-        }
+        let at = by_hand();
+        assert!(at.0 > 0.9 && at.0 < 1.0, "{at:?}");
+        check(&r2, at);
+        assert!(!r2.terminated && !r2.truncated);
+        // Third: entered at 1.878 cos 1.378 = 0.360, s = 0.860, x = 1.278: out of the bound on the
+        // last allowed step. Termination wins: the episode is terminated, not truncated.
+        let r3 = env.step_command(&c).unwrap();
+        let at = by_hand();
+        assert!(at.0 > 1.2, "{at:?}");
+        check(&r3, at);
+        assert!(r3.terminated && !r3.truncated);
+        // The episode is over.
+        assert!(env.step_command(&c).is_err());
         // A hand-made exit: alpha0 = pi/2 with omega small enough to sweep past pi/2 from rest.
         // gamma = T / omega^2 = 4 -> s = 2 rad: x = 1 - cos 2 = 1.416 > 1.
         let cfg = EnvConfig {

@@ -30,11 +30,9 @@ impl Default for MapSettings {
     }
 }
 
-/// The largest drag accepted: far past the critical kappa ~ 0.21 where bistability ends.
-pub const KAPPA_MAX: f64 = 100.0;
-/// The largest torque accepted: past gamma ~ 1.5 the walking orbits are chaotic, and at 100 a
-/// single stance sweeps about 16 turns.
-pub const GAMMA_MAX: f64 = 100.0;
+/// The largest drag and torque accepted: the model's own bounds (`benthic_model::params`), defined
+/// once there so that the tasks and the library refuse the same values.
+pub use benthic_model::params::{GAMMA_MAX, KAPPA_MAX};
 
 /// The largest post-impact speed a search or diagram covers (the analysis library's bound).
 pub use benthic_analysis::fixed_points::SPEED_MAX;
