@@ -277,7 +277,9 @@ mod tests {
             ("max_period", |s| s.max_period = 3),
             ("seeds", |s| s.seeds = 0),
             ("h_init", |s| s.continuation.h_init = f64::NAN),
-            ("h_max", |s| s.continuation.h_max = s.continuation.h_init / 2.0),
+            ("h_max", |s| {
+                s.continuation.h_max = s.continuation.h_init / 2.0
+            }),
             ("max_points", |s| s.continuation.max_points = usize::MAX),
         ];
         for (name, set) in cases {

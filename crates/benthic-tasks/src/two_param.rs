@@ -368,7 +368,9 @@ mod tests {
         let done = run(&coarse).unwrap();
         let mut r = Refinement::new(&coarse, &done, [7, 5]).unwrap();
         r.next_row();
-        let e = Refinement::new(&coarse, &done, [7, 5]).unwrap().into_result();
+        let e = Refinement::new(&coarse, &done, [7, 5])
+            .unwrap()
+            .into_result();
         assert!(e.err().unwrap().to_string().contains("0 of 5 rows"));
         let mut fractions = vec![r.fraction()];
         while !r.is_finished() {

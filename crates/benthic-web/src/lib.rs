@@ -269,10 +269,8 @@ impl Explorer {
         }
         let mut refinement = match job.next.take() {
             Some(r) => r,
-            None => {
-                two_param::Refinement::new(&job.settings, done, REGIME_GRIDS[level + 1])
-                    .map_err(err)?
-            }
+            None => two_param::Refinement::new(&job.settings, done, REGIME_GRIDS[level + 1])
+                .map_err(err)?,
         };
         let frac = (level + 1) as f64 + refinement.next_row();
         if refinement.is_finished() {
