@@ -23,6 +23,20 @@ fn every_class_of_bad_input_exits_2_with_one_line() {
     let d = dir.path();
     let out = |name: &str| d.join(name).display().to_string();
     let train_cfg = |name: &str, text: &str| file(d, name, text);
+    // 100 frames (enough for the LOESS's FFT), the pelvis at 1.7e308 cm in two of them.
+    let mut huge_track = String::from("# benthic plain track v1\n# units = cm\ntime_s,pelvis_x,pelvis_y,mouth_x,mouth_y,left_foot_x,left_foot_y,right_foot_x,right_foot_y\n");
+    for k in 0..100 {
+        let x = if k == 50 || k == 51 {
+            "1.7e308".to_string()
+        } else {
+            k.to_string()
+        };
+        huge_track.push_str(&format!(
+            "{},{x},0,{},0,{k},1,{k},-1\n",
+            k as f64 * 0.04,
+            k + 1
+        ));
+    }
     let rows: Vec<(&str, Vec<String>, &str)> = vec![
         // Figure code once hung on absurd ranges: the values are refused before any drawing.
         (
@@ -488,7 +502,118 @@ fn every_class_of_bad_input_exits_2_with_one_line() {
             ],
             "invalid body.mass = 1e300: expected a number in [1e-9, 1e9] (SI units)",
         ),
-        // A device as an input file: the read grew until memory ran out; it stops at 1 GiB.
+        // The drag body: a vanishing density gave Cd = inf with exit 0, or a 300-digit rho.
+        (
+            "a vanishing fluid density",
+            vec![
+                "drag".into(),
+                "--kappa".into(),
+                "0.1".into(),
+                "--rho".into(),
+                "1e-300".into(),
+                "--area".into(),
+                "1e-300".into(),
+                "--out".into(),
+                out("d2"),
+            ],
+            "invalid rho = 1e-300: expected a finite number in [0.001, 100000] (kg/m^3)",
+        ),
+        (
+            "a vanishing fluid density for the critical drag",
+            vec![
+                "drag".into(),
+                "--critical".into(),
+                "--rho".into(),
+                "1e-300".into(),
+                "--area".into(),
+                "1e-300".into(),
+                "--out".into(),
+                out("d3"),
+            ],
+            "invalid rho = 1e-300",
+        ),
+        (
+            "a body whose kappa/Cd is absurd",
+            vec![
+                "drag".into(),
+                "--rho".into(),
+                "0.01".into(),
+                "--area".into(),
+                "1e-10".into(),
+                "--out".into(),
+                out("d4"),
+            ],
+            "its kappa/Cd = rho A L / (2 m) = ",
+        ),
+        (
+            "a kappa that needs an absurd Cd",
+            vec![
+                "drag".into(),
+                "--kappa".into(),
+                "0.1".into(),
+                "--rho".into(),
+                "1e-3".into(),
+                "--area".into(),
+                "1e-5".into(),
+                "--leg-length".into(),
+                "0.01".into(),
+                "--mass".into(),
+                "2.5e-5".into(),
+                "--out".into(),
+                out("d5"),
+            ],
+            "invalid kappa = 0.1 for this body: it gives Cd = ",
+        ),
+        // Agent settings that passed validation and failed mid-run with a NaN action.
+        (
+            "an absurd weight decay",
+            vec![
+                "train".into(),
+                "--config".into(),
+                train_cfg("t8.toml", "[agent]\nweight_decay = 1e300\n"),
+                "--out".into(),
+                out("t8"),
+            ],
+            "invalid weight_decay = 1e300: expected a number in [0, 1]",
+        ),
+        (
+            "an absurd exploration noise",
+            vec![
+                "train".into(),
+                "--config".into(),
+                train_cfg("t9.toml", "[agent]\nnoise_sigma = 1.7e308\n"),
+                "--out".into(),
+                out("t9"),
+            ],
+            "invalid noise_sigma = 1.7e308: expected a number in [0, 10]",
+        ),
+        // Settings of the other continuation parameter were ignored silently.
+        (
+            "gamma-max with param alpha0",
+            vec![
+                "bifurcation".into(),
+                "--param".into(),
+                "alpha0".into(),
+                "--gamma-max".into(),
+                "2".into(),
+                "--out".into(),
+                out("f2"),
+            ],
+            "invalid gamma-max = 2 with param = alpha0",
+        ),
+        (
+            "gamma with param gamma",
+            vec![
+                "bifurcation".into(),
+                "--gamma".into(),
+                "0.5".into(),
+                "--out".into(),
+                out("f3"),
+            ],
+            "invalid gamma = 0.5 with param = gamma",
+        ),
+        // A device as an input file: the read grew until memory ran out; it is refused unread
+        // (a pipe is read, to 1 GiB).
         (
             "a device as a settings file",
             vec![
@@ -498,7 +623,7 @@ fn every_class_of_bad_input_exits_2_with_one_line() {
                 "--out".into(),
                 out("z1"),
             ],
-            "cannot read config /dev/zero: more than 1 GiB: not a file of this kind",
+            "cannot read config /dev/zero: a device, not a file",
         ),
         (
             "a device as a tracker file",
@@ -508,7 +633,59 @@ fn every_class_of_bad_input_exits_2_with_one_line() {
                 "--out".into(),
                 out("z2"),
             ],
-            "more than 1 GiB: not a file of this kind",
+            "/dev/zero: cannot read: a device, not a file",
+        ),
+        // A coordinate near the largest float overflowed the LOESS's FFT: a panic (exit 101).
+        (
+            "a coordinate near the largest float",
+            vec![
+                "kinematics".into(),
+                file(d, "plain3.csv", &huge_track),
+                "--out".into(),
+                out("k8"),
+            ],
+            "row 54, column pelvis_x / pelvis_y: the point (1.7e308, 0) is (1.7e308, 0) cm: expected coordinates of at most 1e9 cm",
+        ),
+        // Counts multiplied before their range check overflowed: a panic.
+        (
+            "robot trials that overflow a product",
+            vec![
+                "robot".into(),
+                "--trials".into(),
+                "9223372036854775808".into(),
+                "--out".into(),
+                out("r7"),
+            ],
+            "invalid protocol.trials = 9.223372036854776e18: expected an integer in [1, 10000]",
+        ),
+        // Each count in range, their product days of work and hundreds of GB.
+        (
+            "a robot protocol of days",
+            vec![
+                "robot".into(),
+                "--config".into(),
+                file(
+                    d,
+                    "rig5.toml",
+                    "[protocol]\ngammas = [0.1]\ntrials = 200\nsteps = 10000\n",
+                ),
+                "--out".into(),
+                out("r8"),
+            ],
+            "invalid gammas x starts x trials x steps = 1 x 2 x 200 x 10000 = 4.0e6 leg transitions: at most 1e6",
+        ),
+        // The JSON of 10^6 steps took 3.1 GB.
+        (
+            "an iteration whose JSON is gigabytes",
+            vec![
+                "iterate".into(),
+                "--gamma".into(),
+                "0.1".into(),
+                "--steps".into(),
+                "1000000".into(),
+                "--json".into(),
+            ],
+            "invalid steps = 1000000: expected an integer in [1, 100000]",
         ),
     ];
     std::fs::create_dir_all(d.join("empty-study")).unwrap();
@@ -551,7 +728,7 @@ fn a_closed_pipe_exits_2_with_one_line() {
     use std::process::{Command as Std, Stdio};
     let bin = assert_cmd::cargo::cargo_bin("benthic");
     let mut child = Std::new(bin)
-        .args(["iterate", "--gamma", "0.1", "--steps", "200000"])
+        .args(["iterate", "--gamma", "0.1", "--steps", "100000"])
         .stdout(Stdio::piped())
         .stderr(Stdio::piped())
         .spawn()
@@ -631,4 +808,103 @@ fn absurd_learned_torques_draw_without_a_panic() {
     let err = String::from_utf8_lossy(&r.stderr);
     assert!(r.status.success(), "{err}");
     assert!(!err.contains("panicked"), "{err}");
+}
+
+/// A failed stderr (`2>/dev/full`) is ignored: the messages are lost, the command is not (it
+/// once panicked with exit 101, "failed printing to stderr").
+#[test]
+fn a_full_stderr_is_ignored_not_a_panic() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = |name: &str| dir.path().join(name).display().to_string();
+    let runs: Vec<(Vec<String>, i32)> = vec![
+        (vec!["bifurcation".into(), "--out".into(), out("b")], 0),
+        (
+            vec!["drag".into(), "--critical".into(), "--out".into(), out("d")],
+            0,
+        ),
+        // An error: its line is lost, the exit code is not.
+        (
+            vec!["fixed-points".into(), "--gamma".into(), "-1".into()],
+            2,
+        ),
+    ];
+    for (args, code) in runs {
+        let Ok(full) = std::fs::OpenOptions::new().write(true).open("/dev/full") else {
+            return; // not a Linux-like system
+        };
+        let r = std::process::Command::new(assert_cmd::cargo::cargo_bin("benthic"))
+            .args(&args)
+            .stdout(std::process::Stdio::null())
+            .stderr(full)
+            .status()
+            .unwrap();
+        assert_eq!(r.code(), Some(code), "{args:?}");
+    }
+}
+
+/// An output file that cannot be written in a folder that exists (here a folder in its place;
+/// a full disk alike) is a failure, exit code 1 and one line naming the file, for the data files
+/// and the figures alike; an output folder that cannot be made is the user's input (exit 2, in
+/// the table above).
+#[test]
+fn an_output_file_that_cannot_be_written_exits_1() {
+    for (args, blocked) in [
+        (vec!["bifurcation"], "branches.csv"),
+        (vec!["bifurcation"], "bifurcation.png"),
+        (vec!["drag", "--critical"], "critical.json"),
+    ] {
+        let dir = tempfile::tempdir().unwrap();
+        std::fs::create_dir_all(dir.path().join(blocked).join("x")).unwrap();
+        let r = benthic()
+            .args(&args)
+            .arg("--out")
+            .arg(dir.path())
+            .timeout(Duration::from_secs(60))
+            .output()
+            .unwrap();
+        let err = String::from_utf8_lossy(&r.stderr);
+        assert_eq!(r.status.code(), Some(1), "{args:?} {blocked}: {err}");
+        assert_eq!(err.trim().lines().count(), 1, "{err}");
+        assert!(
+            err.contains(&format!(
+                "cannot write {}",
+                dir.path().join(blocked).display()
+            )),
+            "{err}"
+        );
+    }
+}
+
+/// The cost of transport at zero speed is 0/0: the text tables show `-`, as the JSON shows
+/// `null`, never `inf` or `NaN`.
+#[test]
+fn an_undefined_cost_of_transport_is_a_dash_as_in_json() {
+    for args in [
+        vec!["iterate", "--gamma", "0", "--v0", "0", "--steps", "2"],
+        vec!["fixed-points", "--gamma", "0", "--alpha0", "2.25"],
+    ] {
+        let r = benthic().args(&args).output().unwrap();
+        let text = String::from_utf8_lossy(&r.stdout);
+        assert!(r.status.success(), "{args:?}: {text}");
+        assert!(
+            !text.contains("inf") && !text.contains("NaN"),
+            "{args:?}: {text}"
+        );
+        let zero_speed = text
+            .lines()
+            .find(|l| {
+                l.trim_start().starts_with("1 ") || l.trim_start().starts_with("0.000000000000")
+            })
+            .unwrap_or_else(|| panic!("{args:?}: no zero-speed row in {text}"));
+        assert!(
+            zero_speed.trim_end().ends_with(" -"),
+            "{args:?}: {zero_speed}"
+        );
+        let r = benthic().args(&args).arg("--json").output().unwrap();
+        let json = String::from_utf8_lossy(&r.stdout);
+        assert!(
+            r.status.success() && json.contains("null"),
+            "{args:?}: {json}"
+        );
+    }
 }

@@ -203,6 +203,22 @@ pub fn read_limited(path: &Path, limit: u64) -> std::io::Result<Vec<u8>> {
     {
         return Err(too_big());
     }
+    // A device (`/dev/zero`, `/dev/urandom`, a disk) is refused before reading too: it is never
+    // an input file, and reading it to the limit would take up to the limit's memory. Pipes
+    // (`<(...)`) are read, to the limit.
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::FileTypeExt;
+        if file.metadata().is_ok_and(|m| {
+            let t = m.file_type();
+            t.is_char_device() || t.is_block_device()
+        }) {
+            return Err(std::io::Error::new(
+                std::io::ErrorKind::InvalidData,
+                "a device, not a file",
+            ));
+        }
+    }
     // In chunks, checked before each append, so the buffer never grows past the limit (a
     // `read_to_end` would double it to twice the limit on the last byte).
     let mut file = file;
@@ -246,16 +262,36 @@ fn show_bytes(n: u64) -> String {
 mod tests {
     #[test]
     fn reads_are_bounded_on_devices_and_large_files() {
-        // /dev/zero never ends: the read stops one byte past the limit.
+        // A device is refused before any read (/dev/zero never ends).
         if std::path::Path::new("/dev/zero").exists() {
             let e = super::read_limited(std::path::Path::new("/dev/zero"), 1 << 20).unwrap_err();
             assert_eq!(e.kind(), std::io::ErrorKind::InvalidData);
+            assert_eq!(e.to_string(), "a device, not a file");
+        }
+        let dir = tempfile::tempdir().unwrap();
+        // A pipe that never ends is read to the limit and refused one chunk past it.
+        let fifo = dir.path().join("fifo");
+        if std::process::Command::new("mkfifo")
+            .arg(&fifo)
+            .status()
+            .is_ok_and(|s| s.success())
+        {
+            let writer = {
+                let fifo = fifo.clone();
+                std::thread::spawn(move || {
+                    use std::io::Write;
+                    let mut f = std::fs::OpenOptions::new().write(true).open(fifo).unwrap();
+                    // Until the reader closes its end.
+                    while f.write_all(&[b'a'; 4096]).is_ok() {}
+                })
+            };
+            let e = super::read_limited(&fifo, 1 << 20).unwrap_err();
             assert_eq!(
                 e.to_string(),
                 "more than 1048576 bytes: not a file of this kind"
             );
+            writer.join().unwrap();
         }
-        let dir = tempfile::tempdir().unwrap();
         let p = dir.path().join("big");
         std::fs::write(&p, vec![b'a'; 3000]).unwrap();
         assert_eq!(super::read_limited(&p, 3000).unwrap().len(), 3000);

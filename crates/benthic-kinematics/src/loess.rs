@@ -70,7 +70,10 @@ pub fn smooth(x: &[f64], y: &[f64], span: f64) -> Vec<f64> {
         return (0..n).map(|i| fit_at(x, y, n, i, k)).collect();
     }
     let uniform = uniform_windows(&x[..n], h);
-    let filtered = convolve_centred(&y[..n], &equivalent_kernel(h));
+    // Values whose sums overflow (near `f64::MAX`) leave no usable spectrum: the direct fits.
+    let Some(filtered) = convolve_centred(&y[..n], &equivalent_kernel(h)) else {
+        return (0..n).map(|i| fit_at(x, y, n, i, k)).collect();
+    };
     (0..n)
         .map(|i| {
             if uniform[i] {
@@ -156,8 +159,10 @@ fn equivalent_kernel(h: usize) -> Vec<f64> {
         .collect()
 }
 
-/// `out_i = sum_m kernel[m + h] y_{i+m}` for the interior points (the ends are left 0), by FFT.
-fn convolve_centred(y: &[f64], kernel: &[f64]) -> Vec<f64> {
+/// `out_i = sum_m kernel[m + h] y_{i+m}` for the interior points (the ends are left 0), by FFT;
+/// `None` when the transform fails (a spectrum overflowed to inf or NaN: realfft refuses an inverse
+/// whose end bins are not real).
+fn convolve_centred(y: &[f64], kernel: &[f64]) -> Option<Vec<f64>> {
     use realfft::RealFftPlanner;
     let n = y.len();
     let len = (n + kernel.len() - 1).next_power_of_two();
@@ -168,27 +173,23 @@ fn convolve_centred(y: &[f64], kernel: &[f64]) -> Vec<f64> {
         let mut buf = vec![0.0; len];
         buf[..data.len()].copy_from_slice(data);
         let mut out = forward.make_output_vec();
-        forward
-            .process(&mut buf, &mut out)
-            .expect("buffers sized by the plan");
-        out
+        forward.process(&mut buf, &mut out).ok()?;
+        Some(out)
     };
     // The kernel is symmetric, so convolution and correlation coincide.
-    let mut prod = spectrum(y);
-    for (a, b) in prod.iter_mut().zip(spectrum(kernel)) {
+    let mut prod = spectrum(y)?;
+    for (a, b) in prod.iter_mut().zip(spectrum(kernel)?) {
         *a *= b;
     }
     let mut full = inverse.make_output_vec();
-    inverse
-        .process(&mut prod, &mut full)
-        .expect("buffers sized by the plan");
+    inverse.process(&mut prod, &mut full).ok()?;
     let h = kernel.len() / 2;
     let scale = 1.0 / len as f64;
     let mut out = vec![0.0; n];
     for i in h..n.saturating_sub(h) {
         out[i] = full[i + h] * scale;
     }
-    out
+    Some(out)
 }
 
 /// The local quadratic fit at point `i` over its `k` nearest neighbours.
@@ -468,6 +469,19 @@ mod tests {
         let x: Vec<f64> = (0..50).map(|i| i as f64).collect();
         let y: Vec<f64> = x.iter().map(|&t| (0.3 * t).sin()).collect();
         assert_eq!(smooth(&x, &y, 0.08), smooth(&x, &y, 0.1));
+    }
+
+    #[test]
+    fn values_near_the_largest_float_do_not_panic() {
+        // The FFT's sums overflow to inf and NaN: realfft refused the spectrum (a panic in
+        // `benthic kinematics`); the smooth falls back to the direct fits.
+        let x: Vec<f64> = (0..200).map(|i| i as f64 * 0.01).collect();
+        let mut y: Vec<f64> = x.iter().map(|t| t.sin()).collect();
+        y[100] = 1.5e308;
+        y[101] = 1.5e308;
+        assert_eq!(smooth(&x, &y, 0.1).len(), 200);
+        y[50] = f64::INFINITY;
+        assert_eq!(smooth(&x, &y, 0.1).len(), 200);
     }
 
     #[test]

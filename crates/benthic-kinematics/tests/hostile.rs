@@ -270,3 +270,75 @@ fn a_quoted_line_break_in_a_header_stays_on_one_line() {
     assert_one_line(&e);
     assert!(e.contains("pel\\nvis"), "{e}");
 }
+
+/// Coordinates near `f64::MAX` (finite, so they passed the finiteness check) overflowed the
+/// LOESS's FFT and panicked in `benthic kinematics` and Python's `benthic.kinematics`: `prepare`
+/// refuses any coordinate beyond `MAX_COORDINATE_CM` after calibration, naming the row and the
+/// part's columns.
+#[test]
+fn absurd_coordinates_are_refused_naming_row_and_part() {
+    let plain = std::fs::read_to_string(
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("../../data/synthetic/skate1_plain.csv"),
+    )
+    .unwrap();
+    // Two frames of the pelvis at 1.7e308 px, and the same track in cm at 1e308.
+    let huge = |text: &str, value: &str| -> String {
+        text.lines()
+            .map(|l| {
+                let mut cells: Vec<&str> = l.split(',').collect();
+                if matches!(cells.first(), Some(&"100") | Some(&"101")) {
+                    cells[2] = value;
+                }
+                cells.join(",") + "\n"
+            })
+            .collect()
+    };
+    let cm = plain
+        .replace("# units = px", "# units = cm")
+        .replace("# px_per_cm = 40\n", "# calibrated\n");
+    for (text, value) in [
+        (huge(&plain, "1.7e308"), "1.7e308"),
+        (huge(&cm, "1e308"), "1e308"),
+    ] {
+        let raw = read(&text, Some(Format::Plain)).unwrap();
+        let e = match track::prepare(&raw, &PrepareOptions::default()) {
+            Ok(_) => panic!("a pelvis at {value} was prepared"),
+            Err(e) => e.to_string(),
+        };
+        assert_one_line(&e);
+        assert!(
+            e.starts_with("h.csv: row 110, column pelvis_x / pelvis_y: "),
+            "{e}"
+        );
+        assert!(e.contains(value) && e.contains("at most 1e9 cm"), "{e}");
+    }
+    // Arrays (Python's benthic.kinematics.reduce): frame k is row k + 1.
+    let names: Vec<String> = ["pelvis", "mouth", "left_foot", "right_foot"]
+        .map(String::from)
+        .to_vec();
+    let mut points = Vec::new();
+    for k in 0..100 {
+        let x = if k == 50 || k == 51 {
+            1.7e308
+        } else {
+            k as f64
+        };
+        let k = k as f64;
+        points.extend([x, 0.0, k + 1.0, 0.0, k, 1.0, k, -1.0]);
+    }
+    let time: Vec<f64> = (0..100).map(|k| k as f64 * 0.04).collect();
+    let units = track::LengthUnit::Cm.units();
+    let raw =
+        track::RawTrack::from_arrays("track", Some(&time), &names, &points, None, units, false)
+            .unwrap();
+    let e = track::prepare(&raw, &PrepareOptions::default()).map(|_| ());
+    assert_eq!(
+        e.unwrap_err().to_string(),
+        "track: row 51, column pelvis x / pelvis y: the point (1.7e308, 0) is (1.7e308, 0) cm: expected coordinates of at most 1e9 cm (10,000 km) in magnitude"
+    );
+    // At the bound the track is prepared.
+    let raw = read(&huge(&cm, "1e9"), Some(Format::Plain)).unwrap();
+    assert!(track::prepare(&raw, &PrepareOptions::default()).is_ok());
+    assert_eq!(track::MAX_COORDINATE_CM, 1e9);
+}

@@ -56,7 +56,10 @@ def isolated(expr, timeout=60):
         ("benthic.zero_cost_gaits(2.25, 1e18)", r"invalid v_max = 1e18: expected a finite number in \[0, 10000\]"),
         # A fixed point about every pi of speed up to 1e12: never returned.
         ("benthic.StepMap(2.25, 0.1).fixed_points(v_max=1e12, samples=10**7)", r"invalid v_max = 1e12: expected at most 10000"),
-        ("benthic.bifurcation_diagram(v_max=1e300)", r"invalid speed range \[0, 1e300\]: expected 0 <= v_min < v_max <= 10000"),
+        ("benthic.bifurcation_diagram(v_max=1e300)", r"invalid v_max = 1e300: expected a speed above v_min, at most 10000"),
+        # The same period rule as the CLI's `bifurcation` (the library's DiagramSettings::validate).
+        ("benthic.bifurcation_diagram(max_period=3)", r"invalid max_period = 3: expected 1, 2, 4, \.\.\. up to 64"),
+        ("benthic.bifurcation_diagram(h_init=float('nan'))", r"invalid h_init = NaN: expected a finite step > 0"),
         # 10^7 stances (4.4 GB): aborted the interpreter; the limit is benthic simulate's.
         ("benthic.Walker.alternating(2.25, 0.3, 10**7)", r"invalid steps = 10000000: expected 0 to 100000"),
         # 10^5 stances x 10^5 samples each: aborted the interpreter allocating 1 TB.
@@ -66,6 +69,14 @@ def isolated(expr, timeout=60):
         ("benthic.basins(grid=[4000, 4000], max_steps=10**7)", r"invalid grid x max-steps = 4000 x 4000 x 10000000 = 1.6e14 map evaluations: at most 2e10"),
         # 1000 frames of 4096 x 4096 (50 GB).
         ("benthic.VecEnv(1000).render(4096, 4096)", r"invalid render of 1000 environments at 4096 x 4096: 50331 MB of frames, at most 1000 MB"),
+        # 11 gammas x 2 starts x 2^63 trials overflowed before the range check: a panic.
+        ("benthic.robot(trials=2**63)", r"invalid protocol.trials = 9.223372036854776e18: expected an integer in \[1, 10000\]"),
+        # Each count in range, their product days of work and hundreds of GB.
+        ("benthic.robot(gammas=[0.1], trials=200, protocol={'steps': 10000})", r"invalid gammas x starts x trials x steps = 1 x 2 x 200 x 10000 = 4.0e6 leg transitions: at most 1e6"),
+        # The summary (JSON) of 10^6 steps took 3.1 GB.
+        ("benthic.iterate(gamma=0.1, steps=10**6)", r"invalid steps = 1000000: expected an integer in \[1, 100000\]"),
+        # Two frames of the pelvis near the largest float overflowed the LOESS's FFT: a panic.
+        ("benthic.kinematics.reduce(np.array([[[1.7e308 if k in (50, 51) else k, 0.0], [k + 1, 0.0], [k, 1.0], [k, -1.0]] for k in range(100)]), np.arange(100) * 0.04, parts=['pelvis', 'mouth', 'left_foot', 'right_foot'], units='cm')", r"track: row 51, column pelvis x / pelvis y: the point \(1.7e308, 0\) is \(1.7e308, 0\) cm: expected coordinates of at most 1e9 cm"),
     ],
 )
 def test_no_crash_hang_or_unbounded_allocation(expr, message):
@@ -99,7 +110,7 @@ def test_no_crash_hang_or_unbounded_allocation(expr, message):
         # The engine overflowed to NaN positions and returned them.
         (lambda: benthic.Walker().step(0.3, 1e-300, 2.25, 1), r"invalid gamma = inf: expected a stance that stays finite \(torque 0.3, frequency 1e-300"),
         (lambda: benthic.Walker.alternating(2.25, 0.3, 5, speed=1e300), r"expected a stance that stays finite"),
-        (lambda: benthic.Walker.alternating(2.25, 0.3, 5, kappa=1e300), r"expected a stance that stays finite"),
+        (lambda: benthic.Walker.alternating(2.25, 0.3, 5, kappa=1e300), r"invalid kappa = 1e300: expected a finite number >= 0 and at most 100"),
         # A NumPy array's repr spans lines; the message stays on one.
         (lambda: benthic.Env(obs_scale=np.ones((2, 2))), r"invalid obs_scale = array\(\[\[1., 1.\], \[1., 1.\]\]\): expected four"),
         # Wrong types to the kinematics arrays.
@@ -138,10 +149,10 @@ def test_good_values_still_pass():
 
 
 def test_a_device_as_an_input_file_is_refused(tmp_path):
-    # /dev/zero never ends: the read stopped only when memory ran out; it stops at 1 GiB.
-    with pytest.raises(ValueError, match=r"/dev/zero: more than 1 GiB: not a file of this kind"):
+    # /dev/zero never ends: the read stopped only when memory ran out; a device is refused unread.
+    with pytest.raises(ValueError, match=r"/dev/zero: a device, not a file"):
         benthic.train(tmp_path / "t", config="/dev/zero")
-    with pytest.raises(ValueError, match=r"more than 1 GiB: not a file of this kind"):
+    with pytest.raises(ValueError, match=r"/dev/zero: cannot read: a device, not a file"):
         benthic.kinematics("/dev/zero")
 
 

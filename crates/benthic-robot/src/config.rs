@@ -269,6 +269,30 @@ pub const MAX_FPS: f64 = 1e5;
 /// The most camera frames one trial may keep.
 pub const MAX_FRAMES_PER_TRIAL: f64 = 1e6;
 
+/// The most trials per `gamma` and start kind (`protocol.trials`). Paper: 5.
+pub const MAX_TRIALS: usize = 10_000;
+
+/// The most leg transitions of one trial (`protocol.steps`). Paper: 20.
+pub const MAX_STEPS: usize = 10_000;
+
+/// The most trials of one run, over every `gamma` and start kind (about 10 kB each).
+pub const MAX_TRIALS_IN_ALL: usize = 20_000;
+
+/// The most leg transitions of one run (gammas x starts x trials x steps): each count may be in
+/// range while their product (4e9 at the ranges' ends) runs for days and keeps hundreds of GB. The
+/// paper's protocol is 11 x 2 x 5 x 20 = 2200 (and `benthic reproduce` runs it twice, with and
+/// without back-EMF); 1e6 is about 450 times that and admits the most trials in all
+/// ([`MAX_TRIALS_IN_ALL`]) at the paper's 20 steps. A transition keeps about 2 kB with its camera
+/// frames: at the limit (1 x 2 x 50 x 10000 on a plate that never ends them, 2.3e7 frames) `benthic
+/// robot` took 15 s in a debug build and 1.9 GB, and wrote 160 MB.
+pub const MAX_TRANSITIONS: f64 = 1e6;
+
+/// The most camera frames of one run (transitions x camera.fps / body.switching_frequency, 48 bytes
+/// each): the paper's protocol films about 5e4 (2200 transitions of 23 frames at 30 fps and 1.3 Hz);
+/// 2.5e7 is [`MAX_TRANSITIONS`] at the paper's camera, 1.2 GB. It bounds a fast camera over many
+/// trials, each within [`MAX_FRAMES_PER_TRIAL`].
+pub const MAX_FRAMES: f64 = 2.5e7;
+
 /// The widest magnitudes of a rig's physical values (SI units): a mass of 1e300 kg or an inertia
 /// of 1e-300 kg m^2 is no rig, and its run would return numbers without meaning.
 pub const SI_RANGE: (f64, f64) = (1e-9, 1e9);
@@ -445,48 +469,64 @@ impl RigConfig {
         non_negative("noise.torque_sd", n.torque_sd)?;
         non_negative("noise.touchdown_sd", n.touchdown_sd)?;
         let pr = &self.protocol;
-        if pr.gammas.is_empty() {
-            return Err(RobotError::Config("protocol.gammas is empty".into()));
-        }
-        for (i, &g) in pr.gammas.iter().enumerate() {
-            if !(g.is_finite() && (0.0..=2.0).contains(&g)) {
-                return Err(RobotError::invalid("gamma", g, "a finite number in [0, 2]"));
-            }
-            if pr.gammas[..i].contains(&g) {
-                return Err(RobotError::invalid(
-                    "gamma",
-                    g,
-                    "each gamma once (it is listed twice)",
-                ));
-            }
-        }
-        // Memory: every trial keeps its camera frames and stances (about 10 kB a trial).
-        let kinds = usize::from(pr.rest) + usize::from(pr.flying);
-        let trials = pr.gammas.len() * kinds * pr.trials;
-        if trials > 20_000 {
-            return Err(RobotError::invalid(
-                "protocol.trials",
-                pr.trials as f64,
-                &format!(
-                    "at most 20000 trials in all ({} gammas x {kinds} starts x {} = {trials}, about {} MB)",
-                    pr.gammas.len(),
-                    pr.trials,
-                    trials / 100
-                ),
-            ));
-        }
-        if pr.trials == 0 || pr.trials > 10_000 {
+        // Each count in its range first: the products below are then small (no overflow).
+        if pr.trials == 0 || pr.trials > MAX_TRIALS {
             return Err(RobotError::invalid(
                 "protocol.trials",
                 pr.trials as f64,
                 "an integer in [1, 10000]",
             ));
         }
-        if pr.steps == 0 || pr.steps > 10_000 {
+        if pr.steps == 0 || pr.steps > MAX_STEPS {
             return Err(RobotError::invalid(
                 "protocol.steps",
                 pr.steps as f64,
                 "an integer in [1, 10000]",
+            ));
+        }
+        if !pr.flying && !pr.rest {
+            return Err(RobotError::Config(
+                "protocol: at least one of rest, flying must be true".into(),
+            ));
+        }
+        if pr.gammas.is_empty() {
+            return Err(RobotError::Config("protocol.gammas is empty".into()));
+        }
+        // Memory: every trial keeps its camera frames and stances (about 10 kB a trial).
+        let kinds = usize::from(pr.rest) + usize::from(pr.flying);
+        let trials = pr
+            .gammas
+            .len()
+            .checked_mul(kinds)
+            .and_then(|n| n.checked_mul(pr.trials))
+            .filter(|&n| n <= MAX_TRIALS_IN_ALL);
+        let Some(trials) = trials else {
+            let all = pr.gammas.len() as f64 * kinds as f64 * pr.trials as f64;
+            return Err(RobotError::invalid(
+                "protocol.trials",
+                pr.trials as f64,
+                &format!(
+                    "at most {MAX_TRIALS_IN_ALL} trials in all ({} gammas x {kinds} starts x {} = {}, about {} MB)",
+                    pr.gammas.len(),
+                    pr.trials,
+                    benthic_model::show(all),
+                    benthic_model::show((all / 100.0).round())
+                ),
+            ));
+        };
+        for &g in &pr.gammas {
+            if !(g.is_finite() && (0.0..=2.0).contains(&g)) {
+                return Err(RobotError::invalid("gamma", g, "a finite number in [0, 2]"));
+            }
+        }
+        // Sorted, a repeated gamma is next to its twin: O(n log n) for a long list.
+        let mut sorted = pr.gammas.clone();
+        sorted.sort_by(f64::total_cmp);
+        if let Some(w) = sorted.windows(2).find(|w| w[0] == w[1]) {
+            return Err(RobotError::invalid(
+                "gamma",
+                w[0],
+                "each gamma once (it is listed twice)",
             ));
         }
         // Memory: a trial keeps every camera frame of its stances.
@@ -501,10 +541,37 @@ impl RigConfig {
                 ),
             ));
         }
-        if !pr.flying && !pr.rest {
-            return Err(RobotError::Config(
-                "protocol: at least one of rest, flying must be true".into(),
-            ));
+        // Work and memory of the whole run: each count in range, their product hours and
+        // hundreds of GB.
+        let transitions = trials as f64 * pr.steps as f64;
+        if transitions > MAX_TRANSITIONS {
+            return Err(RobotError::TooMuchWork {
+                what: "gammas x starts x trials x steps".into(),
+                factors: format!(
+                    "{} x {kinds} x {} x {}",
+                    pr.gammas.len(),
+                    pr.trials,
+                    pr.steps
+                ),
+                total: transitions,
+                unit: "leg transitions",
+                max: MAX_TRANSITIONS,
+            });
+        }
+        let frames = transitions * c.fps / b.switching_frequency;
+        if frames > MAX_FRAMES {
+            return Err(RobotError::TooMuchWork {
+                what: "trials x steps x camera.fps / body.switching_frequency".into(),
+                factors: format!(
+                    "{trials} x {} x {} / {}",
+                    pr.steps,
+                    benthic_model::show(c.fps),
+                    benthic_model::show(b.switching_frequency)
+                ),
+                total: frames,
+                unit: "camera frames",
+                max: MAX_FRAMES,
+            });
         }
         if let Some(s) = pr.reference_sweep {
             non_negative("protocol.reference_sweep", s)?;
@@ -525,5 +592,102 @@ impl RigConfig {
     /// Stance duration `1 / f` (s).
     pub fn stance_time(&self) -> f64 {
         1.0 / self.body.switching_frequency
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn refusal(c: &RigConfig) -> String {
+        c.validate().unwrap_err().to_string()
+    }
+
+    #[test]
+    fn huge_counts_are_refused_without_overflow() {
+        // 11 gammas x 2 starts x 2^63 overflowed (a panic) before the range check.
+        for trials in [1usize << 63, usize::MAX, 10_001] {
+            let mut c = RigConfig::default();
+            c.protocol.trials = trials;
+            let e = refusal(&c);
+            assert!(
+                e.starts_with("invalid protocol.trials = ")
+                    && e.ends_with("expected an integer in [1, 10000]"),
+                "{e}"
+            );
+        }
+        let mut c = RigConfig::default();
+        c.protocol.trials = 1 << 63;
+        assert_eq!(
+            refusal(&c),
+            "invalid protocol.trials = 9.223372036854776e18: expected an integer in [1, 10000]"
+        );
+        for steps in [0, usize::MAX, 10_001] {
+            let mut c = RigConfig::default();
+            c.protocol.steps = steps;
+            assert!(refusal(&c).starts_with("invalid protocol.steps = "));
+        }
+        // A long list of distinct gammas: refused by the trials in all, at once.
+        let mut c = RigConfig::default();
+        c.protocol.gammas = (0..1_000_000).map(|i| i as f64 * 1e-6).collect();
+        let start = std::time::Instant::now();
+        let e = refusal(&c);
+        assert!(e.contains("at most 20000 trials in all (1000000 gammas x 2 starts x 5 = 1e7, about 100000 MB)"), "{e}");
+        assert!(start.elapsed() < std::time::Duration::from_secs(1));
+        // The most in all is allowed, one more refused.
+        c.protocol.gammas = (0..2000).map(|i| i as f64 * 1e-3).collect();
+        c.protocol.trials = 5;
+        assert_eq!(c.validate(), Ok(()));
+        c.protocol.gammas.push(1.9999);
+        assert!(refusal(&c).contains("= 20010, about 200 MB"));
+    }
+
+    #[test]
+    fn a_gamma_listed_twice_is_named() {
+        let mut c = RigConfig::default();
+        c.protocol.gammas = vec![0.3, 0.1, 0.2, 0.1];
+        assert_eq!(
+            refusal(&c),
+            "invalid gamma = 0.1: expected each gamma once (it is listed twice)"
+        );
+        c.protocol.gammas = vec![0.0, -0.0];
+        assert!(refusal(&c).contains("listed twice"));
+    }
+
+    #[test]
+    fn the_work_of_a_run_is_bounded() {
+        // The paper's protocol and benthic reproduce's runs are far inside the budget.
+        let c = RigConfig::default();
+        let p = &c.protocol;
+        let transitions = (p.gammas.len() * 2 * p.trials * p.steps) as f64;
+        assert_eq!(transitions, 2200.0);
+        assert!(MAX_TRANSITIONS >= 100.0 * transitions);
+        let frames = transitions * c.camera.fps / c.body.switching_frequency;
+        assert!(MAX_FRAMES >= 100.0 * frames);
+        // The most trials in all at the paper's steps fit.
+        let mut c = RigConfig::default();
+        c.protocol.gammas = (0..1000).map(|i| i as f64 * 1e-3).collect();
+        c.protocol.trials = 10;
+        assert_eq!(c.validate(), Ok(()));
+        // Each count in range, their product days of work: refused with the product.
+        let mut c = RigConfig::default();
+        c.protocol.gammas = vec![0.1];
+        c.protocol.trials = 200;
+        c.protocol.steps = 10_000;
+        assert_eq!(
+            refusal(&c),
+            "invalid gammas x starts x trials x steps = 1 x 2 x 200 x 10000 = 4.0e6 leg transitions: at most 1e6"
+        );
+        c.protocol.trials = 50;
+        assert_eq!(c.validate(), Ok(()));
+        // A fast camera over many trials, each within its frames.
+        let mut c = RigConfig::default();
+        c.camera.fps = 10_000.0;
+        c.camera.fit_frames = 100;
+        c.protocol.steps = 100;
+        assert_eq!(
+            refusal(&c),
+            "invalid trials x steps x camera.fps / body.switching_frequency = 110 x 100 x 10000 / 1.3 = 8.5e7 camera frames: at most 2.5e7"
+        );
     }
 }

@@ -53,6 +53,21 @@ pub enum RobotError {
         /// What is allowed.
         allowed: String,
     },
+    /// Counts each in range whose product is too much work or memory for one run
+    /// ([`config::MAX_TRANSITIONS`], [`config::MAX_FRAMES`]).
+    #[error("invalid {what} = {factors} = {total:.1e} {unit}: at most {}", benthic_model::show(*.max))]
+    TooMuchWork {
+        /// The factors' names, e.g. `"gammas x starts x trials x steps"`.
+        what: String,
+        /// Their values, e.g. `"11 x 2 x 5 x 20"`.
+        factors: String,
+        /// Their product.
+        total: f64,
+        /// What the product counts.
+        unit: &'static str,
+        /// The most allowed.
+        max: f64,
+    },
     /// The config file is malformed.
     #[error("bad robot config: {0}")]
     Config(String),

@@ -205,7 +205,14 @@ impl Trial {
 
     /// The true centre of mass at time `t` (s).
     pub fn position_at(&self, t: f64) -> Vec2 {
-        for seg in &self.segments {
+        self.position_from(t, &mut 0)
+    }
+
+    /// [`Trial::position_at`] from segment `*from` on, leaving `*from` at the segment that holds
+    /// `t`: for increasing times (the camera's frames) the whole trial is one pass over its
+    /// segments, not one per frame (which made a trial of 10^4 steps take minutes).
+    fn position_from(&self, t: f64, from: &mut usize) -> Vec2 {
+        while let Some(seg) = self.segments.get(*from) {
             match *seg {
                 Segment::Stance { index } => {
                     let st = &self.walker.stances[index];
@@ -227,6 +234,7 @@ impl Trial {
                     }
                 }
             }
+            *from += 1;
         }
         self.walker.state.position
     }
@@ -590,9 +598,10 @@ impl Rig {
         let dt = 1.0 / cam.fps;
         let n = ((t_end - t_start) / dt).floor() as usize + 1;
         let mut frames = Vec::with_capacity(n);
+        let mut segment = 0;
         for j in 0..n {
             let t = t_start + j as f64 * dt;
-            let p = trial.position_at(t);
+            let p = trial.position_from(t, &mut segment);
             let ex: f64 = StandardNormal.sample(rng);
             let ey: f64 = StandardNormal.sample(rng);
             let along = p.y - y0 + cam.start_offset;
@@ -670,4 +679,30 @@ fn push_coast(state: &mut BodyState, segments: &mut Vec<Segment>, dt: f64, decel
     state.heading += state.heading_rate * dt;
     state.time += dt;
     (p1 - p0).norm()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn filming_a_long_trial_is_one_pass_over_its_segments() {
+        // 10^4 steps on a plate long enough to see them all: filming looked up each of its
+        // 2.3e5 frames from the first segment (2.3e9 lookups: 5 s in a release build, minutes in
+        // a debug one; one pass takes 0.06 s). What is checked here is that the one pass films
+        // the positions the per-frame lookup gives.
+        let mut c = RigConfig::default();
+        c.camera.plate_length = 1e6;
+        let rig = Rig::new(c).unwrap();
+        let t = rig
+            .run_trial(rig.voltage_for_gamma(0.2), Start::Rest, 10_000, 3)
+            .unwrap();
+        assert_eq!(t.stances.len(), 10_001);
+        assert!(t.frames.len() > 200_000);
+        // The frames are the positions position_at gives.
+        for f in t.frames.iter().step_by(997) {
+            let p = t.position_at(f.time);
+            assert_eq!((f.x, f.y), (p.x, p.y));
+        }
+    }
 }

@@ -5,8 +5,11 @@ use crate::{check_count, check_range, Result};
 use benthic_model::map::{StepMap, StepRecord};
 use serde::{Deserialize, Serialize};
 
-/// The largest number of steps one call returns (each record is about 100 bytes).
-pub const MAX_STEPS: usize = 1_000_000;
+/// The largest number of steps one call returns. A step is a record of 112 bytes, but its JSON
+/// (`benthic iterate --json`, and the summary of Python's `benthic.iterate`) holds about 3 kB a
+/// step while it is built: 10^6 steps took 3.1 GB. 10^5 (the same as `simulate`'s) is 11 MB of
+/// records and about 310 MB of JSON; the map settles on its gait within tens of steps.
+pub const MAX_STEPS: usize = 100_000;
 
 /// What to iterate.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -72,4 +75,27 @@ pub fn run(s: &IterateSettings) -> Result<IterateResult> {
         v0: s.v0,
         steps: map.run(s.v0, s.steps),
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn steps_are_bounded_by_the_memory_of_their_json() {
+        // 10^6 steps built 3.1 GB of JSON in `benthic iterate --json` and Python's `iterate`.
+        let s = |steps| IterateSettings {
+            steps,
+            ..IterateSettings::default()
+        };
+        assert_eq!(MAX_STEPS, 100_000);
+        assert!(s(MAX_STEPS).validate().is_ok());
+        for steps in [MAX_STEPS + 1, 1_000_000, usize::MAX, 0] {
+            let e = s(steps).validate().unwrap_err().to_string();
+            assert_eq!(
+                e,
+                format!("invalid steps = {steps}: expected an integer in [1, 100000]")
+            );
+        }
+    }
 }

@@ -748,6 +748,12 @@ pub const MAX_CELLS: usize = 20_000_000;
 /// The most frames a regular time grid may hold (frames in the file and filled ones).
 pub const MAX_GRID: usize = 10_000_000;
 
+/// The largest magnitude of a coordinate after calibration (cm): 10,000 km, wider than any
+/// camera's field at any allowed calibration (1e5 pixels at 1e-3 pixels per cm is 1e8 cm), and
+/// small enough that the nondimensional positions (over a leg of at least 1e-3 cm) and their
+/// LOESS and derivatives stay finite. A coordinate near `f64::MAX` overflowed the LOESS.
+pub const MAX_COORDINATE_CM: f64 = 1e9;
+
 /// The range of each calibration (an option or a file's `# key = value` note), with its unit:
 /// wide enough for any camera and animal or robot, narrow enough that the nondimensional
 /// positions, times and speeds stay finite and drawable.
@@ -957,13 +963,24 @@ pub fn prepare(raw: &RawTrack, o: &PrepareOptions) -> Result<Track, KinematicsEr
     for (p, part) in sel.iter().enumerate() {
         for k in 0..n {
             let point = part.points[k].map(|[x, y]| [x * scale, y * scale]);
-            if point.is_some_and(|q| !(q[0].is_finite() && q[1].is_finite())) {
-                return Err(KinematicsError::cell(
-                    file,
-                    raw.rows[k],
-                    &format!("{} / {}", part.x_column, part.y_column),
-                    "the point is not finite in centimetres",
-                ));
+            let absurd = |c: f64| !(c.is_finite() && c.abs() <= MAX_COORDINATE_CM);
+            if let (Some([x, y]), Some(q)) = (part.points[k], point) {
+                if absurd(q[0]) || absurd(q[1]) {
+                    let show = benthic_model::show;
+                    return Err(KinematicsError::cell(
+                        file,
+                        raw.rows[k],
+                        &format!("{} / {}", part.x_column, part.y_column),
+                        format!(
+                            "the point ({}, {}) is ({}, {}) cm: expected coordinates of at most {} cm (10,000 km) in magnitude",
+                            show(x),
+                            show(y),
+                            show(q[0]),
+                            show(q[1]),
+                            show(MAX_COORDINATE_CM)
+                        ),
+                    ));
+                }
             }
             grid[p][slots[k]] = point;
         }
