@@ -18,22 +18,22 @@ pub struct Args {
     #[command(flatten)]
     pub map: MapOptions,
     /// Torque at which the threshold and convergence times are reported.
-    #[arg(long, default_value_t = 0.1)]
+    #[arg(long, default_value_t = BasinsSettings::default().gamma)]
     pub gamma: f64,
     /// Torque range of the picture LO HI.
-    #[arg(long, num_args = 2, value_names = ["LO", "HI"], default_values_t = [0.0, 0.35])]
+    #[arg(long, num_args = 2, value_names = ["LO", "HI"], default_values_t = BasinsSettings::default().gamma_range)]
     pub gamma_range: Vec<f64>,
     /// Initial-speed range of the picture LO HI.
-    #[arg(long, num_args = 2, value_names = ["LO", "HI"], default_values_t = [0.0, 3.0])]
+    #[arg(long, num_args = 2, value_names = ["LO", "HI"], default_values_t = BasinsSettings::default().v0_range)]
     pub v0_range: Vec<f64>,
     /// Grid: gamma rows by initial-speed columns, 2 to 4000 each.
-    #[arg(long, num_args = 2, value_names = ["NG", "NV"], default_values_t = [400, 400])]
+    #[arg(long, num_args = 2, value_names = ["NG", "NV"], default_values_t = BasinsSettings::default().grid)]
     pub grid: Vec<usize>,
     /// Most steps per start.
-    #[arg(long, default_value_t = 3000)]
+    #[arg(long, default_value_t = BasinsSettings::default().max_steps)]
     pub max_steps: usize,
     /// Convergence tolerance on the speed.
-    #[arg(long, default_value_t = 1e-6)]
+    #[arg(long, default_value_t = BasinsSettings::default().tol)]
     pub tol: f64,
     /// Output folder.
     #[arg(long, default_value = "out/basins")]

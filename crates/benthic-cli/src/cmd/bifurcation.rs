@@ -17,7 +17,7 @@ pub struct Args {
     #[command(flatten)]
     pub map: MapOptions,
     /// Continuation parameter: gamma or alpha0.
-    #[arg(long, default_value_t = Parameter::Gamma)]
+    #[arg(long, default_value_t = BifurcationSettings::default().param)]
     pub param: Parameter,
     /// Upper end of the gamma range (with --param gamma; default 1.2).
     #[arg(long)]
@@ -29,10 +29,10 @@ pub struct Args {
     #[arg(long, num_args = 2, value_names = ["LO", "HI"])]
     pub range: Option<Vec<f64>>,
     /// Highest speed followed (3 keeps the walking family; raise it for pirouettes).
-    #[arg(long, default_value_t = 3.0)]
+    #[arg(long, default_value_t = BifurcationSettings::default().v_max)]
     pub v_max: f64,
     /// Highest orbit period followed through period doublings (1, 2, 4, ...).
-    #[arg(long, default_value_t = 2)]
+    #[arg(long, default_value_t = BifurcationSettings::default().max_period)]
     pub max_period: usize,
     /// Output folder.
     #[arg(long, default_value = "out/bifurcation")]

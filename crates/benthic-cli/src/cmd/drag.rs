@@ -4,13 +4,13 @@
 
 use crate::output::{print_json, report, Bar};
 use anyhow::Result;
-use benthic_model::drag::{SEAWATER_DENSITY, SKATE_FRONTAL_AREA, SKATE_LEG_LENGTH, SKATE_MASS};
 use benthic_model::show;
 use benthic_model::stance::SweepModel;
 use benthic_report::drag::{case_row, critical_json, PAPER_CRITICAL_CD};
 use benthic_tasks::drag::{self as task, DragSettings};
 use serde_json::json;
 use std::path::PathBuf;
+use std::sync::OnceLock;
 
 /// Bifurcation diagrams with fluid drag (Fig. S2) and the critical drag of the cusp.
 #[derive(clap::Args, Debug, Clone)]
@@ -23,7 +23,7 @@ pub struct Args {
     #[arg(
         long,
         value_delimiter = ',',
-        default_value = "0,0.1,0.5,1.0",
+        default_value = default_cd(),
         conflicts_with = "kappa"
     )]
     pub cd: Vec<f64>,
@@ -31,28 +31,28 @@ pub struct Args {
     #[arg(long, value_delimiter = ',')]
     pub kappa: Option<Vec<f64>>,
     /// Fluid density rho (kg/m^3); default seawater.
-    #[arg(long, default_value_t = SEAWATER_DENSITY)]
+    #[arg(long, default_value_t = DragSettings::default().rho)]
     pub rho: f64,
     /// Frontal (reference) area A (m^2); default: a juvenile little skate, estimated.
-    #[arg(long, default_value_t = SKATE_FRONTAL_AREA)]
+    #[arg(long, default_value_t = DragSettings::default().area)]
     pub area: f64,
     /// Body mass m (kg); default: a juvenile little skate, estimated.
-    #[arg(long, default_value_t = SKATE_MASS)]
+    #[arg(long, default_value_t = DragSettings::default().mass)]
     pub mass: f64,
     /// Leg length L (m); default the skate's 1.15 cm (paper Methods).
-    #[arg(long, default_value_t = SKATE_LEG_LENGTH)]
+    #[arg(long, default_value_t = DragSettings::default().leg_length)]
     pub leg_length: f64,
     /// Foot placement angle alpha0 (rad).
-    #[arg(long, default_value_t = 2.25)]
+    #[arg(long, default_value_t = DragSettings::default().alpha0)]
     pub alpha0: f64,
     /// Swept angle under drag: consistent (default) or velocity-only (the paper's).
-    #[arg(long, default_value_t = SweepModel::Consistent)]
+    #[arg(long, default_value_t = DragSettings::default().sweep)]
     pub sweep: SweepModel,
     /// Upper end of the gamma range of the diagrams.
-    #[arg(long, default_value_t = 1.5)]
+    #[arg(long, default_value_t = DragSettings::default().gamma_max)]
     pub gamma_max: f64,
     /// Highest speed of the diagrams.
-    #[arg(long, default_value_t = 3.0)]
+    #[arg(long, default_value_t = DragSettings::default().v_max)]
     pub v_max: f64,
     /// Only locate the critical drag (the cusp) and print it (the diagrams' drags and ranges do
     /// not apply, and giving them is refused).
@@ -64,6 +64,12 @@ pub struct Args {
     /// Print JSON on stdout.
     #[arg(long)]
     pub json: bool,
+}
+
+/// The library's drag coefficients, as `--cd` takes them.
+fn default_cd() -> &'static str {
+    static CD: OnceLock<String> = OnceLock::new();
+    super::comma_list(&CD, || DragSettings::default().cd)
 }
 
 impl TryFrom<&Args> for DragSettings {

@@ -20,10 +20,10 @@ pub struct Args {
     #[arg(long)]
     pub gamma: f64,
     /// Lowest speed searched.
-    #[arg(long, default_value_t = 0.0)]
+    #[arg(long, default_value_t = FixedPointSettings::default().v_min)]
     pub v_min: f64,
     /// Highest speed searched (raise it to see more pirouette families).
-    #[arg(long, default_value_t = 10.0)]
+    #[arg(long, default_value_t = FixedPointSettings::default().v_max)]
     pub v_max: f64,
     /// Print JSON on stdout.
     #[arg(long)]

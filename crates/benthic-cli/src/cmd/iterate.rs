@@ -18,10 +18,10 @@ pub struct Args {
     #[arg(long)]
     pub gamma: f64,
     /// Initial post-impact speed v0 >= 0 (0: from rest).
-    #[arg(long, default_value_t = 0.0)]
+    #[arg(long, default_value_t = IterateSettings::default().v0)]
     pub v0: f64,
-    /// Number of steps, 1 to 10^6.
-    #[arg(long, default_value_t = 30)]
+    /// Number of steps, 1 to 10^5.
+    #[arg(long, default_value_t = IterateSettings::default().steps)]
     pub steps: usize,
     /// Print JSON on stdout.
     #[arg(long)]

@@ -9,6 +9,7 @@ use benthic_kinematics::track::{Format, LengthUnit, TimeUnit, View};
 use benthic_report::kinematics::{individual_json, table_markdown};
 use benthic_tasks::kinematics::{self as task, KinematicsSettings, YAxis};
 use std::path::PathBuf;
+use std::sync::OnceLock;
 
 /// Reduces tracked points of walking animals to Table 1 (mean and sd per individual) and Fig. 1C-D.
 #[derive(clap::Args, Debug, Clone)]
@@ -26,7 +27,7 @@ pub struct Args {
     #[arg(long)]
     pub json: bool,
     /// File format (auto: detect from the header).
-    #[arg(long, value_enum, default_value_t = FormatArg::Auto)]
+    #[arg(long, value_enum, default_value_t = FormatArg::of(KinematicsSettings::default().format))]
     pub format: FormatArg,
     /// Pixels per centimetre (files in pixels that do not carry it: DeepLabCut, Kinovea uncalibrated).
     #[arg(long)]
@@ -44,20 +45,20 @@ pub struct Args {
     #[arg(
         long,
         value_delimiter = ',',
-        default_value = "pelvis,mouth,left_foot,right_foot"
+        default_value = default_parts()
     )]
     pub parts: Vec<String>,
     /// LOESS span for the pelvis: a fraction of the points (< 1) or a number of points.
-    #[arg(long, default_value_t = 0.1)]
+    #[arg(long, default_value_t = KinematicsSettings::default().span)]
     pub span: f64,
     /// Steady steps in the statistics.
-    #[arg(long, default_value_t = 10)]
+    #[arg(long, default_value_t = KinematicsSettings::default().steps)]
     pub steps: usize,
     /// Longest run of missing frames that is interpolated.
-    #[arg(long, default_value_t = 5)]
+    #[arg(long, default_value_t = KinematicsSettings::default().max_gap)]
     pub max_gap: usize,
     /// DeepLabCut likelihood below which a point is missing (a likelihood of 0 always is).
-    #[arg(long, default_value_t = 0.6)]
+    #[arg(long, default_value_t = KinematicsSettings::default().pcutoff)]
     pub pcutoff: f64,
     /// The animal of a multi-animal file: DeepLabCut's individual or SLEAP's track (--track).
     #[arg(long, visible_alias = "track", value_name = "NAME")]
@@ -69,16 +70,16 @@ pub struct Args {
     #[arg(long, value_enum)]
     pub units: Option<UnitsArg>,
     /// Direction of the y axis in the file (auto: DeepLabCut down, others up or as the file says).
-    #[arg(long, value_enum, default_value_t = YAxisArg::Auto)]
+    #[arg(long, value_enum, default_value_t = YAxisArg::of(KinematicsSettings::default().y_axis))]
     pub y_axis: YAxisArg,
     /// Camera view (a ventral view is mirrored).
-    #[arg(long, value_enum, default_value_t = ViewArg::Dorsal)]
+    #[arg(long, value_enum, default_value_t = ViewArg::of(KinematicsSettings::default().view))]
     pub view: ViewArg,
     /// A leg tip is on the ground while its speed is below this fraction of the median pelvis speed.
-    #[arg(long, default_value_t = 0.3)]
+    #[arg(long, default_value_t = KinematicsSettings::default().stance_threshold)]
     pub stance_threshold: f64,
     /// Per-step speeds within this fraction of the final speed count as steady.
-    #[arg(long, default_value_t = 0.02)]
+    #[arg(long, default_value_t = KinematicsSettings::default().steady_tolerance)]
     pub steady_tolerance: f64,
     /// Write the synthetic dataset (all formats and truth.json) to DIR and exit.
     #[arg(long, value_name = "DIR")]
@@ -152,19 +153,84 @@ pub enum ViewArg {
     Ventral,
 }
 
+/// The library's body-part names, as `--parts` takes them.
+fn default_parts() -> &'static str {
+    static PARTS: OnceLock<String> = OnceLock::new();
+    super::comma_list(&PARTS, || KinematicsSettings::default().parts)
+}
+
+impl FormatArg {
+    /// The library's format (none: detect from the header).
+    pub fn format(self) -> Option<Format> {
+        match self {
+            FormatArg::Auto => None,
+            FormatArg::Kinovea => Some(Format::Kinovea),
+            FormatArg::KinoveaTxt => Some(Format::KinoveaTxt),
+            FormatArg::Dlc => Some(Format::Dlc),
+            FormatArg::Sleap => Some(Format::Sleap),
+            FormatArg::Plain => Some(Format::Plain),
+        }
+    }
+
+    /// The value standing for the library's `format` (the default's, for `--format`). Arrays in
+    /// memory are no file format: they have no value and read as `auto` (the test of the defaults
+    /// would then fail, as `auto` stands for none).
+    pub fn of(format: Option<Format>) -> Self {
+        match format {
+            None | Some(Format::Arrays) => FormatArg::Auto,
+            Some(Format::Kinovea) => FormatArg::Kinovea,
+            Some(Format::KinoveaTxt) => FormatArg::KinoveaTxt,
+            Some(Format::Dlc) => FormatArg::Dlc,
+            Some(Format::Sleap) => FormatArg::Sleap,
+            Some(Format::Plain) => FormatArg::Plain,
+        }
+    }
+}
+
+impl YAxisArg {
+    /// The library's y axis (none: the format's convention).
+    pub fn y_axis(self) -> Option<YAxis> {
+        match self {
+            YAxisArg::Auto => None,
+            YAxisArg::Up => Some(YAxis::Up),
+            YAxisArg::Down => Some(YAxis::Down),
+        }
+    }
+
+    /// The value standing for the library's `y_axis` (the default's, for `--y-axis`).
+    pub fn of(y_axis: Option<YAxis>) -> Self {
+        match y_axis {
+            None => YAxisArg::Auto,
+            Some(YAxis::Up) => YAxisArg::Up,
+            Some(YAxis::Down) => YAxisArg::Down,
+        }
+    }
+}
+
+impl ViewArg {
+    /// The library's view.
+    pub fn view(self) -> View {
+        match self {
+            ViewArg::Dorsal => View::Dorsal,
+            ViewArg::Ventral => View::Ventral,
+        }
+    }
+
+    /// The value standing for the library's `view` (the default's, for `--view`).
+    pub fn of(view: View) -> Self {
+        match view {
+            View::Dorsal => ViewArg::Dorsal,
+            View::Ventral => ViewArg::Ventral,
+        }
+    }
+}
+
 impl TryFrom<&Args> for KinematicsSettings {
     type Error = benthic_tasks::TaskError;
     fn try_from(a: &Args) -> Result<Self, Self::Error> {
         let s = KinematicsSettings {
             files: a.files.clone(),
-            format: match a.format {
-                FormatArg::Auto => None,
-                FormatArg::Kinovea => Some(Format::Kinovea),
-                FormatArg::KinoveaTxt => Some(Format::KinoveaTxt),
-                FormatArg::Dlc => Some(Format::Dlc),
-                FormatArg::Sleap => Some(Format::Sleap),
-                FormatArg::Plain => Some(Format::Plain),
-            },
+            format: a.format.format(),
             px_per_cm: a.px_per_cm,
             fps: a.fps,
             leg_length_cm: a.leg_length_cm,
@@ -189,15 +255,8 @@ impl TryFrom<&Args> for KinematicsSettings {
                 UnitsArg::Cm => LengthUnit::Cm,
                 UnitsArg::M => LengthUnit::M,
             }),
-            y_axis: match a.y_axis {
-                YAxisArg::Auto => None,
-                YAxisArg::Up => Some(YAxis::Up),
-                YAxisArg::Down => Some(YAxis::Down),
-            },
-            view: match a.view {
-                ViewArg::Dorsal => View::Dorsal,
-                ViewArg::Ventral => View::Ventral,
-            },
+            y_axis: a.y_axis.y_axis(),
+            view: a.view.view(),
             stance_threshold: a.stance_threshold,
             steady_tolerance: a.steady_tolerance,
         };

@@ -18,22 +18,22 @@ pub struct Args {
     #[command(flatten)]
     pub map: MapOptions,
     /// Torque range LO HI.
-    #[arg(long, num_args = 2, value_names = ["LO", "HI"], default_values_t = [0.0, 1.6])]
+    #[arg(long, num_args = 2, value_names = ["LO", "HI"], default_values_t = OrbitDiagramSettings::default().gamma_range)]
     pub gamma_range: Vec<f64>,
     /// Number of gamma columns, 2 to 100000.
-    #[arg(long, default_value_t = 1600)]
+    #[arg(long, default_value_t = OrbitDiagramSettings::default().columns)]
     pub columns: usize,
     /// Initial post-impact speed of every column (2.4: the robot's flying start).
-    #[arg(long, default_value_t = 2.4)]
+    #[arg(long, default_value_t = OrbitDiagramSettings::default().v0)]
     pub v0: f64,
     /// Steps discarded before sampling.
-    #[arg(long, default_value_t = 3000)]
+    #[arg(long, default_value_t = OrbitDiagramSettings::default().transient)]
     pub transient: usize,
     /// Steps sampled per column (points and Lyapunov average).
-    #[arg(long, default_value_t = 1000)]
+    #[arg(long, default_value_t = OrbitDiagramSettings::default().samples)]
     pub samples: usize,
     /// Highest period followed by continuation for the cascade (power of two, up to 64).
-    #[arg(long, default_value_t = 32)]
+    #[arg(long, default_value_t = OrbitDiagramSettings::default().max_period)]
     pub max_period: usize,
     /// Output folder.
     #[arg(long, default_value = "out/orbit-diagram")]

@@ -15,7 +15,7 @@ use std::path::PathBuf;
 )]
 pub struct Args {
     /// Output folder.
-    #[arg(long, default_value = "out")]
+    #[arg(long, default_value_os_t = ReproduceSettings::default().out)]
     pub out: PathBuf,
     /// Shorter runs where a job is long (learning, studies).
     #[arg(long)]

@@ -15,28 +15,28 @@ use std::path::PathBuf;
 )]
 pub struct Args {
     /// Foot placement angle alpha0 (rad), in (0, pi).
-    #[arg(long, default_value_t = 2.25)]
+    #[arg(long, default_value_t = SimulateSettings::default().alpha0)]
     pub alpha0: f64,
     /// Nondimensional torque gamma = T / (omega^2 L^2 m) (ignored if --torque is given).
-    #[arg(long, default_value_t = 0.1)]
+    #[arg(long, default_value_t = SimulateSettings::default().gamma)]
     pub gamma: f64,
     /// Initial post-impact speed v0 = v / (omega L) (0: from rest).
-    #[arg(long, default_value_t = 0.0)]
+    #[arg(long, default_value_t = SimulateSettings::default().v0)]
     pub v0: f64,
     /// Number of stances.
-    #[arg(long, default_value_t = 20)]
+    #[arg(long, default_value_t = SimulateSettings::default().steps)]
     pub steps: usize,
     /// The leg of the first stance: left or right.
-    #[arg(long, default_value_t = Leg::Right)]
+    #[arg(long, default_value_t = SimulateSettings::default().first_leg)]
     pub first_leg: Leg,
     /// Nondimensional moment of inertia I / (m L^2).
-    #[arg(long, default_value_t = 0.5)]
+    #[arg(long, default_value_t = SimulateSettings::default().inertia_ratio)]
     pub inertia_ratio: f64,
     /// Start without the decoupling spin of docs/model.md section 3 (the heading then drifts).
     #[arg(long)]
     pub no_decouple: bool,
     /// Nondimensional drag kappa.
-    #[arg(long, default_value_t = 0.0)]
+    #[arg(long, default_value_t = SimulateSettings::default().kappa)]
     pub kappa: f64,
     /// Body mass m (kg): with --leg-length and --frequency, simulate and report in SI units.
     #[arg(long)]
@@ -51,7 +51,7 @@ pub struct Args {
     #[arg(long)]
     pub torque: Option<f64>,
     /// Samples per stance in the time series.
-    #[arg(long, default_value_t = 40)]
+    #[arg(long, default_value_t = SimulateSettings::default().samples_per_step)]
     pub samples_per_step: usize,
     /// Skip the animated GIF.
     #[arg(long)]

@@ -29,7 +29,7 @@ pub struct Args {
     #[arg(long)]
     pub episodes: Option<i64>,
     /// Runs per reward weighting (or per algorithm), K.
-    #[arg(long, default_value_t = 20)]
+    #[arg(long, default_value_t = default_runs_per_weighting())]
     pub runs_per_weighting: i64,
     /// Base TOML settings of every run (as `benthic train --config`); the study sets the seed,
     /// noise, discount, learning rates and reward weights.
@@ -73,6 +73,12 @@ pub struct MergeArgs {
     /// Print the report as JSON on stdout.
     #[arg(long)]
     pub json: bool,
+}
+
+/// The library's runs per weighting, as `--runs-per-weighting` takes them (a signed integer, so
+/// that a negative one is refused by name rather than by clap).
+fn default_runs_per_weighting() -> i64 {
+    i64::try_from(StudySettings::default().runs_per_weighting).unwrap_or(i64::MAX)
 }
 
 fn count(name: &str, v: i64, max: i64) -> Result<usize> {

@@ -16,34 +16,34 @@ use std::path::PathBuf;
 )]
 pub struct Args {
     /// Parameter plane: gamma-alpha0 or gamma-kappa.
-    #[arg(long, default_value_t = task::Plane::GammaAlpha0)]
+    #[arg(long, default_value_t = TwoParamSettings::default().plane)]
     pub plane: task::Plane,
     /// Placement angle alpha0 (rad): fixed in gamma-kappa, the seed line in gamma-alpha0.
-    #[arg(long, default_value_t = 2.25)]
+    #[arg(long, default_value_t = TwoParamSettings::default().alpha0)]
     pub alpha0: f64,
     /// Drag kappa: fixed in gamma-alpha0, the seed line in gamma-kappa.
-    #[arg(long, default_value_t = 0.0)]
+    #[arg(long, default_value_t = TwoParamSettings::default().kappa)]
     pub kappa: f64,
     /// Swept angle under drag.
-    #[arg(long, default_value_t = SweepModel::Consistent)]
+    #[arg(long, default_value_t = TwoParamSettings::default().sweep)]
     pub sweep: SweepModel,
     /// Torque range LO HI.
-    #[arg(long, num_args = 2, value_names = ["LO", "HI"], default_values_t = [0.0, 1.5])]
+    #[arg(long, num_args = 2, value_names = ["LO", "HI"], default_values_t = TwoParamSettings::default().gamma_range)]
     pub gamma_range: Vec<f64>,
     /// Range of the second parameter LO HI (default 1.8 2.7 for alpha0, 0 0.4 for kappa).
     #[arg(long, num_args = 2, value_names = ["LO", "HI"])]
     pub range: Option<Vec<f64>>,
     /// Regime-map grid: columns (gamma) and rows (second parameter), 2 to 4000 each.
-    #[arg(long, num_args = 2, value_names = ["NX", "NY"], default_values_t = [400, 300])]
+    #[arg(long, num_args = 2, value_names = ["NX", "NY"], default_values_t = TwoParamSettings::default().grid)]
     pub grid: Vec<usize>,
     /// Initial speed of the attractor run in each cell (0: from rest).
-    #[arg(long, default_value_t = 0.0)]
+    #[arg(long, default_value_t = TwoParamSettings::default().v0)]
     pub v0: f64,
     /// Highest speed searched for fixed points and followed on curves.
-    #[arg(long, default_value_t = 3.0)]
+    #[arg(long, default_value_t = TwoParamSettings::default().v_max)]
     pub v_max: f64,
     /// Highest period of the period-doubling curves (PD of period 1, 2, ... up to half of it).
-    #[arg(long, default_value_t = 4)]
+    #[arg(long, default_value_t = TwoParamSettings::default().max_period)]
     pub max_period: usize,
     /// Output folder.
     #[arg(long, default_value = "out/two-param")]
