@@ -347,16 +347,22 @@ impl RigConfig {
 
     /// Parses a TOML file's text.
     pub fn from_toml(text: &str) -> Result<Self, RobotError> {
+        let c = Self::parse_toml(text)?;
+        c.validate()?;
+        Ok(c)
+    }
+
+    /// The config of a TOML text, not yet validated: for a front end that overrides some of its
+    /// values (`benthic robot --config rig.toml --trials 3`) and then validates the whole.
+    pub fn parse_toml(text: &str) -> Result<Self, RobotError> {
         // The message alone: the error's own rendering spans several lines.
-        let c: RigConfig = toml::from_str(text).map_err(|e| {
+        toml::from_str(text).map_err(|e| {
             let line = e.span().map_or(String::new(), |s| {
                 let n = text[..s.start.min(text.len())].matches('\n').count() + 1;
                 format!(" (line {n})")
             });
             RobotError::Config(format!("{}{line}", e.message().replace('\n', " ")))
-        })?;
-        c.validate()?;
-        Ok(c)
+        })
     }
 
     /// The config as TOML (every value, for the record of a run).

@@ -42,7 +42,8 @@ pub fn config_of(a: &Args) -> Result<RobotSettings> {
         Some(p) => {
             let text = benthic_io::read_text(p)
                 .map_err(|e| input_error(format!("cannot read config {}: {e}", p.display())))?;
-            RobotSettings::from_toml(&text)?
+            // Validated below, with the options applied: a file may be refused only as run.
+            RobotSettings::parse_toml(&text)?
         }
         None => RobotSettings::default(),
     };
@@ -99,4 +100,38 @@ pub fn run(a: &Args) -> Result<()> {
         report(&w);
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use clap::Parser;
+
+    /// The options apply before the file is validated: a file that is too much work with its own
+    /// trials is accepted with fewer (`--trials`), and refused by name without them.
+    #[test]
+    fn options_override_the_file_before_it_is_validated() {
+        let dir = tempfile::tempdir().unwrap();
+        let p = dir.path().join("rig.toml");
+        std::fs::write(&p, "[protocol]\nsteps = 10000\ntrials = 5\n").unwrap();
+        let args = |extra: &[&str]| {
+            let mut v = vec![
+                "benthic",
+                "robot",
+                "--config",
+                p.to_str().unwrap(),
+                "--out",
+                "x",
+            ];
+            v.extend_from_slice(extra);
+            match crate::Cli::try_parse_from(v).unwrap().command {
+                crate::Command::Robot(a) => a,
+                _ => unreachable!(),
+            }
+        };
+        let e = config_of(&args(&[])).unwrap_err().to_string();
+        assert!(e.contains("leg transitions: at most 1e6"), "{e}");
+        let c = config_of(&args(&["--trials", "1"])).unwrap();
+        assert_eq!((c.protocol.trials, c.protocol.steps), (1, 10_000));
+    }
 }
