@@ -254,6 +254,19 @@ fn collect(
                 track.file, g.frames, g.part, g.after_row, g.before_row
             ));
         }
+        // A calibration given beside the file's own (its `# px_per_cm` line) is used, and said:
+        // the file may be right and the option a slip.
+        let differs = |given: f64, file: f64| (given - file).abs() > 1e-9 * file.abs();
+        if let (Some(used), Some(file)) = (track.px_per_cm, track.meta.px_per_cm) {
+            if differs(used, file) {
+                warnings.push(format!(
+                    "{}: --px-per-cm {} overrides the file's px_per_cm = {}",
+                    track.file,
+                    benthic_model::show(used),
+                    benthic_model::show(file)
+                ));
+            }
+        }
         if track.trimmed != (0, 0) {
             warnings.push(format!(
                 "{}: trimmed {} frame(s) at the start and {} at the end (a point missing)",
