@@ -7,7 +7,7 @@ use benthic_figures::study::{CurvesFigure, TableFigure};
 use benthic_io::{write_csv, write_json, write_text};
 use benthic_rl::gait::GaitKind;
 use benthic_rl::study::{
-    Group, Plan, Report, RunResult, Shard, Study, Sweep, FIFTY_RUN_READING_REPEATS,
+    AlgorithmReport, Group, Plan, Report, RunResult, Shard, Study, Sweep, FIFTY_RUN_READING_REPEATS,
 };
 use benthic_rl::train::TrainConfig;
 use benthic_tasks::study::{StudyResult, StudySettings, StudyStart};
@@ -370,6 +370,9 @@ pub fn markdown(r: &Report) -> String {
         }
         s += "\n";
     }
+    if let Some(al) = &r.algorithms {
+        s += &algorithms_markdown(al);
+    }
     s += "## Runs\n\n| id | settings | seed | greedy gait | greedy reward | final running average | best running average | first one-legged | first two-legged irregular | first alternating periodic | converged |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
     for x in &r.runs {
         let f = |k| {
@@ -391,6 +394,80 @@ pub fn markdown(r: &Report) -> String {
             f(GaitKind::AlternatingPeriodic),
             if x.converged { "yes" } else { "no" }
         );
+    }
+    s
+}
+
+/// The median of `xs` (the mean of the middle two for an even count), if any.
+fn median(mut xs: Vec<f64>) -> Option<f64> {
+    xs.sort_by(f64::total_cmp);
+    let n = xs.len();
+    (n > 0).then(|| {
+        if n % 2 == 1 {
+            xs[n / 2]
+        } else {
+            0.5 * (xs[n / 2 - 1] + xs[n / 2])
+        }
+    })
+}
+
+/// The algorithms study's section: counts per algorithm, the two distributions the issue compares
+/// (first greedy alternating evaluation, final greedy reward) by their medians and ranges, and the
+/// most reliable algorithm with any tie said.
+fn algorithms_markdown(al: &AlgorithmReport) -> String {
+    let mut s = String::from("## By algorithm (the same seeds for each)\n\n");
+    s += GROUP_HEAD;
+    for g in &al.by_algorithm {
+        s += &(group_row(&g.group) + "\n");
+    }
+    s += "\n| algorithm | runs that walked it greedily | first greedy alternating evaluation: median (range) | final greedy reward: median (range) |\n|---|---|---|---|\n";
+    let range = |xs: &[f64], show: fn(f64) -> String| {
+        let lo = xs.iter().copied().fold(f64::INFINITY, f64::min);
+        let hi = xs.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+        match median(xs.to_vec()) {
+            Some(m) => format!("{} ({} to {})", show(m), show(lo), show(hi)),
+            None => "-".into(),
+        }
+    };
+    // Episodes are whole (a median of two may end in .5).
+    let episode: fn(f64) -> String = |x| format!("{x}");
+    for g in &al.by_algorithm {
+        let first: Vec<f64> = g
+            .first_alternating_greedy
+            .iter()
+            .flatten()
+            .map(|&e| e as f64)
+            .collect();
+        s += &format!(
+            "| {} | {} | {} | {} |\n",
+            g.group.value,
+            frac(first.len(), g.first_alternating_greedy.len()),
+            range(&first, episode),
+            range(&g.greedy_rewards, num)
+        );
+    }
+    if let Some(best) = &al.most_reliable {
+        let top = al
+            .by_algorithm
+            .iter()
+            .find(|g| &g.group.value == best)
+            .map_or(0, |g| g.group.converged);
+        let tied: Vec<&str> = al
+            .by_algorithm
+            .iter()
+            .filter(|g| &g.group.value != best && g.group.runs > 0 && g.group.converged == top)
+            .map(|g| g.group.value.as_str())
+            .collect();
+        s += &format!(
+            "\nMost converged runs: **{best}** ({top}){}.\n\n",
+            if tied.is_empty() {
+                String::new()
+            } else {
+                format!(", tied with {}", tied.join(" and "))
+            }
+        );
+    } else {
+        s += "\n";
     }
     s
 }
@@ -599,6 +676,58 @@ mod tests {
         let s = Sweep::create(tmp.path(), plan).unwrap();
         s.run(Shard::ALL, 2, &|_| {}).unwrap();
         (s.report().unwrap(), s.results().unwrap())
+    }
+
+    #[test]
+    fn the_algorithms_section_gives_each_algorithm_and_says_a_tie() {
+        let mut base = TrainConfig {
+            episodes: 4,
+            checkpoint_every: 2,
+            average_window: 3,
+            eval_every: 2,
+            ..TrainConfig::default()
+        };
+        base.agent.hidden = vec![8, 8];
+        base.agent.batch_size = 8;
+        base.agent.buffer_size = 200;
+        let tmp = tempfile::tempdir().unwrap();
+        let plan = Plan::new(Study::Algorithms, base, None, 2).unwrap();
+        let s = Sweep::create(tmp.path(), plan).unwrap();
+        s.run(Shard::ALL, 2, &|_| {}).unwrap();
+        let r = s.report().unwrap();
+        let md = markdown(&r);
+        let al = r.algorithms.as_ref().unwrap();
+        for g in &al.by_algorithm {
+            let walked = g.first_alternating_greedy.iter().flatten().count();
+            let row = format!("| {} | {} | ", g.group.value, frac(walked, 2));
+            assert!(md.contains(&row), "{row} in\n{md}");
+        }
+        // Four episodes learn nothing: every algorithm converges 0 times, all tied.
+        let best = al.most_reliable.as_deref().unwrap();
+        let top = al
+            .by_algorithm
+            .iter()
+            .map(|g| g.group.converged)
+            .max()
+            .unwrap();
+        let tied: Vec<&str> = al
+            .by_algorithm
+            .iter()
+            .filter(|g| g.group.converged == top && g.group.value != best)
+            .map(|g| g.group.value.as_str())
+            .collect();
+        let line = if tied.is_empty() {
+            format!("Most converged runs: **{best}** ({top}).")
+        } else {
+            format!(
+                "Most converged runs: **{best}** ({top}), tied with {}.",
+                tied.join(" and ")
+            )
+        };
+        assert!(md.contains(&line), "{line} in\n{md}");
+        assert_eq!(median(vec![3.0, 1.0, 2.0]), Some(2.0));
+        assert_eq!(median(vec![4.0, 1.0, 2.0, 3.0]), Some(2.5));
+        assert_eq!(median(vec![]), None);
     }
 
     #[test]

@@ -63,3 +63,45 @@ fn the_stored_paper_scale_study_is_this_versions() {
     assert_eq!(rw[5].seed, rw[2 * k + 5].seed);
     assert!(STORED_STUDY_COMMAND.contains(&format!("--runs-per-weighting {k} ")));
 }
+
+/// The algorithms study kept in `data/study-algorithms-600` (its README) is this version's too:
+/// one run of each algorithm, retrained, gives its stored first rewards bit for bit, and the
+/// report gives the counts its README and the README quote.
+#[test]
+fn the_stored_algorithms_study_is_this_versions() {
+    let dir =
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../data/study-algorithms-600");
+    let s = Sweep::open(&dir).expect("data/study-algorithms-600 opens as a study");
+    assert_eq!(s.plan.study, Study::Algorithms);
+    let results = s.results().unwrap();
+    assert_eq!(results.len(), 30);
+    for index in [3usize, 14, 27] {
+        let r = results
+            .iter()
+            .find(|r| r.spec.study_index == index)
+            .unwrap();
+        let mut cfg = s.plan.config(&r.spec);
+        cfg.episodes = 20;
+        let mut t = Trainer::new(cfg).unwrap();
+        let mut rewards = Vec::new();
+        t.run(None, |rec, _| rewards.push(rec.reward)).unwrap();
+        let stored: Vec<u64> = r.rewards[..20].iter().map(|x| x.to_bits()).collect();
+        let now: Vec<u64> = rewards.iter().map(|x| x.to_bits()).collect();
+        assert_eq!(
+            now, stored,
+            "{}: retrained rewards differ from the stored ones",
+            r.spec.id
+        );
+    }
+    let report = s.report().unwrap();
+    let al = report.algorithms.unwrap();
+    let converged: Vec<(String, usize)> = al
+        .by_algorithm
+        .iter()
+        .map(|g| (g.group.value.clone(), g.group.converged))
+        .collect();
+    assert_eq!(
+        converged,
+        [("ddpg".into(), 9), ("td3".into(), 9), ("sac".into(), 0)]
+    );
+}
