@@ -661,6 +661,11 @@ mod tests {
     use super::*;
 
     fn tiny_study(repeats: usize, eval_every: usize) -> (Report, Vec<RunResult>) {
+        tiny(Study::RewardWeights, repeats, eval_every)
+    }
+
+    /// A study of four-episode runs on small networks.
+    fn tiny(study: Study, repeats: usize, eval_every: usize) -> (Report, Vec<RunResult>) {
         let mut base = TrainConfig {
             episodes: 4,
             checkpoint_every: 2,
@@ -672,7 +677,7 @@ mod tests {
         base.agent.batch_size = 8;
         base.agent.buffer_size = 200;
         let tmp = tempfile::tempdir().unwrap();
-        let plan = Plan::new(Study::RewardWeights, base, None, repeats).unwrap();
+        let plan = Plan::new(study, base, None, repeats).unwrap();
         let s = Sweep::create(tmp.path(), plan).unwrap();
         s.run(Shard::ALL, 2, &|_| {}).unwrap();
         (s.report().unwrap(), s.results().unwrap())
@@ -680,21 +685,7 @@ mod tests {
 
     #[test]
     fn the_algorithms_section_gives_each_algorithm_and_says_a_tie() {
-        let mut base = TrainConfig {
-            episodes: 4,
-            checkpoint_every: 2,
-            average_window: 3,
-            eval_every: 2,
-            ..TrainConfig::default()
-        };
-        base.agent.hidden = vec![8, 8];
-        base.agent.batch_size = 8;
-        base.agent.buffer_size = 200;
-        let tmp = tempfile::tempdir().unwrap();
-        let plan = Plan::new(Study::Algorithms, base, None, 2).unwrap();
-        let s = Sweep::create(tmp.path(), plan).unwrap();
-        s.run(Shard::ALL, 2, &|_| {}).unwrap();
-        let r = s.report().unwrap();
+        let (r, _) = tiny(Study::Algorithms, 2, 2);
         let md = markdown(&r);
         let al = r.algorithms.as_ref().unwrap();
         for g in &al.by_algorithm {
