@@ -5,8 +5,7 @@ use crate::continuation::{
     continue_both_ways, fixed_point_tangent, follow_period_doublings, mark_zero_cost_folds, Branch,
     ContinuationSettings, OrbitProblem, SpecialKind, SpecialPoint,
 };
-use crate::fixed_points::SPEED_MAX;
-use crate::fixed_points::{fixed_points, SearchOptions};
+use crate::fixed_points::{fixed_points, SearchOptions, SPEED_MAX};
 use crate::orbit::Parameter;
 use crate::AnalysisError;
 use benthic_model::map::StepMap;
@@ -41,9 +40,7 @@ impl DiagramSettings {
             seeds: 16,
         }
     }
-}
 
-impl DiagramSettings {
     /// Checks every setting, naming the first one out of range: a finite parameter range, speeds
     /// `0 <= v_min < v_max <= SPEED_MAX`, a period 1, 2, 4, ... up to 64, 1 to 10000 seeds, steps
     /// `0 < h_init <= h_max`, 10 to 10^7 points a branch. [`bifurcation_diagram`] calls it.
