@@ -184,6 +184,18 @@ fn every_class_of_bad_input_exits_2_with_one_line() {
             "invalid kappa = 1e308",
         ),
         (
+            // The range is said as the value is: "[1e-14, 1]", not fourteen zeros.
+            "a tolerance below the range",
+            vec![
+                "basins".into(),
+                "--tol".into(),
+                "1e-20".into(),
+                "--out".into(),
+                out("b2"),
+            ],
+            "invalid tol = 1e-20: expected a finite number in [1e-14, 1]",
+        ),
+        (
             "huge torque in the fixed points",
             vec!["fixed-points".into(), "--gamma".into(), "1e308".into()],
             "invalid gamma = 1e308",

@@ -279,6 +279,17 @@ fn bad_input_exits_2_with_one_line() {
             "invalid --runs-per-weighting 0",
         ),
         (
+            vec![
+                "--study",
+                "hyperparameters",
+                "--runs-per-weighting",
+                "5",
+                "--out",
+                o,
+            ],
+            "invalid runs-per-weighting = 5 for the hyperparameters study",
+        ),
+        (
             vec!["--study", "all", "--threads", "-2", "--out", o],
             "invalid --threads -2",
         ),

@@ -71,8 +71,10 @@ pub fn check_range(name: &str, value: f64, lo: f64, hi: f64) -> Result<f64, Task
         Ok(value)
     } else {
         Err(input(format!(
-            "invalid {name} = {}: expected a finite number in [{lo}, {hi}]",
-            crate::show(value)
+            "invalid {name} = {}: expected a finite number in [{}, {}]",
+            crate::show(value),
+            crate::show(lo),
+            crate::show(hi)
         )))
     }
 }

@@ -267,6 +267,26 @@ fn collect(
                 ));
             }
         }
+        // A frame rate given for a file whose time column gives times is not used; one given
+        // beside the file's own `# fps` overrides it. Either may be a slip, so both are said.
+        if let Some(given) = a.fps {
+            if !track.time_in_frames {
+                warnings.push(format!(
+                    "{}: --fps {} is not used: the file's time column gives times (its frame rate is {})",
+                    track.file,
+                    benthic_model::show(given),
+                    // The times are printed rounded: six significant digits say the rate.
+                    benthic_model::show(significant(track.fps, 6))
+                ));
+            } else if let Some(file) = track.meta.fps.filter(|&f| differs(given, f)) {
+                warnings.push(format!(
+                    "{}: --fps {} overrides the file's fps = {}",
+                    track.file,
+                    benthic_model::show(given),
+                    benthic_model::show(file)
+                ));
+            }
+        }
         if track.trimmed != (0, 0) {
             warnings.push(format!(
                 "{}: trimmed {} frame(s) at the start and {} at the end (a point missing)",
@@ -289,4 +309,13 @@ fn collect(
         individuals,
         warnings,
     })
+}
+
+/// `x` rounded to `digits` significant digits.
+fn significant(x: f64, digits: i32) -> f64 {
+    if x == 0.0 || !x.is_finite() {
+        return x;
+    }
+    let scale = 10f64.powi(digits - 1 - x.abs().log10().floor() as i32);
+    (x * scale).round() / scale
 }

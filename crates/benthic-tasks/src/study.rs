@@ -45,6 +45,14 @@ impl StudySettings {
             check_count("episodes", n, 1, 10_000_000)?;
         }
         check_count("runs-per-weighting", self.runs_per_weighting, 1, 100_000)?;
+        // The 27 hyperparameter runs are fixed; a K given for them would be stored and ignored.
+        let k_default = StudySettings::default().runs_per_weighting;
+        if self.study == Study::Hyperparameters && self.runs_per_weighting != k_default {
+            return Err(input(format!(
+                "invalid runs-per-weighting = {} for the hyperparameters study: its 27 runs are fixed (K applies to reward-weights, all and algorithms; leave it at {k_default})",
+                self.runs_per_weighting
+            )));
+        }
         self.base.validate().map_err(|e| input(e.to_string()))?;
         Ok(Plan::new(
             self.study,

@@ -737,6 +737,11 @@ pub struct Track {
     pub px_per_cm: Option<f64>,
     /// Frame rate (1 / time step).
     pub fps: f64,
+    /// Whether the file's time column counts frames (turned into seconds with the frame rate
+    /// given, or the file's own `# fps`); false when it gives times, and a frame rate given
+    /// beside them is not used.
+    #[serde(default)]
+    pub time_in_frames: bool,
     /// Leg length and frequency the file gave, if any.
     pub meta: Meta,
 }
@@ -1079,6 +1084,7 @@ pub fn prepare(raw: &RawTrack, o: &PrepareOptions) -> Result<Track, KinematicsEr
             Units::Length(_) => None,
         },
         fps: 1.0 / dt,
+        time_in_frames: raw.time_is_frames,
         meta: raw.meta,
     })
 }
