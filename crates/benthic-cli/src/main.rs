@@ -166,14 +166,13 @@ mod tests {
     /// check that every listed Python name exists), and the table lists nothing the CLI lacks.
     #[test]
     fn every_subcommand_is_a_listed_capability() {
-        use benthic_tasks::capabilities::FRONT_ENDS;
         let table = benthic_tasks::capabilities::CAPABILITIES;
         let cli = super::Cli::command();
         let subs: Vec<String> = cli
             .get_subcommands()
             .map(|c| c.get_name().to_string())
             .collect();
-        for s in subs.iter().filter(|s| !FRONT_ENDS.contains(&s.as_str())) {
+        for s in &subs {
             assert!(
                 table.iter().any(|c| c.cli == s),
                 "`benthic {s}` has no row in benthic_tasks::capabilities::CAPABILITIES"

@@ -184,6 +184,11 @@ fn every_class_of_bad_input_exits_2_with_one_line() {
             "invalid kappa = 1e308",
         ),
         (
+            "an explorer page folder without the page",
+            vec!["explore".into(), "--dir".into(), out("no-page"), "--no-build".into()],
+            "no index.html there (expected the explorer's web/ directory)",
+        ),
+        (
             // The range is said as the value is: "[1e-14, 1]", not fourteen zeros.
             "a tolerance below the range",
             vec![

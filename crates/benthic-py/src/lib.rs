@@ -12,6 +12,7 @@ mod convert;
 mod domains;
 mod drag;
 mod env;
+mod explore;
 mod figure;
 mod kinematics;
 mod result;
@@ -57,5 +58,7 @@ fn _benthic(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(domains::reproduce, m)?)?;
     m.add_function(wrap_pyfunction!(tasks::defaults, m)?)?;
     m.add_function(wrap_pyfunction!(tasks::_capabilities, m)?)?;
+    m.add_class::<explore::PyExplorer>()?;
+    m.add_function(wrap_pyfunction!(explore::explore, m)?)?;
     Ok(())
 }

@@ -54,7 +54,7 @@ fn diagram_data<'py>(py: Python<'py>, d: &Diagram, data: &Bound<'py, PyDict>) ->
 }
 
 /// The settings `T` from the keywords with some defaults given positionally.
-fn settings_with<T: serde::de::DeserializeOwned>(
+pub fn settings_with<T: serde::de::DeserializeOwned>(
     what: &str,
     given: Vec<(&str, Val)>,
     kwargs: Option<&Bound<'_, PyDict>>,

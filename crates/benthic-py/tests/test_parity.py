@@ -11,7 +11,7 @@ def test_every_capability_has_its_python_counterpart():
     clis = [c["cli"] for c in caps]
     for name in ["fixed-points", "iterate", "bifurcation", "reproduce", "drag", "two-param",
                  "basins", "orbit-diagram", "simulate", "kinematics", "robot", "train",
-                 "rollout", "study"]:
+                 "rollout", "study", "explore"]:
         assert name in clis, name
     missing = [c["python"] for c in caps if not callable(getattr(benthic, c["python"], None))]
     assert not missing, f"CLI subcommands without a Python counterpart: {missing}"

@@ -96,6 +96,12 @@ pub const ITEMS: &[PaperItem] = &[
         make: crate::study::entries,
     },
     PaperItem {
+        id: "algorithms",
+        title: "Beyond the paper: DDPG, TD3 and SAC on the paired seeds (stored studies)",
+        numbers: &[],
+        make: crate::study::algorithms_entries,
+    },
+    PaperItem {
         id: "fig6",
         title: "Fig. 6B, 6C: the robot rig",
         numbers: &[
@@ -180,6 +186,10 @@ pub const CAPTIONS: &[(&str, &str)] = &[
     (
         "study-hyperparameters",
         "To test the effects of learning parameters on the converged solution we ran combinations of values for noise variance {0.1,0.2,0.3}, discount factor {0.8,0.9,0.99} and learning rates {5e-2,5e-3,5e-4}. We ran the RL routine for 5000 episodes ... and found convergence to the optimal bipedal gait in 17 of 27 cases ... (all routines with learning rates of 5e-2 did not converge).",
+    ),
+    (
+        "algorithms",
+        "Not in the paper, which trained DDPG only: which of DDPG, TD3 (Fujimoto et al. 2018) and SAC (Haarnoja et al. 2018) learns the zero-cost alternating gait most reliably, each trained from the same seeds with the other settings at the defaults.",
     ),
     (
         "study-reward-weights",

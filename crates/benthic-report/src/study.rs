@@ -125,6 +125,12 @@ pub fn write_outputs_to(
             plan.runs_per_weighting.min(10),
             "curves_reward_weights",
         ),
+        // One row per algorithm, repeat r in column r: the paired seeds line up.
+        (
+            Study::Algorithms,
+            plan.runs_per_weighting.min(10),
+            "curves_algorithms",
+        ),
     ] {
         let runs: Vec<&RunResult> = results.iter().filter(|r| r.spec.study == study).collect();
         if runs.is_empty() {
@@ -526,51 +532,24 @@ fn stored_entry(out: &Path) -> Result<Entry> {
     let src = stored_dir();
     let remake =
         format!("Make it with `{STORED_STUDY_COMMAND}` (about 2.7 h on 2 cores; docs/studies.md).");
-    let missing = |why: String| Entry {
-        title: title.into(),
-        paper: paper_text.clone(),
-        images: vec![],
-        body: format!("{why} {remake}"),
-        data: vec![],
-    };
-    if !src.join("sweep.json").exists() {
-        return Ok(missing(
-            "The stored paper-scale study is not in this checkout (data/study-paper-scale).".into(),
-        ));
-    }
-    // A damaged stored folder is the repository's fault, not the user's input.
-    let unreadable = |e: benthic_rl::study::SweepError| {
-        crate::ReportError::Read(format!("the stored study in {}: {e}", src.display()))
-    };
-    let sweep = match Sweep::open(&src) {
-        Ok(s) => s,
-        // A folder of another version: say so in the index and go on with the rest.
-        Err(e) => {
-            return Ok(missing(format!(
-                "This version cannot read the stored study (data/study-paper-scale): {e}."
-            )))
+    let (sweep, results) = match open_stored(&src, &paper_scale_plan())? {
+        Ok(found) => found,
+        Err(why) => {
+            return Ok(Entry {
+                title: title.into(),
+                paper: paper_text,
+                images: vec![],
+                body: format!("{why} {remake}"),
+                data: vec![],
+            })
         }
     };
-    if sweep.plan != paper_scale_plan() {
-        return Ok(missing(
-            "The stored study (data/study-paper-scale) was planned with other settings than the current defaults, so its counts are not this version's.".into(),
-        ));
-    }
-    let results = sweep.results().map_err(unreadable)?;
     let report = benthic_rl::study::report(&sweep.plan, &results);
     let dir = out.join("study-paper-scale");
     let w = write_outputs_to(&dir, &sweep.plan, &results, &report)?;
     let rel = |p: &Path| p.strip_prefix(out).unwrap_or(p).to_path_buf();
     let md = markdown(&report);
-    let made = std::fs::read_to_string(src.join("README.md")).unwrap_or_default();
-    // The README's paragraph that starts "Made with", as one line.
-    let made = made
-        .split("\n\n")
-        .find(|p| p.starts_with("Made "))
-        .unwrap_or("")
-        .split_whitespace()
-        .collect::<Vec<_>>()
-        .join(" ");
+    let made = made_paragraph(&src);
     Ok(Entry {
         title: title.into(),
         paper: paper_text,
@@ -587,6 +566,114 @@ fn stored_entry(out: &Path) -> Result<Entry> {
         ),
         data: data_files(out, &w),
     })
+}
+
+/// A stored study folder (`data/<name>`) opened with its results, or why the index cannot use it:
+/// missing, of another version, or planned with other settings than `expected` (the current
+/// defaults), so that its counts are not this version's.
+fn open_stored(
+    src: &Path,
+    expected: &Plan,
+) -> Result<std::result::Result<(Sweep, Vec<RunResult>), String>> {
+    let name = src.file_name().map_or_else(
+        || src.display().to_string(),
+        |n| n.to_string_lossy().into_owned(),
+    );
+    if !src.join("sweep.json").exists() {
+        return Ok(Err(format!(
+            "The stored study is not in this checkout (data/{name})."
+        )));
+    }
+    let sweep = match Sweep::open(src) {
+        Ok(s) => s,
+        // A folder of another version: say so in the index and go on with the rest.
+        Err(e) => {
+            return Ok(Err(format!(
+                "This version cannot read the stored study (data/{name}): {e}."
+            )))
+        }
+    };
+    if &sweep.plan != expected {
+        return Ok(Err(format!(
+            "The stored study (data/{name}) was planned with other settings than the current defaults, so its counts are not this version's."
+        )));
+    }
+    // A damaged stored folder is the repository's fault, not the user's input.
+    let results = sweep.results().map_err(|e| {
+        crate::ReportError::Read(format!("the stored study in {}: {e}", src.display()))
+    })?;
+    Ok(Ok((sweep, results)))
+}
+
+/// The paragraph of a stored study's README that starts "Made", as one line (how it was made).
+fn made_paragraph(src: &Path) -> String {
+    let readme = std::fs::read_to_string(src.join("README.md")).unwrap_or_default();
+    readme
+        .split("\n\n")
+        .find(|p| p.starts_with("Made "))
+        .unwrap_or("")
+        .split_whitespace()
+        .collect::<Vec<_>>()
+        .join(" ")
+}
+
+/// The stored algorithms studies: folder under `data/`, runs per algorithm, episodes (`None`: the
+/// default 5000). Each folder's README says how it was made; `reproduce` draws them, in this
+/// order, without training.
+pub const STORED_ALGORITHM_STUDIES: &[(&str, usize, Option<usize>)] = &[
+    ("study-algorithms-600", 10, Some(600)),
+    ("study-algorithms-5000", 5, None),
+];
+
+/// The index entries of the stored algorithms studies (not in the paper, which trained DDPG
+/// only): per algorithm the counts, the first greedy alternating evaluation and the final greedy
+/// reward, and the learning curves, one row per algorithm with the paired seeds in columns.
+pub fn algorithms_entries(out: &Path, _quick: bool) -> Result<Vec<Entry>> {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../data");
+    let mut entries = Vec::new();
+    for &(name, k, episodes) in STORED_ALGORITHM_STUDIES {
+        let plan = Plan::new(Study::Algorithms, TrainConfig::default(), episodes, k)
+            .expect("the stored algorithms plans are valid");
+        let title = format!(
+            "Beyond the paper: DDPG, TD3 and SAC over {k} paired seeds, {} episodes (stored results)",
+            plan.episodes
+        );
+        let paper_text = crate::paper::caption("algorithms").to_string();
+        let src = root.join(name);
+        let command = format!(
+            "benthic study --study algorithms --runs-per-weighting {k}{} --out data/{name}",
+            episodes.map_or(String::new(), |n| format!(" --episodes {n}"))
+        );
+        let (sweep, results) = match open_stored(&src, &plan)? {
+            Ok(found) => found,
+            Err(why) => {
+                entries.push(Entry {
+                    title,
+                    paper: paper_text,
+                    images: vec![],
+                    body: format!("{why} Make it with `{command}` (docs/studies.md)."),
+                    data: vec![],
+                });
+                continue;
+            }
+        };
+        let report = benthic_rl::study::report(&sweep.plan, &results);
+        let dir = out.join(name);
+        let w = write_outputs_to(&dir, &sweep.plan, &results, &report)?;
+        let md = markdown(&report);
+        entries.push(Entry {
+            title,
+            paper: paper_text,
+            images: vec![Path::new(name).join("curves_algorithms.png")],
+            body: format!(
+                "Read from the result files in data/{name} (drawn here, not retrained; `{command}` makes it again). {}\n\n{}",
+                made_paragraph(&src),
+                section_of(&md, "## By algorithm", "## Runs").trim_end()
+            ),
+            data: data_files(out, &w),
+        });
+    }
+    Ok(entries)
 }
 
 /// Runs per reward weighting in `benthic reproduce`: 7, the literal reading of the paper's "20

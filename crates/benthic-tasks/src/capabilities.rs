@@ -86,11 +86,12 @@ pub const CAPABILITIES: &[Capability] = &[
         python: "study",
         what: "the paper's learning studies, parallel, resumable, sharded (alias sweep)",
     },
+    Capability {
+        cli: "explore",
+        python: "explore",
+        what: "the interactive explorer served to the browser (Fig. 3, cobweb, walker, basins)",
+    },
 ];
-
-/// Subcommands that are front ends, not capabilities: `explore` serves the browser explorer
-/// (docs/explore.md), which Python users open in a browser too.
-pub const FRONT_ENDS: &[&str] = &["explore"];
 
 /// The capability of a subcommand (`sweep` finds `study`).
 pub fn of_cli(name: &str) -> Option<&'static Capability> {

@@ -22,6 +22,8 @@ pub mod bifurcation;
 pub mod capabilities;
 pub mod drag;
 mod error;
+#[cfg(feature = "serve")]
+pub mod explore;
 pub mod fixed_points;
 pub mod iterate;
 #[cfg(feature = "kinematics")]

@@ -14,7 +14,9 @@ message, and it returns a :class:`Result` (NumPy arrays of the main series, ``su
   :func:`orbit_diagram`, :func:`simulate`, :func:`robot` (Fig. 6), :func:`kinematics` (Fig. 1C-D,
   Table 1; the module :mod:`benthic.kinematics` also takes NumPy arrays and ``movement`` pose
   datasets), :func:`train` (DDPG, Fig. 5), :func:`rollout`, :func:`study` (the learning studies),
-  :func:`reproduce` (every figure and table of the paper); :func:`capabilities` lists them all.
+  :func:`reproduce` (every figure and table of the paper), :func:`explore` (the interactive
+  explorer, served to the browser and shown inline in Jupyter); :func:`capabilities` lists them
+  all.
 * :class:`StepMap`: the step map (paper eq. 2), its multiplier (eq. 5), ``iterate`` and ``run``;
   :func:`bifurcation_diagram` (any parameter, continuation settings), :func:`zero_cost_gaits`.
 * :class:`Walker`: the planar stance-and-impact engine, its trajectories and ``render()``.
@@ -29,6 +31,7 @@ from benthic._benthic import (
     ENV_SETTINGS,
     DragBody,
     Env,
+    Explorer,
     Figure,
     Result,
     StepMap,
@@ -41,6 +44,7 @@ from benthic._benthic import (
     critical_drag,
     defaults,
     drag,
+    explore,
     fixed_points,
     iterate,
     orbit_diagram,
@@ -62,6 +66,7 @@ __all__ = [
     "ENV_SETTINGS",
     "DragBody",
     "Env",
+    "Explorer",
     "Figure",
     "Result",
     "StepMap",
@@ -75,6 +80,7 @@ __all__ = [
     "critical_drag",
     "defaults",
     "drag",
+    "explore",
     "fixed_points",
     "iterate",
     "kinematics",

@@ -1,0 +1,53 @@
+"""benthic.explore(): the CLI's `benthic explore` from Python, over the same library server
+(benthic_tasks::explore): it serves the page's files from a background thread, shows the page in
+Jupyter, refuses what the CLI refuses, and stops."""
+
+import urllib.error
+import urllib.request
+
+import pytest
+
+import benthic
+
+MODULE = "pkg/benthic_web_bg.wasm"
+
+
+def page(tmp_path):
+    (tmp_path / "index.html").write_text("<p>benthic page</p>")
+    (tmp_path / "pkg").mkdir()
+    (tmp_path / MODULE).write_bytes(b"\0asm\1\0\0\0")
+    return tmp_path
+
+
+def test_it_serves_the_page_and_its_module_then_stops(tmp_path):
+    with benthic.explore(dir=page(tmp_path), build="never") as ex:
+        assert ex.serving and ex.port > 0
+        assert ex.url == f"http://127.0.0.1:{ex.port}/"
+        with urllib.request.urlopen(ex.url + "?alpha0=2.25&gamma=0.1") as r:
+            assert r.headers["Content-Type"].startswith("text/html")
+            assert r.read() == b"<p>benthic page</p>"
+        with urllib.request.urlopen(ex.url + MODULE) as r:
+            assert r.headers["Content-Type"] == "application/wasm"
+            assert r.read() == b"\0asm\1\0\0\0"
+        with pytest.raises(urllib.error.HTTPError) as e:
+            urllib.request.urlopen(ex.url + "no-such-file")
+        assert e.value.code == 404
+        assert f'src="{ex.url}"' in ex._repr_html_()
+    assert not ex.serving
+    with pytest.raises(urllib.error.URLError):
+        urllib.request.urlopen(ex.url, timeout=5)
+    ex.stop()  # again: nothing
+
+
+def test_it_refuses_what_the_cli_refuses(tmp_path):
+    with pytest.raises(ValueError, match="no index.html there"):
+        benthic.explore(dir=tmp_path)
+    (tmp_path / "index.html").write_text("page")
+    with pytest.raises(ValueError, match="the explorer is not built"):
+        benthic.explore(dir=tmp_path, build="never")
+    with pytest.raises(ValueError, match="build"):
+        benthic.explore(dir=page(tmp_path), build="sometimes")
+    with pytest.raises(ValueError, match="unknown field"):
+        benthic.explore(dir=tmp_path, colour="red")
+    with pytest.raises(ValueError, match="port"):
+        benthic.explore(port=70000)
