@@ -185,9 +185,26 @@ impl<'de> de::Deserializer<'de> for Val {
         v.visit_newtype_struct(self)
     }
 
+    /// A section of settings is a dict: serde would also fill a struct from a list, field by
+    /// field in declaration order, so that `env=[20]` set whatever field comes first.
+    fn deserialize_struct<V: Visitor<'de>>(
+        self,
+        _name: &'static str,
+        fields: &'static [&'static str],
+        v: V,
+    ) -> Result<V::Value, DeError> {
+        match self {
+            Val::Seq(_) => Err(de::Error::custom(format!(
+                "invalid type: a list where a dict of settings is expected (keys: {})",
+                fields.join(", ")
+            ))),
+            other => other.deserialize_any(v),
+        }
+    }
+
     serde::forward_to_deserialize_any! {
         bool i8 i16 i32 i64 i128 u8 u16 u32 u64 u128 f32 f64 char str string bytes byte_buf unit
-        unit_struct seq tuple tuple_struct map struct identifier ignored_any
+        unit_struct seq tuple tuple_struct map identifier ignored_any
     }
 }
 

@@ -116,6 +116,9 @@ def test_no_crash_hang_or_unbounded_allocation(expr, message):
         # Wrong types to the kinematics arrays.
         (lambda: benthic.kinematics.reduce(np.zeros((30, 4, 2)), np.arange(30.0), parts="pelvis"), r"invalid parts = 'pelvis': expected a list of part names"),
         (lambda: benthic.kinematics.from_movement(3), r"invalid ds = int: expected a movement pose dataset"),
+        # A list filled a section of settings field by field, in declaration order.
+        (lambda: benthic.train("unused", env=[20]), r"a list where a dict of settings is expected \(keys: "),
+        (lambda: benthic.robot(protocol=[2]), r"a list where a dict of settings is expected"),
     ],
 )
 def test_bad_values_raise_one_line(call, message):
