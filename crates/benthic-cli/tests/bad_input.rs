@@ -63,6 +63,18 @@ fn every_class_of_bad_input_exits_2_with_one_line() {
             ],
             "invalid target_speed = 1e308",
         ),
+        (
+            // TOML's reading filled the section from the list, field by field: target_speed = 20.
+            "a list for a section of the config",
+            vec![
+                "train".into(),
+                "--config".into(),
+                train_cfg("t0.toml", "env = [20]\n"),
+                "--out".into(),
+                out("t0"),
+            ],
+            "env: invalid type: a list where a dict of settings is expected (keys: ",
+        ),
         // Memory: every size follows from the memory it implies.
         (
             "huge networks",

@@ -14,6 +14,8 @@
 
 #![forbid(unsafe_code)]
 
+pub mod settings;
+
 use serde::Serialize;
 use std::io::Write;
 use std::path::{Path, PathBuf};

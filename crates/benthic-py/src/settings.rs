@@ -8,31 +8,10 @@
 //! types and bad values raise `ValueError` with serde's or `validate()`'s one-line message.
 
 use crate::convert::{repr, value_err};
+pub use benthic_io::settings::Val;
 use pyo3::prelude::*;
 use pyo3::types::{PyBool, PyDict, PyFloat, PyInt, PyList, PyString, PyTuple};
-use serde::de::value::{Error as DeError, MapDeserializer, SeqDeserializer};
-use serde::de::{self, DeserializeOwned, IntoDeserializer, Visitor};
-
-/// A Python value as serde sees it: JSON's types, with any float (NaN included).
-#[derive(Debug, Clone, PartialEq)]
-pub enum Val {
-    /// `None`.
-    None,
-    /// `True` / `False`.
-    Bool(bool),
-    /// An integer that fits `i64`.
-    Int(i64),
-    /// A larger non-negative integer.
-    UInt(u64),
-    /// A float (any, NaN and infinities included).
-    Float(f64),
-    /// A string.
-    Str(String),
-    /// A list, tuple or array.
-    Seq(Vec<Val>),
-    /// A dict with string keys.
-    Map(Vec<(String, Val)>),
-}
+use serde::de::DeserializeOwned;
 
 /// Converts a Python value (`key` names it in errors).
 pub fn to_val(key: &str, v: &Bound<'_, PyAny>) -> PyResult<Val> {
@@ -120,15 +99,7 @@ pub fn from_val<T: DeserializeOwned>(what: &str, v: Val) -> PyResult<T> {
 
 /// [`from_val`]'s deserialization and message, apart from Python.
 fn deserialize_named<T: DeserializeOwned>(what: &str, v: Val) -> Result<T, String> {
-    serde_path_to_error::deserialize(v).map_err(|e| {
-        let path = e.path().to_string();
-        let e = e.into_inner();
-        if path == "." || path.is_empty() {
-            format!("{what}: {e}")
-        } else {
-            format!("{what}: {path}: {e}")
-        }
-    })
+    benthic_io::settings::from_val(v).map_err(|e| format!("{what}: {e}"))
 }
 
 /// The settings `T` from Python keywords (see the module documentation).
@@ -137,82 +108,6 @@ pub fn settings<T: DeserializeOwned>(
     kwargs: Option<&Bound<'_, PyDict>>,
 ) -> PyResult<T> {
     from_val(what, kwargs_val(kwargs)?)
-}
-
-impl<'de> de::Deserializer<'de> for Val {
-    type Error = DeError;
-
-    fn deserialize_any<V: Visitor<'de>>(self, v: V) -> Result<V::Value, DeError> {
-        match self {
-            Val::None => v.visit_unit(),
-            Val::Bool(b) => v.visit_bool(b),
-            Val::Int(i) => v.visit_i64(i),
-            Val::UInt(u) => v.visit_u64(u),
-            Val::Float(f) => v.visit_f64(f),
-            Val::Str(s) => v.visit_string(s),
-            Val::Seq(s) => v.visit_seq(SeqDeserializer::new(s.into_iter())),
-            Val::Map(m) => v.visit_map(MapDeserializer::new(m.into_iter())),
-        }
-    }
-
-    fn deserialize_option<V: Visitor<'de>>(self, v: V) -> Result<V::Value, DeError> {
-        match self {
-            Val::None => v.visit_none(),
-            x => v.visit_some(x),
-        }
-    }
-
-    fn deserialize_enum<V: Visitor<'de>>(
-        self,
-        _name: &'static str,
-        _variants: &'static [&'static str],
-        v: V,
-    ) -> Result<V::Value, DeError> {
-        match self {
-            Val::Str(s) => v.visit_enum(IntoDeserializer::<DeError>::into_deserializer(s)),
-            Val::Map(m) if m.len() == 1 => v.visit_enum(de::value::MapAccessDeserializer::new(
-                MapDeserializer::new(m.into_iter()),
-            )),
-            other => other.deserialize_any(v),
-        }
-    }
-
-    fn deserialize_newtype_struct<V: Visitor<'de>>(
-        self,
-        _name: &'static str,
-        v: V,
-    ) -> Result<V::Value, DeError> {
-        v.visit_newtype_struct(self)
-    }
-
-    /// A section of settings is a dict: serde would also fill a struct from a list, field by
-    /// field in declaration order, so that `env=[20]` set whatever field comes first.
-    fn deserialize_struct<V: Visitor<'de>>(
-        self,
-        _name: &'static str,
-        fields: &'static [&'static str],
-        v: V,
-    ) -> Result<V::Value, DeError> {
-        match self {
-            Val::Seq(_) => Err(de::Error::custom(format!(
-                "invalid type: a list where a dict of settings is expected (keys: {})",
-                fields.join(", ")
-            ))),
-            other => other.deserialize_any(v),
-        }
-    }
-
-    serde::forward_to_deserialize_any! {
-        bool i8 i16 i32 i64 i128 u8 u16 u32 u64 u128 f32 f64 char str string bytes byte_buf unit
-        unit_struct seq tuple tuple_struct map identifier ignored_any
-    }
-}
-
-impl<'de> IntoDeserializer<'de, DeError> for Val {
-    type Deserializer = Val;
-    fn into_deserializer(self) -> Val {
-        self
-    }
 }
 
 /// A JSON value as a Python value (objects -> dicts, arrays -> lists, null -> None).

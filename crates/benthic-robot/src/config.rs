@@ -355,14 +355,8 @@ impl RigConfig {
     /// The config of a TOML text, not yet validated: for a front end that overrides some of its
     /// values (`benthic robot --config rig.toml --trials 3`) and then validates the whole.
     pub fn parse_toml(text: &str) -> Result<Self, RobotError> {
-        // The message alone: the error's own rendering spans several lines.
-        toml::from_str(text).map_err(|e| {
-            let line = e.span().map_or(String::new(), |s| {
-                let n = text[..s.start.min(text.len())].matches('\n').count() + 1;
-                format!(" (line {n})")
-            });
-            RobotError::Config(format!("{}{line}", e.message().replace('\n', " ")))
-        })
+        // One line, with the line of the error; a list for a section is refused.
+        benthic_io::settings::from_toml(text).map_err(RobotError::Config)
     }
 
     /// The config as TOML (every value, for the record of a run).

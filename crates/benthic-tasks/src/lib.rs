@@ -50,19 +50,10 @@ pub type Result<T, E = TaskError> = std::result::Result<T, E>;
 
 pub use benthic_model::show;
 
-/// Parses a settings type from TOML text, naming the key and line of an error on one line.
+/// Parses a settings type from TOML text, naming the key and line of an error on one line; a
+/// list where a section is expected is refused (`benthic_io::settings`).
 pub fn from_toml<T: serde::de::DeserializeOwned>(what: &str, text: &str) -> Result<T> {
-    toml::from_str(text).map_err(|e| {
-        let msg = e.message().replace('\n', " ");
-        let at = e
-            .span()
-            .map(|s| {
-                let line = text[..s.start.min(text.len())].matches('\n').count() + 1;
-                format!(" (line {line})")
-            })
-            .unwrap_or_default();
-        input(format!("{what}{at}: {msg}"))
-    })
+    benthic_io::settings::from_toml(text).map_err(|e| input(format!("{what}: {e}")))
 }
 
 /// Something a long task reports its progress to (a CLI progress bar, a Python callback).
