@@ -34,7 +34,8 @@ def test_it_serves_the_page_and_its_module_then_stops(tmp_path):
         assert e.value.code == 404
         assert f'src="{ex.url}"' in ex._repr_html_()
     assert not ex.serving
-    with pytest.raises(urllib.error.URLError):
+    # Nothing answers any more: refused, or reset while tiny_http's accept thread winds down.
+    with pytest.raises(OSError):
         urllib.request.urlopen(ex.url, timeout=5)
     ex.stop()  # again: nothing
 

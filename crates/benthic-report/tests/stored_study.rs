@@ -5,10 +5,14 @@
 //! study is made again ([`STORED_STUDY_COMMAND`], about 2.7 h on 2 cores).
 
 use benthic_report::study::{
-    paper_scale_plan, stored_dir, STORED_RUNS_PER_WEIGHTING, STORED_STUDY_COMMAND,
+    paper_scale_plan, stored_dir, STORED_ALGORITHM_STUDIES, STORED_RUNS_PER_WEIGHTING,
+    STORED_STUDY_COMMAND,
 };
-use benthic_rl::study::{Study, Sweep};
-use benthic_rl::train::Trainer;
+use benthic_rl::study::{Plan, Study, Sweep};
+use benthic_rl::train::{TrainConfig, Trainer};
+
+/// Converged runs of DDPG, TD3 and SAC in `data/study-algorithms-5000` (its README).
+const CONVERGED_5000: [usize; 3] = [5, 5, 0];
 
 /// Episodes retrained per checked run (a few seconds in all).
 const PREFIX: usize = 40;
@@ -64,44 +68,67 @@ fn the_stored_paper_scale_study_is_this_versions() {
     assert!(STORED_STUDY_COMMAND.contains(&format!("--runs-per-weighting {k} ")));
 }
 
-/// The algorithms study kept in `data/study-algorithms-600` (its README) is this version's too:
-/// one run of each algorithm, retrained, gives its stored first rewards bit for bit, and the
-/// report gives the counts its README and the README quote.
+/// The algorithms studies kept in `data/` ([`STORED_ALGORITHM_STUDIES`]; their READMEs say how
+/// each was made) are this version's too: planned at the current defaults, whole, one run of each
+/// algorithm retrained gives its stored first rewards bit for bit, and the report gives the counts
+/// their READMEs and the README quote.
 #[test]
-fn the_stored_algorithms_study_is_this_versions() {
-    let dir =
-        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../data/study-algorithms-600");
-    let s = Sweep::open(&dir).expect("data/study-algorithms-600 opens as a study");
-    assert_eq!(s.plan.study, Study::Algorithms);
-    let results = s.results().unwrap();
-    assert_eq!(results.len(), 30);
-    for index in [3usize, 14, 27] {
-        let r = results
+fn the_stored_algorithms_studies_are_this_versions() {
+    // Converged runs of DDPG, TD3 and SAC, as the READMEs say.
+    let quoted: &[(&str, [usize; 3])] = &[
+        ("study-algorithms-600", [9, 9, 0]),
+        ("study-algorithms-5000", CONVERGED_5000),
+    ];
+    assert_eq!(quoted.len(), STORED_ALGORITHM_STUDIES.len());
+    for (&(name, k, episodes), &(quoted_name, counts)) in
+        STORED_ALGORITHM_STUDIES.iter().zip(quoted)
+    {
+        assert_eq!(name, quoted_name);
+        let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("../../data")
+            .join(name);
+        let s = Sweep::open(&dir).unwrap_or_else(|e| panic!("data/{name} opens as a study: {e}"));
+        let plan = Plan::new(Study::Algorithms, TrainConfig::default(), episodes, k).unwrap();
+        assert!(
+            s.plan == plan,
+            "data/{name} was planned with other settings than the current defaults: make it again"
+        );
+        let results = s.results().unwrap();
+        assert_eq!(results.len(), 3 * k, "{name}");
+        // Repeat 1 of DDPG, the middle repeat of TD3, the last of SAC.
+        for index in [1, k + k / 2, 3 * k - 1] {
+            let r = results
+                .iter()
+                .find(|r| r.spec.study_index == index)
+                .unwrap();
+            let mut cfg = s.plan.config(&r.spec);
+            cfg.episodes = 20;
+            let mut t = Trainer::new(cfg).unwrap();
+            let mut rewards = Vec::new();
+            t.run(None, |rec, _| rewards.push(rec.reward)).unwrap();
+            let stored: Vec<u64> = r.rewards[..20].iter().map(|x| x.to_bits()).collect();
+            let now: Vec<u64> = rewards.iter().map(|x| x.to_bits()).collect();
+            assert_eq!(
+                now, stored,
+                "{name} {}: retrained rewards differ from the stored ones",
+                r.spec.id
+            );
+        }
+        let report = s.report().unwrap();
+        let al = report.algorithms.unwrap();
+        let converged: Vec<(String, usize)> = al
+            .by_algorithm
             .iter()
-            .find(|r| r.spec.study_index == index)
-            .unwrap();
-        let mut cfg = s.plan.config(&r.spec);
-        cfg.episodes = 20;
-        let mut t = Trainer::new(cfg).unwrap();
-        let mut rewards = Vec::new();
-        t.run(None, |rec, _| rewards.push(rec.reward)).unwrap();
-        let stored: Vec<u64> = r.rewards[..20].iter().map(|x| x.to_bits()).collect();
-        let now: Vec<u64> = rewards.iter().map(|x| x.to_bits()).collect();
+            .map(|g| (g.group.value.clone(), g.group.converged))
+            .collect();
         assert_eq!(
-            now, stored,
-            "{}: retrained rewards differ from the stored ones",
-            r.spec.id
+            converged,
+            [
+                ("ddpg".into(), counts[0]),
+                ("td3".into(), counts[1]),
+                ("sac".into(), counts[2])
+            ],
+            "{name}"
         );
     }
-    let report = s.report().unwrap();
-    let al = report.algorithms.unwrap();
-    let converged: Vec<(String, usize)> = al
-        .by_algorithm
-        .iter()
-        .map(|g| (g.group.value.clone(), g.group.converged))
-        .collect();
-    assert_eq!(
-        converged,
-        [("ddpg".into(), 9), ("td3".into(), 9), ("sac".into(), 0)]
-    );
 }
