@@ -75,25 +75,22 @@ pub fn from_val<T: DeserializeOwned>(v: Val) -> Result<T, String> {
 /// Parses settings from TOML text: TOML's errors with their line (`... (line 3)`), then the
 /// settings read through [`Val`], which refuses a list where a section is expected. One line.
 pub fn from_toml<T: DeserializeOwned>(text: &str) -> Result<T, String> {
-    let table: toml::Table = toml::from_str(text).map_err(|e| {
-        let at = e.span().map_or(String::new(), |s| {
-            let line = text[..s.start.min(text.len())].matches('\n').count() + 1;
-            format!(" (line {line})")
-        });
-        format!("{}{at}", e.message().replace('\n', " "))
-    })?;
+    let table: toml::Table = toml::from_str(text).map_err(|e| toml_error(text, &e))?;
     // TOML's own deserialization gives the line of a bad value; the value tree then refuses a
     // list where a section is expected, which TOML's accepts.
-    toml::from_str::<T>(text).map_err(|e| {
-        let at = e.span().map_or(String::new(), |s| {
-            let line = text[..s.start.min(text.len())].matches('\n').count() + 1;
-            format!(" (line {line})")
-        });
-        format!("{}{at}", e.message().replace('\n', " "))
-    })?;
+    toml::from_str::<T>(text).map_err(|e| toml_error(text, &e))?;
     from_val(Val::Map(
         table.into_iter().map(|(k, v)| (k, Val::from(v))).collect(),
     ))
+}
+
+/// A TOML error on one line, with the line it points at (its own rendering spans several).
+fn toml_error(text: &str, e: &toml::de::Error) -> String {
+    let at = e.span().map_or(String::new(), |s| {
+        let line = text[..s.start.min(text.len())].matches('\n').count() + 1;
+        format!(" (line {line})")
+    });
+    format!("{}{at}", e.message().replace('\n', " "))
 }
 
 impl<'de> de::Deserializer<'de> for Val {
