@@ -1,4 +1,5 @@
-//! Output files for every benthic crate, and the bounded reads of its input files.
+//! Output files for every benthic crate, the bounded reads of its input files, and its settings
+//! read one strict way ([`settings`]: TOML configs and Python's keywords).
 //!
 //! Every file is written to a uniquely named temporary file in the destination's folder and then
 //! renamed over the destination, so an interrupted run never leaves a partial file under the final
