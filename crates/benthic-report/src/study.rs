@@ -504,7 +504,14 @@ pub const STORED_STUDY_COMMAND: &str =
 /// The paper-scale study kept with the repository: [`STORED_STUDY_COMMAND`] (27 + 3 x 20 runs of
 /// 5000 episodes) at the default settings; its `README.md` says how and where it was made.
 pub fn stored_dir() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("../../data/study-paper-scale")
+    stored_study_dir("study-paper-scale")
+}
+
+/// A study folder kept with the repository, `data/<name>`.
+pub fn stored_study_dir(name: &str) -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../../data")
+        .join(name)
 }
 
 /// The plan the stored study must have: `all`, [`STORED_RUNS_PER_WEIGHTING`] runs per weighting,
@@ -629,7 +636,6 @@ pub const STORED_ALGORITHM_STUDIES: &[(&str, usize, Option<usize>)] = &[
 /// only): per algorithm the counts, the first greedy alternating evaluation and the final greedy
 /// reward, and the learning curves, one row per algorithm with the paired seeds in columns.
 pub fn algorithms_entries(out: &Path, _quick: bool) -> Result<Vec<Entry>> {
-    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../data");
     let mut entries = Vec::new();
     for &(name, k, episodes) in STORED_ALGORITHM_STUDIES {
         let plan = Plan::new(Study::Algorithms, TrainConfig::default(), episodes, k)
@@ -639,7 +645,7 @@ pub fn algorithms_entries(out: &Path, _quick: bool) -> Result<Vec<Entry>> {
             plan.episodes
         );
         let paper_text = crate::paper::caption("algorithms").to_string();
-        let src = root.join(name);
+        let src = stored_study_dir(name);
         let command = format!(
             "benthic study --study algorithms --runs-per-weighting {k}{} --out data/{name}",
             episodes.map_or(String::new(), |n| format!(" --episodes {n}"))

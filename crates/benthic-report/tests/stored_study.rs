@@ -5,10 +5,10 @@
 //! study is made again ([`STORED_STUDY_COMMAND`], about 2.7 h on 2 cores).
 
 use benthic_report::study::{
-    paper_scale_plan, stored_dir, STORED_ALGORITHM_STUDIES, STORED_RUNS_PER_WEIGHTING,
-    STORED_STUDY_COMMAND,
+    paper_scale_plan, stored_dir, stored_study_dir, STORED_ALGORITHM_STUDIES,
+    STORED_RUNS_PER_WEIGHTING, STORED_STUDY_COMMAND,
 };
-use benthic_rl::study::{Plan, Study, Sweep};
+use benthic_rl::study::{Plan, RunResult, Study, Sweep};
 use benthic_rl::train::{TrainConfig, Trainer};
 
 /// Converged runs of DDPG, TD3 and SAC in `data/study-algorithms-5000` (its README).
@@ -16,6 +16,22 @@ const CONVERGED_5000: [usize; 3] = [5, 5, 0];
 
 /// Episodes retrained per checked run (a few seconds in all).
 const PREFIX: usize = 40;
+
+/// Run `r` of `plan`, retrained now for `episodes` episodes, gives its stored rewards bit for bit.
+fn assert_retrains_bit_for_bit(plan: &Plan, r: &RunResult, episodes: usize, study: &str) {
+    let mut cfg = plan.config(&r.spec);
+    cfg.episodes = episodes;
+    let mut t = Trainer::new(cfg).unwrap();
+    let mut rewards = Vec::new();
+    t.run(None, |rec, _| rewards.push(rec.reward)).unwrap();
+    let stored: Vec<u64> = r.rewards[..episodes].iter().map(|x| x.to_bits()).collect();
+    let now: Vec<u64> = rewards.iter().map(|x| x.to_bits()).collect();
+    assert_eq!(
+        now, stored,
+        "{study} {}: retrained rewards differ from the stored ones",
+        r.spec.id
+    );
+}
 
 #[test]
 fn the_stored_paper_scale_study_is_this_versions() {
@@ -44,18 +60,7 @@ fn the_stored_paper_scale_study_is_this_versions() {
             .iter()
             .find(|r| r.spec.study.name() == study && r.spec.study_index == k)
             .unwrap();
-        let mut cfg = s.plan.config(&r.spec);
-        cfg.episodes = PREFIX;
-        let mut t = Trainer::new(cfg).unwrap();
-        let mut rewards = Vec::new();
-        t.run(None, |rec, _| rewards.push(rec.reward)).unwrap();
-        let stored: Vec<u64> = r.rewards[..PREFIX].iter().map(|x| x.to_bits()).collect();
-        let now: Vec<u64> = rewards.iter().map(|x| x.to_bits()).collect();
-        assert_eq!(
-            now, stored,
-            "{}: retrained rewards differ from the stored ones",
-            r.spec.id
-        );
+        assert_retrains_bit_for_bit(&s.plan, r, PREFIX, "data/study-paper-scale");
     }
     // The weightings' repeat r shares its seed.
     let rw: Vec<_> = s
@@ -84,10 +89,8 @@ fn the_stored_algorithms_studies_are_this_versions() {
         STORED_ALGORITHM_STUDIES.iter().zip(quoted)
     {
         assert_eq!(name, quoted_name);
-        let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
-            .join("../../data")
-            .join(name);
-        let s = Sweep::open(&dir).unwrap_or_else(|e| panic!("data/{name} opens as a study: {e}"));
+        let s = Sweep::open(&stored_study_dir(name))
+            .unwrap_or_else(|e| panic!("data/{name} opens as a study: {e}"));
         let plan = Plan::new(Study::Algorithms, TrainConfig::default(), episodes, k).unwrap();
         assert!(
             s.plan == plan,
@@ -101,18 +104,7 @@ fn the_stored_algorithms_studies_are_this_versions() {
                 .iter()
                 .find(|r| r.spec.study_index == index)
                 .unwrap();
-            let mut cfg = s.plan.config(&r.spec);
-            cfg.episodes = 20;
-            let mut t = Trainer::new(cfg).unwrap();
-            let mut rewards = Vec::new();
-            t.run(None, |rec, _| rewards.push(rec.reward)).unwrap();
-            let stored: Vec<u64> = r.rewards[..20].iter().map(|x| x.to_bits()).collect();
-            let now: Vec<u64> = rewards.iter().map(|x| x.to_bits()).collect();
-            assert_eq!(
-                now, stored,
-                "{name} {}: retrained rewards differ from the stored ones",
-                r.spec.id
-            );
+            assert_retrains_bit_for_bit(&s.plan, r, 20, name);
         }
         let report = s.report().unwrap();
         let al = report.algorithms.unwrap();
