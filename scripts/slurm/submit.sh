@@ -4,7 +4,7 @@
 #
 #   scripts/slurm/submit.sh SHARDS OUT [STUDY]
 #
-# STUDY: hyperparameters, reward-weights or all (default). Environment (all optional):
+# STUDY: hyperparameters, reward-weights, all (default) or algorithms. Environment (all optional):
 #   EPISODES, RUNS_PER_WEIGHTING, CONFIG   passed to `benthic sweep` (--episodes, ...)
 #   BENTHIC      the benthic binary (default: `benthic` on PATH of the compute nodes)
 #   SBATCH_ARGS  extra sbatch options for both jobs, e.g. "--partition=short --account=lab"

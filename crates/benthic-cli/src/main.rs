@@ -39,16 +39,15 @@ enum Command {
     Explore(explore::Args),
 }
 
-/// The arguments, with a negative non-finite value glued to its option: clap takes `-inf` after
-/// `--gamma` for a short flag, while `--gamma=-inf` reaches the settings, which refuse it by name.
+/// The arguments, with a negative number glued to its option: clap takes `-inf` or `-1e-3` after
+/// `--gamma` for short flags (its number test knows no signed exponent or non-finite values), while
+/// `--gamma=-1e-3` reaches the settings, which judge it by name. A comma list of numbers (`--cd
+/// -1e-3,2`) is glued the same way.
 fn arguments() -> Vec<std::ffi::OsString> {
     let mut out: Vec<std::ffi::OsString> = Vec::new();
     for a in std::env::args_os() {
         let glue = a.to_str().is_some_and(|s| {
-            matches!(
-                s.to_ascii_lowercase().as_str(),
-                "-inf" | "-infinity" | "-nan"
-            )
+            s.starts_with('-') && s.split(',').all(|n| n.trim().parse::<f64>().is_ok())
         });
         match out.last_mut() {
             Some(prev)
@@ -73,8 +72,18 @@ fn main() -> ExitCode {
             use clap::error::ErrorKind;
             match e.kind() {
                 ErrorKind::DisplayHelp | ErrorKind::DisplayVersion => {
-                    let _ = e.print();
-                    return ExitCode::SUCCESS;
+                    // A help that could not be written (`--help >/dev/full`) is not a success.
+                    return match e.print() {
+                        Ok(()) => ExitCode::SUCCESS,
+                        Err(w) if w.kind() == std::io::ErrorKind::BrokenPipe => {
+                            say(BROKEN_PIPE);
+                            ExitCode::from(2)
+                        }
+                        Err(w) => {
+                            say(&format!("error: writing to stdout: {w}"));
+                            ExitCode::FAILURE
+                        }
+                    };
                 }
                 ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand => {
                     let _ = e.print();
@@ -134,16 +143,22 @@ fn main() -> ExitCode {
         // The reader went away (`benthic ... | head -1`): the output is incomplete, so it is
         // said, as any other failed input is, and not passed off as success.
         Err(e) if output::is_broken_pipe(&e) => {
-            say("error: stdout was closed before all the output was written (broken pipe)");
+            say(BROKEN_PIPE);
             ExitCode::from(2)
         }
         Err(e) if cmd::is_interrupted(&e) => {
-            say(&format!("stopped: {}", format!("{e:#}").replace('\n', " ")));
+            say(&format!(
+                "stopped: {}",
+                benthic_io::message_line(&format!("{e:#}"))
+            ));
             // 128 + SIGTERM, as a shell reports a process ended by it.
             ExitCode::from(143)
         }
         Err(e) => {
-            say(&format!("error: {}", format!("{e:#}").replace('\n', " ")));
+            say(&format!(
+                "error: {}",
+                benthic_io::message_line(&format!("{e:#}"))
+            ));
             if cmd::is_input_error(&e) {
                 ExitCode::from(2)
             } else {
@@ -152,6 +167,10 @@ fn main() -> ExitCode {
         }
     }
 }
+
+/// What a closed stdout (`benthic ... | head -1`) is said as.
+const BROKEN_PIPE: &str =
+    "error: stdout was closed before all the output was written (broken pipe)";
 
 /// One line on stderr; a closed stderr is ignored (`eprintln!` would panic on it): see [`errln!`].
 fn say(line: &str) {

@@ -37,6 +37,17 @@ fn every_class_of_bad_input_exits_2_with_one_line() {
             k + 1
         ));
     }
+    // The same walk, its frames 1e10 s apart.
+    let slow_track: String = huge_track
+        .lines()
+        .enumerate()
+        .map(|(i, l)| match l.split_once(',') {
+            Some((_, rest)) if i >= 3 => {
+                format!("{}e10,{}\n", i - 3, rest.replace("1.7e308", "50"))
+            }
+            _ => format!("{l}\n"),
+        })
+        .collect();
     let rows: Vec<(&str, Vec<String>, &str)> = vec![
         // Figure code once hung on absurd ranges: the values are refused before any drawing.
         (
@@ -74,6 +85,18 @@ fn every_class_of_bad_input_exits_2_with_one_line() {
                 out("t0"),
             ],
             "env: invalid type: a list where a dict of settings is expected (keys: ",
+        ),
+        // serde's fixed-size arrays took the first elements and dropped the rest.
+        (
+            "a longer list for a fixed-size setting",
+            vec![
+                "train".into(),
+                "--config".into(),
+                train_cfg("t0b.toml", "[agent]\nobs_scale = [1, 0, 1, 1, 1e308]\n"),
+                "--out".into(),
+                out("t0b"),
+            ],
+            "agent.obs_scale: invalid length 5, expected 4 elements",
         ),
         // Memory: every size follows from the memory it implies.
         (
@@ -170,7 +193,7 @@ fn every_class_of_bad_input_exits_2_with_one_line() {
                 "--out".into(),
                 out("r1"),
             ],
-            "at most 20000 trials",
+            "invalid gammas x starts x trials = 11 x 2 x 10000 = 220000 trials",
         ),
         // Unbounded parameters once gave NaN results with exit 0.
         (
@@ -307,6 +330,96 @@ fn every_class_of_bad_input_exits_2_with_one_line() {
             ],
             "invalid --threads 4096",
         ),
+        // Merged with itself and counted twice ("merged 2 directories").
+        (
+            "a study folder given twice to merge",
+            vec![
+                "study".into(),
+                "merge".into(),
+                Path::new(env!("CARGO_MANIFEST_DIR"))
+                    .join("../../data/study-algorithms-600")
+                    .display()
+                    .to_string(),
+                Path::new(env!("CARGO_MANIFEST_DIR"))
+                    .join("../../data/study-algorithms-600/")
+                    .display()
+                    .to_string(),
+                "--out".into(),
+                out("merged-twice"),
+            ],
+            "twice: give each study directory once",
+        ),
+        // The same diagram drawn twice over itself (the robot refuses a gamma listed twice).
+        (
+            "a drag coefficient listed twice",
+            vec![
+                "drag".into(),
+                "--cd".into(),
+                "1,0.5,1".into(),
+                "--out".into(),
+                out("drag-twice"),
+            ],
+            "invalid cd = 1: expected each value once (it is listed twice)",
+        ),
+        // Each bound alone admitted 3e11 episodes, planned and written into a 135 MB sweep.json.
+        (
+            "a study too large in all",
+            vec![
+                "study".into(),
+                "--study".into(),
+                "all".into(),
+                "--runs-per-weighting".into(),
+                "10000".into(),
+                "--episodes".into(),
+                "10000000".into(),
+                "--out".into(),
+                out("st2"),
+            ],
+            "invalid study size: 30027 runs of 10000000 episodes",
+        ),
+        // Exit 1 (a failure), not 2: the output folder was not checked before the study.
+        (
+            "a study's output folder that is a file",
+            vec![
+                "study".into(),
+                "--study".into(),
+                "hyperparameters".into(),
+                "--out".into(),
+                file(d, "not-a-folder", "x"),
+            ],
+            "cannot make the output folder",
+        ),
+        // serde_json's reading filled the section from the list: target_speed = -3.
+        (
+            "a list for a section of a policy file",
+            vec![
+                "rollout".into(),
+                "--policy".into(),
+                file(
+                    d,
+                    "listed.json",
+                    &format!(
+                        r#"{{"env": [-3.0], "obs_scale": [1, 0, 1, 1], "actor": {{"shape": {{"sizes": [4, 4], "output": "tanh"}}, "params": {:?}}}}}"#,
+                        [0.0f32; 20]
+                    ),
+                ),
+            ],
+            "env: invalid type: a list where a dict of settings is expected",
+        ),
+        // Columns the rows did not use were dropped without a word.
+        (
+            "an unknown column in an actions file",
+            vec![
+                "rollout".into(),
+                "--actions".into(),
+                file(
+                    d,
+                    "actions-extra.csv",
+                    "torque,omega,alpha0,leg,omgea\n0.1,1,2.2,1,5\n",
+                ),
+            ],
+            "unknown column \"omgea\": expected the columns torque, omega, alpha0, leg",
+        ),
         // Messages: the argument parser's errors on one line, -inf reaching the settings, short numbers.
         (
             "unknown option",
@@ -327,6 +440,11 @@ fn every_class_of_bad_input_exits_2_with_one_line() {
             "negative infinity",
             vec!["fixed-points".into(), "--gamma".into(), "-inf".into()],
             "invalid gamma = -inf",
+        ),
+        (
+            "a negative number with a signed exponent, in a list",
+            vec!["drag".into(), "--cd".into(), "-1e-3,0.5".into()],
+            "invalid cd = -0.001",
         ),
         (
             "an output folder that cannot be made",
@@ -675,6 +793,53 @@ fn every_class_of_bad_input_exits_2_with_one_line() {
             ],
             "row 54, column pelvis_x / pelvis_y: the point (1.7e308, 0) is (1.7e308, 0) cm: expected coordinates of at most 1e9 cm",
         ),
+        // Ignored for every format but DeepLabCut's, whose reader refused it.
+        (
+            "--individual beside a file of one animal",
+            vec![
+                "kinematics".into(),
+                Path::new(env!("CARGO_MANIFEST_DIR"))
+                    .join("../../data/synthetic/skate1_plain.csv")
+                    .display()
+                    .to_string(),
+                "--individual".into(),
+                "skate2".into(),
+                "--out".into(),
+                out("k10"),
+            ],
+            "--individual \"skate2\" given, but a plain file holds one animal",
+        ),
+        // A misspelt note fell back to the default leg length without a word.
+        (
+            "a misspelt note in a plain track",
+            vec![
+                "kinematics".into(),
+                file(
+                    d,
+                    "misspelt.csv",
+                    &std::fs::read_to_string(
+                        Path::new(env!("CARGO_MANIFEST_DIR"))
+                            .join("../../data/synthetic/skate1_plain.csv"),
+                    )
+                    .unwrap()
+                    .replacen("# fps = 27.5", "# fps = 27.5\n# leg_lenght_cm = 3", 1),
+                ),
+                "--out".into(),
+                out("k11"),
+            ],
+            "column leg_lenght_cm: unknown note: expected leg_length_cm",
+        ),
+        // One frame every 1e10 s passed every check and failed drawing its figure (exit 1).
+        (
+            "a time column of one frame every 1e10 s",
+            vec![
+                "kinematics".into(),
+                file(d, "plain4.csv", &slow_track),
+                "--out".into(),
+                out("k9"),
+            ],
+            "the time column time_s gives 1.000e-10 frames per second",
+        ),
         // Counts multiplied before their range check overflowed: a panic.
         (
             "robot trials that overflow a product",
@@ -787,19 +952,29 @@ fn a_closed_pipe_exits_2_with_one_line() {
 /// A full stdout (`>/dev/full`) fails with one line that names stdout, not a bare system error.
 #[test]
 fn a_full_stdout_fails_with_one_line_naming_it() {
-    let Ok(full) = std::fs::OpenOptions::new().write(true).open("/dev/full") else {
-        return; // not a Linux-like system
-    };
-    let r = std::process::Command::new(assert_cmd::cargo::cargo_bin("benthic"))
-        .args(["iterate", "--gamma", "0.1", "--steps", "10"])
-        .stdout(full)
-        .output()
-        .unwrap();
-    let err = String::from_utf8_lossy(&r.stderr);
-    assert_eq!(r.status.code(), Some(1), "{err}");
-    assert_eq!(err.trim().lines().count(), 1, "{err}");
-    assert!(err.starts_with("error: writing to stdout: "), "{err}");
-    assert!(!err.contains("panicked"), "{err}");
+    // The help too: it was printed with its write error ignored, exit 0.
+    for args in [
+        &["iterate", "--gamma", "0.1", "--steps", "10"][..],
+        &["--help"][..],
+        &["study", "--help"][..],
+    ] {
+        let Ok(full) = std::fs::OpenOptions::new().write(true).open("/dev/full") else {
+            return; // not a Linux-like system
+        };
+        let r = std::process::Command::new(assert_cmd::cargo::cargo_bin("benthic"))
+            .args(args)
+            .stdout(full)
+            .output()
+            .unwrap();
+        let err = String::from_utf8_lossy(&r.stderr);
+        assert_eq!(r.status.code(), Some(1), "{args:?}: {err}");
+        assert_eq!(err.trim().lines().count(), 1, "{args:?}: {err}");
+        assert!(
+            err.starts_with("error: writing to stdout: "),
+            "{args:?}: {err}"
+        );
+        assert!(!err.contains("panicked"), "{args:?}: {err}");
+    }
 }
 
 /// An output folder that is a file: the reason is said once, not twice.

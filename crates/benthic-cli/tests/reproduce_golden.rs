@@ -139,12 +139,27 @@ fn reproduce_quick_keeps_its_files_and_numbers() {
         None => {
             let dir = tempfile::tempdir().unwrap();
             let out = dir.path().join("out");
-            assert_cmd::Command::cargo_bin("benthic")
+            let r = assert_cmd::Command::cargo_bin("benthic")
                 .unwrap()
-                .args(["reproduce", "--quick", "--out"])
+                .args(["reproduce", "--quick", "--json", "--out"])
                 .arg(&out)
                 .assert()
                 .success();
+            // `--json`: the entries made, each image and data file one the run wrote.
+            let j: serde_json::Value = serde_json::from_slice(&r.get_output().stdout).unwrap();
+            let entries = j["entries"].as_array().unwrap();
+            assert!(entries.len() > 20, "{} entries", entries.len());
+            for e in entries {
+                for f in e["images"]
+                    .as_array()
+                    .unwrap()
+                    .iter()
+                    .chain(e["data"].as_array().unwrap())
+                {
+                    assert!(out.join(f.as_str().unwrap()).is_file(), "{f} in {e}");
+                }
+            }
+            assert_eq!(j["index"].as_array().unwrap().len(), 2);
             manifest(&out)
         }
     };

@@ -60,7 +60,16 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), IoError> {
         .parent()
         .filter(|p| !p.as_os_str().is_empty())
         .unwrap_or(Path::new("."));
-    std::fs::create_dir_all(parent).map_err(write_err(parent))?;
+    std::fs::create_dir_all(parent)
+        .map_err(|e| {
+            // "File exists" said of a folder that could not be made: something else has its name.
+            if e.kind() == std::io::ErrorKind::AlreadyExists {
+                std::io::Error::new(e.kind(), "it exists and is not a folder")
+            } else {
+                e
+            }
+        })
+        .map_err(write_err(parent))?;
     let mut tmp = tempfile::Builder::new()
         .prefix(TEMP_PREFIX)
         .tempfile_in(parent)
@@ -198,7 +207,21 @@ pub fn read_limited(path: &Path, limit: u64) -> std::io::Result<Vec<u8>> {
             format!("more than {}: not a file of this kind", show_bytes(limit)),
         )
     };
-    let file = std::fs::File::open(path)?;
+    // A named pipe is opened without blocking: a blocking open waits for a writer, forever if
+    // none comes, and no signal ends the wait from Python (the open is retried on EINTR). With
+    // no writer it then reads as empty; a pipe being written (`<(...)`) is read as it comes.
+    #[cfg(unix)]
+    let fifo = {
+        use std::os::unix::fs::FileTypeExt;
+        std::fs::metadata(path).is_ok_and(|m| m.file_type().is_fifo())
+    };
+    #[cfg(not(unix))]
+    let fifo = false;
+    let file = if fifo {
+        open_nonblocking(path)?
+    } else {
+        std::fs::File::open(path)?
+    };
     // A regular file says its size: refuse it before reading.
     if file
         .metadata()
@@ -232,6 +255,11 @@ pub fn read_limited(path: &Path, limit: u64) -> std::io::Result<Vec<u8>> {
             Ok(0) => return Ok(bytes),
             Ok(n) => n,
             Err(e) if e.kind() == std::io::ErrorKind::Interrupted => continue,
+            // A pipe opened without blocking whose writer has not written yet.
+            Err(e) if fifo && e.kind() == std::io::ErrorKind::WouldBlock => {
+                std::thread::sleep(std::time::Duration::from_millis(1));
+                continue;
+            }
             Err(e) => return Err(e),
         };
         if (bytes.len() + n) as u64 > limit {
@@ -239,6 +267,20 @@ pub fn read_limited(path: &Path, limit: u64) -> std::io::Result<Vec<u8>> {
         }
         bytes.extend_from_slice(&chunk[..n]);
     }
+}
+
+#[cfg(unix)]
+fn open_nonblocking(path: &Path) -> std::io::Result<std::fs::File> {
+    use std::os::unix::fs::OpenOptionsExt;
+    std::fs::OpenOptions::new()
+        .read(true)
+        .custom_flags(libc::O_NONBLOCK)
+        .open(path)
+}
+
+#[cfg(not(unix))]
+fn open_nonblocking(path: &Path) -> std::io::Result<std::fs::File> {
+    std::fs::File::open(path)
 }
 
 /// [`read_limited`] to [`MAX_TEXT_INPUT`], as UTF-8 text (`std::fs::read_to_string` with a bound).
@@ -249,6 +291,42 @@ pub fn read_text(path: &Path) -> std::io::Result<String> {
             "stream did not contain valid UTF-8",
         )
     })
+}
+
+/// The longest message a front end shows, in characters: a quoted 50 MB header line is not a
+/// clear message.
+pub const MAX_MESSAGE_CHARS: usize = 2000;
+
+/// A message as the front ends show it: one line (line and paragraph breaks, which paths and
+/// quoted values may hold, escaped) and at most [`MAX_MESSAGE_CHARS`] characters.
+///
+/// ```
+/// assert_eq!(benthic_io::message_line("a\nb.csv: cannot read"), "a\\nb.csv: cannot read");
+/// let long = benthic_io::message_line(&"x".repeat(5000));
+/// assert!(long.ends_with("... (3000 more characters)") && long.len() < 2100);
+/// ```
+pub fn message_line(s: &str) -> String {
+    let mut out = String::with_capacity(s.len().min(MAX_MESSAGE_CHARS + 40));
+    let mut shown = 0usize;
+    let mut chars = s.chars();
+    for c in chars.by_ref() {
+        match c {
+            '\n' => out.push_str("\\n"),
+            '\r' => out.push_str("\\r"),
+            '\u{2028}' => out.push_str("\\u{2028}"),
+            '\u{2029}' => out.push_str("\\u{2029}"),
+            c => out.push(c),
+        }
+        shown += 1;
+        if shown == MAX_MESSAGE_CHARS {
+            break;
+        }
+    }
+    let rest = chars.count();
+    if rest > 0 {
+        out.push_str(&format!("... ({rest} more characters)"));
+    }
+    out
 }
 
 /// `1073741824` as `1 GiB`, other sizes in bytes.
@@ -263,6 +341,21 @@ fn show_bytes(n: u64) -> String {
 
 #[cfg(test)]
 mod tests {
+    #[test]
+    fn a_file_where_a_folder_should_be_is_named() {
+        let dir = tempfile::tempdir().unwrap();
+        let file = dir.path().join("plain");
+        std::fs::write(&file, "x").unwrap();
+        let e = super::write_atomic(&file.join("fig.svg"), b"<svg/>").unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            format!(
+                "cannot write {}: it exists and is not a folder",
+                file.display()
+            )
+        );
+    }
+
     #[test]
     fn reads_are_bounded_on_devices_and_large_files() {
         // A device is refused before any read (/dev/zero never ends).
@@ -279,21 +372,32 @@ mod tests {
             .status()
             .is_ok_and(|s| s.success())
         {
-            let writer = {
-                let fifo = fifo.clone();
-                std::thread::spawn(move || {
-                    use std::io::Write;
-                    let mut f = std::fs::OpenOptions::new().write(true).open(fifo).unwrap();
-                    // Until the reader closes its end.
-                    while f.write_all(&[b'a'; 4096]).is_ok() {}
-                })
-            };
+            // A second reader held open lets the writer open at once (no race with the reader
+            // under test), and its closing ends the writer.
+            let keeper = super::open_nonblocking(&fifo).unwrap();
+            let mut f = std::fs::OpenOptions::new().write(true).open(&fifo).unwrap();
+            let writer = std::thread::spawn(move || {
+                use std::io::Write;
+                while f.write_all(&[b'a'; 4096]).is_ok() {}
+            });
             let e = super::read_limited(&fifo, 1 << 20).unwrap_err();
             assert_eq!(
                 e.to_string(),
                 "more than 1048576 bytes: not a file of this kind"
             );
+            drop(keeper);
             writer.join().unwrap();
+            // What a writer wrote before it closed is read to the end.
+            let keeper = super::open_nonblocking(&fifo).unwrap();
+            std::fs::write(&fifo, "written, then closed").unwrap();
+            assert_eq!(
+                super::read_limited(&fifo, 1 << 20).unwrap(),
+                b"written, then closed"
+            );
+            drop(keeper);
+            // A named pipe no one writes reads as empty, at once: a blocking open waited for a
+            // writer forever, and from Python no Ctrl-C ended it.
+            assert_eq!(super::read_limited(&fifo, 1 << 20).unwrap(), b"");
         }
         let p = dir.path().join("big");
         std::fs::write(&p, vec![b'a'; 3000]).unwrap();

@@ -58,18 +58,42 @@ impl From<toml::Value> for Val {
     }
 }
 
+impl From<serde_json::Value> for Val {
+    fn from(v: serde_json::Value) -> Self {
+        use serde_json::Value as J;
+        match v {
+            J::Null => Val::None,
+            J::Bool(b) => Val::Bool(b),
+            J::Number(n) => match (n.as_i64(), n.as_u64()) {
+                (Some(i), _) => Val::Int(i),
+                (None, Some(u)) => Val::UInt(u),
+                _ => Val::Float(n.as_f64().unwrap_or(f64::NAN)),
+            },
+            J::String(s) => Val::Str(s),
+            J::Array(a) => Val::Seq(a.into_iter().map(Val::from).collect()),
+            J::Object(o) => Val::Map(o.into_iter().map(|(k, v)| (k, Val::from(v))).collect()),
+        }
+    }
+}
+
 /// Deserializes `v` into `T`; a value of the wrong type is named by its path
 /// (`agent.actor_lr: invalid type: string "x", expected f64`).
 pub fn from_val<T: DeserializeOwned>(v: Val) -> Result<T, String> {
     serde_path_to_error::deserialize(v).map_err(|e| {
-        let path = e.path().to_string();
-        let e = e.into_inner();
+        // The path quotes keys, which may hold line breaks too.
+        let path = one_line(&e.path().to_string());
+        let e = one_line(&e.into_inner().to_string());
         if path == "." || path.is_empty() {
-            e.to_string()
+            e
         } else {
             format!("{path}: {e}")
         }
     })
+}
+
+/// A message on one line: the values serde quotes (a key, a string) may hold line breaks.
+fn one_line(s: &str) -> String {
+    s.replace('\n', "\\n").replace('\r', "\\r")
 }
 
 /// Parses settings from TOML text: TOML's errors with their line (`... (line 3)`), then the
@@ -84,13 +108,26 @@ pub fn from_toml<T: DeserializeOwned>(text: &str) -> Result<T, String> {
     ))
 }
 
+/// Parses a settings or results file from JSON text: serde_json's syntax errors with their line
+/// and column, then the value read through [`Val`], which names the path of a bad value and
+/// refuses a list where a section is expected (serde_json's derived structs take one) and a list
+/// longer than its fixed-size array. One line (line breaks in quoted values escaped).
+pub fn from_json<T: DeserializeOwned>(text: &str) -> Result<T, String> {
+    let json_error = |e: serde_json::Error| one_line(&e.to_string());
+    let value: serde_json::Value = serde_json::from_str(text).map_err(json_error)?;
+    let read = from_val(Val::from(value))?;
+    // serde_json's own reading refuses what the value tree no longer sees: a key given twice.
+    serde_json::from_str::<T>(text).map_err(json_error)?;
+    Ok(read)
+}
+
 /// A TOML error on one line, with the line it points at (its own rendering spans several).
 fn toml_error(text: &str, e: &toml::de::Error) -> String {
     let at = e.span().map_or(String::new(), |s| {
         let line = text[..s.start.min(text.len())].matches('\n').count() + 1;
         format!(" (line {line})")
     });
-    format!("{}{at}", e.message().replace('\n', " "))
+    format!("{}{at}", one_line(e.message()))
 }
 
 impl<'de> de::Deserializer<'de> for Val {
@@ -104,8 +141,20 @@ impl<'de> de::Deserializer<'de> for Val {
             Val::UInt(u) => v.visit_u64(u),
             Val::Float(f) => v.visit_f64(f),
             Val::Str(s) => v.visit_string(s),
-            Val::Seq(s) => v.visit_seq(SeqDeserializer::new(s.into_iter())),
-            Val::Map(m) => v.visit_map(MapDeserializer::new(m.into_iter())),
+            // `end` refuses what the visitor left: serde's fixed-size arrays take the first
+            // elements of a longer list and ignore the rest.
+            Val::Seq(s) => {
+                let mut seq = SeqDeserializer::new(s.into_iter());
+                let out = v.visit_seq(&mut seq)?;
+                seq.end()?;
+                Ok(out)
+            }
+            Val::Map(m) => {
+                let mut map = MapDeserializer::new(m.into_iter());
+                let out = v.visit_map(&mut map)?;
+                map.end()?;
+                Ok(out)
+            }
         }
     }
 
@@ -211,5 +260,66 @@ mod tests {
         assert!(e.contains("(line 3)") && !e.contains('\n'), "{e}");
         let e = from_toml::<Settings>("episodes = \n").unwrap_err();
         assert!(e.contains("(line 1)"), "{e}");
+        // A fixed-size array takes exactly its length (serde's own would drop the rest).
+        let long = "range = [1.5, 2, 1e308]\n";
+        assert_eq!(
+            toml::from_str::<Settings>(long).unwrap().range,
+            Some([1.5, 2.0])
+        );
+        let e = from_toml::<Settings>(long).unwrap_err();
+        assert_eq!(
+            e,
+            "range: invalid length 3, expected 2 elements in sequence"
+        );
+    }
+
+    #[test]
+    fn json_reads_as_serde_json_reads_it_but_refuses_lists_for_sections() {
+        let text =
+            r#"{"episodes": 3, "range": [1.5, 2], "env": {"max_steps": 20, "target_speed": 0.25}}"#;
+        let s: Settings = from_json(text).unwrap();
+        assert_eq!(s, serde_json::from_str::<Settings>(text).unwrap());
+        let listed = r#"{"env": [-3.0, 7]}"#;
+        assert_eq!(
+            serde_json::from_str::<Settings>(listed)
+                .unwrap()
+                .env
+                .max_steps,
+            7
+        );
+        let e = from_json::<Settings>(listed).unwrap_err();
+        assert!(
+            e.starts_with("env: invalid type: a list where a dict"),
+            "{e}"
+        );
+        let e = from_json::<Settings>(r#"{"range": [1, 2, 3]}"#).unwrap_err();
+        assert_eq!(
+            e,
+            "range: invalid length 3, expected 2 elements in sequence"
+        );
+        // A syntax error keeps its position; a bad value is named by its path. One line each.
+        let e = from_json::<Settings>("{\n\"episodes\": 3,}").unwrap_err();
+        assert!(e.contains("line 2") && !e.contains('\n'), "{e}");
+        let e = from_json::<Settings>("{\"env\": {\"max_steps\": \"x\"}}").unwrap_err();
+        assert!(e.starts_with("env.max_steps: invalid type: string"), "{e}");
+        // A key holding a line break stays on one line, in the path as in serde's message.
+        let e = from_json::<Settings>("{\"env\": {\"max_st\\neps\": 1}}").unwrap_err();
+        assert_eq!(
+            e,
+            "env.max_st\\neps: unknown field `max_st\\neps`, expected `target_speed` or `max_steps`"
+        );
+        let e = from_toml::<Settings>("[env]\n\"max\\r\" = 1\n").unwrap_err();
+        assert!(!e.contains(['\n', '\r']), "{e}");
+        // A key given twice is refused, as serde_json refuses it.
+        let e = from_json::<Settings>(r#"{"episodes": 3, "episodes": 4}"#).unwrap_err();
+        assert!(e.starts_with("duplicate field `episodes`"), "{e}");
+        // Floats come through exactly.
+        let x = 0.1f64 + 0.2;
+        let v: Vec<f64> =
+            from_json(&serde_json::to_string(&vec![x, 1e-310, -0.0]).unwrap()).unwrap();
+        assert_eq!(
+            v.iter().map(|f| f.to_bits()).collect::<Vec<_>>(),
+            [x.to_bits(), 1e-310f64.to_bits(), (-0.0f64).to_bits()]
+        );
     }
 }

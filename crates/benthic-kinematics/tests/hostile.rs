@@ -235,6 +235,36 @@ fn bad_options_and_tiny_frame_rates_are_refused() {
     };
     let e = track::prepare(&raw, &o).unwrap_err().to_string();
     assert_eq!(e, "h.csv: frames: 1 found, at least 2 needed");
+    // Frame numbers are whole and from 0: a fraction or a negative frame is refused by row.
+    let frames =
+        "frame,pelvis_x,pelvis_y,mouth_x,mouth_y,left_foot_x,left_foot_y,right_foot_x,right_foot_y";
+    for (bad, row) in [("2", 5), ("2.5", 5), ("-1", 3)] {
+        let rows: Vec<String> = ["0", "1", "2", "3"]
+            .iter()
+            .enumerate()
+            .map(|(k, f)| {
+                let f = if k + 3 == row { bad } else { f };
+                format!("{f},1,2,1,4,0,1,2,1")
+            })
+            .collect();
+        let text = format!("# units = cm\n{frames}\n{}\n", rows.join("\n"));
+        let raw = read(&text, None).unwrap();
+        let o = PrepareOptions {
+            fps: Some(30.0),
+            min_frames: 2,
+            ..PrepareOptions::default()
+        };
+        if bad == "2" {
+            assert!(track::prepare(&raw, &o).is_ok(), "whole frames are a track");
+            continue;
+        }
+        let e = track::prepare(&raw, &o).unwrap_err().to_string();
+        assert!(
+            e.contains(&format!("row {row}"))
+                && e.ends_with(&format!("frame {bad} is not a whole frame number from 0")),
+            "{e}"
+        );
+    }
 }
 
 /// Inputs the fuzzers found (kept in tests/data/fuzz, also among the fuzz seeds): each must now

@@ -171,6 +171,38 @@ impl BodyState {
         }
     }
 
+    /// The largest position coordinate a start may have (leg lengths): far beyond any walk, and
+    /// small enough that the stances' arithmetic stays exact to a leg length.
+    pub const MAX_POSITION: f64 = 1e9;
+    /// The largest velocity component and angular velocity a start may have (in leg lengths
+    /// and radians per stance time), as for a post-impact speed: at 1e300 the energies
+    /// overflowed to infinity.
+    pub const MAX_RATE: f64 = 1e4;
+
+    /// Checks a start given from outside (Python's `Walker(...)`): every number finite, the
+    /// position within [`Self::MAX_POSITION`], the heading within a million radians, the velocity
+    /// and heading rate within [`Self::MAX_RATE`].
+    pub fn validate(&self) -> Result<(), ModelError> {
+        let within = |name: &'static str, x: f64, max: f64| {
+            if x.is_finite() && x.abs() <= max {
+                Ok(())
+            } else {
+                Err(ModelError::invalid(
+                    name,
+                    x,
+                    &format!("a finite number in [-{max:e}, {max:e}]"),
+                ))
+            }
+        };
+        within("time", self.time, 1e12)?;
+        within("position.x", self.position.x, Self::MAX_POSITION)?;
+        within("position.y", self.position.y, Self::MAX_POSITION)?;
+        within("velocity.x", self.velocity.x, Self::MAX_RATE)?;
+        within("velocity.y", self.velocity.y, Self::MAX_RATE)?;
+        within("heading", self.heading, 1e6)?;
+        within("heading_rate", self.heading_rate, Self::MAX_RATE)
+    }
+
     /// The speed.
     pub fn speed(&self) -> f64 {
         self.velocity.norm()
@@ -326,13 +358,19 @@ impl Walker {
         Ok(stance)
     }
 
-    /// Takes every command in turn.
+    /// Takes every command in turn, all or none: after an error the walker is as it was before
+    /// the call (its state and stances), not part-way through the list.
     pub fn run<'a>(
         &mut self,
         commands: impl IntoIterator<Item = &'a StepCommand>,
     ) -> Result<(), ModelError> {
+        let (state, taken) = (self.state, self.stances.len());
         for c in commands {
-            self.step(c)?;
+            if let Err(e) = self.step(c) {
+                self.state = state;
+                self.stances.truncate(taken);
+                return Err(e);
+            }
         }
         Ok(())
     }
@@ -594,6 +632,45 @@ mod tests {
                 }
             }
         }
+    }
+
+    #[test]
+    fn a_run_that_fails_leaves_the_walker_as_it_was() {
+        let mut w = run_alternating(2.25, 0.3, 1.0, 3);
+        let (state, stances) = (w.state, w.stances.clone());
+        let good = alternating_commands(Leg::Right, 0.3, 1.0, 2.25, 2);
+        // A frequency so small that the stance's gamma overflows: refused by the engine.
+        let bad = StepCommand {
+            frequency: 1e-300,
+            ..good[1]
+        };
+        let e = w.run(&[good[0], bad]).unwrap_err().to_string();
+        assert!(e.contains("expected a stance that stays finite"), "{e}");
+        assert_eq!((w.state, &w.stances), (state, &stances));
+        w.run(&good).unwrap();
+        assert_eq!(w.stances.len(), 5);
+    }
+
+    #[test]
+    fn a_start_from_outside_is_bounded() {
+        assert_eq!(BodyState::at_rest().validate(), Ok(()));
+        let fast = BodyState {
+            heading_rate: 1e300,
+            ..BodyState::at_rest()
+        };
+        assert_eq!(
+            fast.validate().unwrap_err().to_string(),
+            "invalid heading_rate = 1e300: expected a finite number in [-1e4, 1e4]"
+        );
+        let far = BodyState {
+            position: Vec2::new(0.0, -2e9),
+            ..BodyState::at_rest()
+        };
+        assert!(far
+            .validate()
+            .unwrap_err()
+            .to_string()
+            .starts_with("invalid position.y"));
     }
 
     #[test]

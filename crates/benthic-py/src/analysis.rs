@@ -1,9 +1,7 @@
 //! The step map (paper eqs. 1-5), its fixed points (eq. 4) and bifurcation diagram (Fig. 3), from
 //! `benthic_model::map` and `benthic_analysis`.
 
-use crate::convert::{
-    any_finite, elementwise, finite, impact_name, parse_impact, parse_sweep, sweep_name, value_err,
-};
+use crate::convert::{elementwise, impact_name, parse_impact, parse_sweep, sweep_name, value_err};
 use benthic_analysis::continuation::{Branch, ContinuationSettings, SpecialPoint};
 use benthic_analysis::diagram::{self, DiagramSettings};
 use benthic_analysis::fixed_points::{self as fp, FixedPoint, SearchOptions};
@@ -73,6 +71,13 @@ impl PyStepMap {
     }
 }
 
+/// [`benthic_tasks::map::check_speed`] for [`elementwise`].
+fn post_impact_speed(v: f64) -> Result<(), String> {
+    benthic_tasks::map::check_speed("v", v)
+        .map(|_| ())
+        .map_err(|e| e.to_string())
+}
+
 #[pymethods]
 impl PyStepMap {
     /// `StepMap(alpha0, gamma, kappa=0.0, sweep="consistent", impact="magnitude")`.
@@ -140,7 +145,7 @@ impl PyStepMap {
     /// `P(v)`: the post-impact speed after one stance begun at post-impact speed `v` (float or
     /// array).
     fn next<'py>(&self, py: Python<'py>, v: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
-        elementwise(py, "v", v, any_finite, |x| self.inner.next(x))
+        elementwise(py, "v", v, post_impact_speed, |x| self.inner.next(x))
     }
 
     /// The multiplier `dv_i / dv_{i-1}` (eq. 5), exact (dual numbers); float or array.
@@ -149,7 +154,7 @@ impl PyStepMap {
         py: Python<'py>,
         v: &Bound<'py, PyAny>,
     ) -> PyResult<Bound<'py, PyAny>> {
-        elementwise(py, "v", v, any_finite, |x| self.inner.multiplier(x))
+        elementwise(py, "v", v, post_impact_speed, |x| self.inner.multiplier(x))
     }
 
     /// The impact angle `d = 2 alpha0 - s - pi` at the end of a stance begun at `v`.
@@ -158,13 +163,16 @@ impl PyStepMap {
         py: Python<'py>,
         v: &Bound<'py, PyAny>,
     ) -> PyResult<Bound<'py, PyAny>> {
-        elementwise(py, "v", v, any_finite, |x| self.inner.impact_angle(x))
+        elementwise(py, "v", v, post_impact_speed, |x| {
+            self.inner.impact_angle(x)
+        })
     }
 
     /// The value and first derivatives of the map at `v`: `value`, `d_speed`, `d_gamma`,
     /// `d_alpha0`, `d_kappa`.
     fn partials<'py>(&self, py: Python<'py>, v: f64) -> PyResult<Bound<'py, PyDict>> {
-        let p = self.inner.partials(finite("v", v)?);
+        post_impact_speed(v).map_err(value_err)?;
+        let p = self.inner.partials(v);
         let d = PyDict::new(py);
         d.set_item("value", p.value)?;
         d.set_item("d_speed", p.d_speed)?;

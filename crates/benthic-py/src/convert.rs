@@ -11,7 +11,7 @@ use pyo3::types::PyBool;
 
 /// A `ValueError` carrying an error's message.
 pub fn value_err(e: impl std::fmt::Display) -> PyErr {
-    PyValueError::new_err(e.to_string())
+    PyValueError::new_err(benthic_io::message_line(&e.to_string()))
 }
 
 /// `--sweep` of the CLI: `"consistent"` or `"velocity-only"` (`_` accepted for `-`).
@@ -87,14 +87,21 @@ pub fn extract_leg(v: &Bound<'_, PyAny>) -> PyResult<Leg> {
 
 /// `repr(v)` for messages, on one line (a NumPy array's repr spans several).
 pub fn repr(v: &Bound<'_, PyAny>) -> String {
-    v.repr()
+    /// A value is quoted to this many characters (a million-element list is not a message).
+    const SHOWN: usize = 200;
+    let r = v
+        .repr()
         .map(|r| {
             r.to_string()
                 .split_whitespace()
                 .collect::<Vec<_>>()
                 .join(" ")
         })
-        .unwrap_or_else(|_| "<unprintable>".into())
+        .unwrap_or_else(|_| "<unprintable>".into());
+    match r.char_indices().nth(SHOWN) {
+        Some((at, _)) => format!("{}...", &r[..at]),
+        None => r,
+    }
 }
 
 /// A float argument (bools refused: `True` is not a number here).
@@ -131,7 +138,11 @@ pub fn elementwise<'py>(
     f: impl Fn(f64) -> f64,
 ) -> PyResult<Bound<'py, PyAny>> {
     let ok = |x: f64| finite(name, x).and_then(|x| check(x).map_err(value_err));
-    if let Ok(x) = v.extract::<f64>() {
+    // A real number (not a complex one, whose `__float__` would drop its imaginary part).
+    if is_real_scalar(py, v)? {
+        let x = v
+            .extract::<f64>()
+            .map_err(|e| value_err(format!("invalid {name} = {}: {e}", repr(v))))?;
         ok(x)?;
         return Ok(f(x).into_pyobject(py)?.into_any());
     }
@@ -146,20 +157,48 @@ pub fn elementwise<'py>(
     Ok(arr.mapv(f).into_pyarray(py).into_any())
 }
 
-/// No check beyond finiteness (for [`elementwise`]).
-pub fn any_finite(_: f64) -> Result<(), String> {
-    Ok(())
+/// A Python int or float, or a NumPy bool, integer or float scalar.
+fn is_real_scalar(py: Python<'_>, v: &Bound<'_, PyAny>) -> PyResult<bool> {
+    use pyo3::types::{PyFloat, PyInt};
+    if v.is_instance_of::<PyFloat>() || v.is_instance_of::<PyInt>() {
+        return Ok(true);
+    }
+    let np = py.import("numpy")?;
+    if !v.is_instance(&np.getattr("generic")?)? {
+        return Ok(false);
+    }
+    let kind: String = v.getattr("dtype")?.getattr("kind")?.extract()?;
+    Ok(is_real_kind(&kind))
 }
 
-/// `numpy.asarray(v, dtype=float64)`.
+/// A NumPy dtype kind of real numbers: bools, integers, unsigned integers and floats.
+fn is_real_kind(kind: &str) -> bool {
+    matches!(kind, "b" | "i" | "u" | "f")
+}
+
+/// `numpy.asarray(v, dtype=float64)` of an array of numbers: a masked array (whose mask the
+/// conversion would drop), complex numbers (whose imaginary part it would drop), strings and
+/// other objects are refused, naming the array.
 pub fn as_f64_array<'py>(
     py: Python<'py>,
     v: &Bound<'py, PyAny>,
 ) -> PyResult<PyReadonlyArrayDyn<'py, f64>> {
     let np = py.import("numpy")?;
+    let bad = |e: &dyn std::fmt::Display| value_err(format!("invalid array {}: {e}", repr(v)));
+    if v.is_instance(&np.getattr("ma")?.getattr("MaskedArray")?)? {
+        return Err(bad(
+            &"a masked array, whose mask would be dropped: fill it first (a.filled(numpy.nan))",
+        ));
+    }
+    let raw = np.call_method1("asarray", (v,)).map_err(|e| bad(&e))?;
+    let dtype = raw.getattr("dtype")?;
+    let kind: String = dtype.getattr("kind")?.extract()?;
+    if !is_real_kind(&kind) {
+        return Err(bad(&format!("expected real numbers, not dtype {dtype}")));
+    }
     let arr = np
-        .call_method1("asarray", (v, "float64"))
-        .map_err(|e| value_err(format!("invalid array {}: {e}", repr(v))))?;
+        .call_method1("asarray", (raw, "float64"))
+        .map_err(|e| bad(&e))?;
     arr.extract().map_err(value_err)
 }
 

@@ -101,12 +101,21 @@ pub fn robot(
             t::robot::RobotSettings::from_toml(&read_text("config", Path::new(&p))?)
                 .map_err(value_err)?
         }
+        None | Some(Val::None) => crate::settings::from_val("robot", Val::Map(m))?,
         Some(other) => {
+            let given = match other {
+                Val::Bool(b) => b.to_string(),
+                Val::Int(i) => i.to_string(),
+                Val::UInt(u) => u.to_string(),
+                Val::Float(f) => f.to_string(),
+                Val::Seq(_) => "a list".into(),
+                Val::Map(_) => "a dict".into(),
+                Val::None | Val::Str(_) => unreachable!("matched above"),
+            };
             return Err(value_err(format!(
-                "invalid config = {other:?}: expected the path of a rig TOML file"
-            )))
+                "invalid config = {given}: expected the path of a rig TOML file"
+            )));
         }
-        None => crate::settings::from_val("robot", Val::Map(m))?,
     };
     if let Some(g) = gammas {
         c.protocol.gammas = crate::settings::from_val("robot gammas", g)?;
@@ -633,7 +642,8 @@ pub fn study(
 /// Every figure and table of the paper (`benthic reproduce`), from the paper registry
 /// (`benthic_report::paper::ITEMS`) into `out`, with `index.md` and `index.html`. `only`: a list
 /// of item ids (`reproduce --only`); `quick`: shorter learning runs; `list=True` returns the
-/// items (`reproduce --list --json`: `id`, `title`, `paper_numbers`) without making them.
+/// items (`reproduce --list --json`: `id`, `title`, `paper_numbers`, `entries` with the paper's
+/// captions) without making them.
 /// `progress(done, total, message)` is called per item. Summary: `entries` (title, the paper's
 /// caption, images, body, data) and `index`.
 #[pyfunction]

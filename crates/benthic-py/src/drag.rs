@@ -2,9 +2,9 @@
 //! (`benthic_model::drag`), the stance in closed form with drag (`benthic_model::stance`) and the
 //! critical drag where bistability vanishes (`benthic_analysis::critical`).
 
-use crate::convert::{any_finite, as_f64_array, elementwise, finite, parse_sweep, value_err};
+use crate::convert::{as_f64_array, elementwise, parse_sweep, value_err};
 use benthic_model::drag::DragBody;
-use benthic_model::stance::{self, motion_with_sweep};
+use benthic_model::stance::motion_with_sweep;
 use numpy::{IntoPyArray, PyArrayDyn};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
@@ -25,7 +25,8 @@ impl PyDragBody {
     #[pyo3(signature = (*, rho = benthic_model::drag::SEAWATER_DENSITY, cd = benthic_model::drag::SPHERE_CD, area = benthic_model::drag::SKATE_FRONTAL_AREA, mass = benthic_model::drag::SKATE_MASS, leg_length = benthic_model::drag::SKATE_LEG_LENGTH))]
     fn new(rho: f64, cd: f64, area: f64, mass: f64, leg_length: f64) -> PyResult<Self> {
         Ok(PyDragBody {
-            inner: DragBody::new(rho, cd, area, mass, leg_length).map_err(value_err)?,
+            inner: benthic_tasks::drag::checked_body(rho, cd, area, mass, leg_length)
+                .map_err(crate::result::task_err)?,
         })
     }
 
@@ -96,7 +97,13 @@ impl PyDragBody {
         py: Python<'py>,
         speed: &Bound<'py, PyAny>,
     ) -> PyResult<Bound<'py, PyAny>> {
-        elementwise(py, "speed", speed, any_finite, |v| self.inner.force(v))
+        let b = self.inner;
+        let check = |v: f64| {
+            benthic_tasks::drag::drag_force(&b, v)
+                .map(|_| ())
+                .map_err(|e| e.to_string())
+        };
+        elementwise(py, "speed", speed, check, |v| b.force(v))
     }
 
     fn __repr__(&self) -> String {
@@ -121,7 +128,7 @@ pub fn stance_motion<'py>(
     tau: &Bound<'py, PyAny>,
     sweep: &str,
 ) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyAny>)> {
-    finite("w0", w0)?;
+    benthic_tasks::map::check_speed("w0", w0).map_err(crate::result::task_err)?;
     benthic_model::params::validate_gamma(gamma).map_err(value_err)?;
     benthic_model::params::validate_kappa(kappa).map_err(value_err)?;
     let sweep = parse_sweep(sweep).map_err(value_err)?;
@@ -148,7 +155,7 @@ pub fn stance_motion<'py>(
 pub fn terminal_speed(gamma: f64, kappa: f64) -> PyResult<f64> {
     benthic_model::params::validate_gamma(gamma).map_err(value_err)?;
     benthic_model::params::validate_kappa(kappa).map_err(value_err)?;
-    Ok(stance::terminal_speed(gamma, kappa))
+    Ok(benthic_model::stance::terminal_speed(gamma, kappa))
 }
 
 /// The critical drag at placement `alpha0` (the cusp where the two folds of the walking family

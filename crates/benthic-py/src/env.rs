@@ -508,9 +508,11 @@ impl PyVecEnv {
         let a = a.as_array();
         let n = self.envs.len();
         if a.shape() != [n, 4] {
+            let shape: Vec<String> = a.shape().iter().map(usize::to_string).collect();
             return Err(value_err(format!(
-                "invalid actions shape {:?}: expected ({n}, 4)",
-                a.shape()
+                "invalid actions shape ({}{}): expected ({n}, 4)",
+                shape.join(", "),
+                if shape.len() == 1 { "," } else { "" }
             )));
         }
         let acts: Vec<[f64; 4]> = a.outer_iter().map(|r| [r[0], r[1], r[2], r[3]]).collect();

@@ -24,7 +24,7 @@ pub fn task_err(e: benthic_tasks::TaskError) -> PyErr {
     if e.is_input() {
         value_err(e)
     } else {
-        PyRuntimeError::new_err(e.to_string())
+        PyRuntimeError::new_err(benthic_io::message_line(&e.to_string()))
     }
 }
 
@@ -33,7 +33,7 @@ pub fn report_err(e: ReportError) -> PyErr {
     if e.is_input() {
         value_err(e)
     } else {
-        PyRuntimeError::new_err(e.to_string())
+        PyRuntimeError::new_err(benthic_io::message_line(&e.to_string()))
     }
 }
 

@@ -13,8 +13,22 @@ use pyo3::prelude::*;
 use pyo3::types::{PyBool, PyDict, PyFloat, PyInt, PyList, PyString, PyTuple};
 use serde::de::DeserializeOwned;
 
+/// How deep settings nest at most: a few levels are used; a list holding itself (or a
+/// `tolist()` that returns a new object each time) recursed until the stack overflowed.
+pub const MAX_DEPTH: usize = 32;
+
 /// Converts a Python value (`key` names it in errors).
 pub fn to_val(key: &str, v: &Bound<'_, PyAny>) -> PyResult<Val> {
+    to_val_at(key, v, 0)
+}
+
+fn to_val_at(key: &str, v: &Bound<'_, PyAny>, depth: usize) -> PyResult<Val> {
+    if depth > MAX_DEPTH {
+        return Err(value_err(format!(
+            "invalid {key}: nested deeper than {MAX_DEPTH} levels (a list or dict that holds itself?)"
+        )));
+    }
+    let to_val = |key: &str, x: &Bound<'_, PyAny>| to_val_at(key, x, depth + 1);
     if v.is_none() {
         return Ok(Val::None);
     }
@@ -97,17 +111,42 @@ pub fn from_val<T: DeserializeOwned>(what: &str, v: Val) -> PyResult<T> {
     deserialize_named(what, v).map_err(value_err)
 }
 
+/// [`from_val`] for a capability's settings, whose unknown keys are answered with the names
+/// allowed ([`with_field_names`]).
+pub fn settings_from_val<T: DeserializeOwned + serde::Serialize + Default>(
+    what: &str,
+    v: Val,
+) -> PyResult<T> {
+    deserialize_named::<T>(what, v).map_err(|e| value_err(with_field_names::<T>(e)))
+}
+
+/// An unknown field's message with the names allowed: serde's `flatten` (the map settings inside
+/// `iterate`'s and `fixed_points`') says only "unknown field `x`". The names are those of the
+/// default settings' serde form.
+fn with_field_names<T: serde::Serialize + Default>(e: String) -> String {
+    if !e.contains("unknown field `") || e.contains(", expected") {
+        return e;
+    }
+    match serde_json::to_value(T::default()) {
+        Ok(serde_json::Value::Object(m)) if !m.is_empty() => {
+            let names: Vec<String> = m.keys().map(|k| format!("`{k}`")).collect();
+            format!("{e}, expected one of {}", names.join(", "))
+        }
+        _ => e,
+    }
+}
+
 /// [`from_val`]'s deserialization and message, apart from Python.
 fn deserialize_named<T: DeserializeOwned>(what: &str, v: Val) -> Result<T, String> {
     benthic_io::settings::from_val(v).map_err(|e| format!("{what}: {e}"))
 }
 
 /// The settings `T` from Python keywords (see the module documentation).
-pub fn settings<T: DeserializeOwned>(
+pub fn settings<T: DeserializeOwned + serde::Serialize + Default>(
     what: &str,
     kwargs: Option<&Bound<'_, PyDict>>,
 ) -> PyResult<T> {
-    from_val(what, kwargs_val(kwargs)?)
+    settings_from_val(what, kwargs_val(kwargs)?)
 }
 
 /// A JSON value as a Python value (objects -> dicts, arrays -> lists, null -> None).

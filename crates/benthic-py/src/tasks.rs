@@ -54,7 +54,7 @@ fn diagram_data<'py>(py: Python<'py>, d: &Diagram, data: &Bound<'py, PyDict>) ->
 }
 
 /// The settings `T` from the keywords with some defaults given positionally.
-pub fn settings_with<T: serde::de::DeserializeOwned>(
+pub fn settings_with<T: serde::de::DeserializeOwned + serde::Serialize + Default>(
     what: &str,
     given: Vec<(&str, Val)>,
     kwargs: Option<&Bound<'_, PyDict>>,
@@ -64,7 +64,7 @@ pub fn settings_with<T: serde::de::DeserializeOwned>(
     };
     // Python refuses a keyword that repeats a positional argument: no key is here twice.
     m.extend(given.into_iter().map(|(k, v)| (k.to_string(), v)));
-    crate::settings::from_val(what, Val::Map(m))
+    crate::settings::settings_from_val(what, Val::Map(m))
 }
 
 /// Every fixed point of the step map at one torque, slowest first (`benthic fixed-points`): a

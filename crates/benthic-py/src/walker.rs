@@ -233,6 +233,7 @@ impl PyWalker {
             heading: finite("heading", heading)?,
             heading_rate: finite("heading_rate", heading_rate)?,
         };
+        state.validate().map_err(value_err)?;
         Ok(PyWalker {
             inner: Walker::new(body, state),
         })
@@ -297,7 +298,8 @@ impl PyWalker {
 
     /// Takes one stance per row of an `(n, 4)` array with columns `torque, frequency, alpha0,
     /// leg` (the columns of `benthic rollout --actions`; leg -1 left, 1 right). All rows are
-    /// checked before any is taken.
+    /// checked before any is taken, and if a stance fails the walker is left as it was; at most
+    /// 100 000 stances a walker in all.
     fn run(&mut self, py: Python<'_>, commands: &Bound<'_, PyAny>) -> PyResult<()> {
         let a = as_f64_array(py, commands)?;
         let a = a.as_array();
@@ -307,6 +309,8 @@ impl PyWalker {
                 a.shape()
             )));
         }
+        benthic_tasks::simulate::check_stances(self.inner.stances.len(), a.shape()[0])
+            .map_err(crate::result::task_err)?;
         let cmds = a
             .outer_iter()
             .map(|r| command(r[0], r[1], r[2], leg_of_number(r[3]).map_err(value_err)?))

@@ -77,6 +77,12 @@ def isolated(expr, timeout=60):
         ("benthic.iterate(gamma=0.1, steps=10**6)", r"invalid steps = 1000000: expected an integer in \[1, 100000\]"),
         # Two frames of the pelvis near the largest float overflowed the LOESS's FFT: a panic.
         ("benthic.kinematics.reduce(np.array([[[1.7e308 if k in (50, 51) else k, 0.0], [k + 1, 0.0], [k, 1.0], [k, -1.0]] for k in range(100)]), np.arange(100) * 0.04, parts=['pelvis', 'mouth', 'left_foot', 'right_foot'], units='cm')", r"track: row 51, column pelvis x / pelvis y: the point \(1.7e308, 0\) is \(1.7e308, 0\) cm: expected coordinates of at most 1e9 cm"),
+        # Settings that hold themselves, or nest without end: the conversion recursed until the
+        # stack overflowed (a segmentation fault).
+        ("(lambda l: (l.append(l), benthic.iterate(steps=l)))([])", r"invalid steps(\[0\])+: nested deeper than 32 levels"),
+        ("(lambda d: (d.__setitem__('x', d), benthic.robot(protocol=d)))({})", r"invalid protocol(\.x)+: nested deeper than 32 levels"),
+        ("benthic.iterate(steps=__import__('functools').reduce(lambda x, _: [x], range(2000), 1))", r"nested deeper than 32 levels"),
+        ("benthic.iterate(gamma=type('T', (), {'tolist': lambda self: type(self)()})())", r"invalid gamma: nested deeper than 32 levels"),
     ],
 )
 def test_no_crash_hang_or_unbounded_allocation(expr, message):
@@ -116,9 +122,40 @@ def test_no_crash_hang_or_unbounded_allocation(expr, message):
         # Wrong types to the kinematics arrays.
         (lambda: benthic.kinematics.reduce(np.zeros((30, 4, 2)), np.arange(30.0), parts="pelvis"), r"invalid parts = 'pelvis': expected a list of part names"),
         (lambda: benthic.kinematics.from_movement(3), r"invalid ds = int: expected a movement pose dataset"),
+        (lambda: benthic.kinematics.reduce(np.zeros((30, 4, 2)), np.arange(30.0), parts=None), r"invalid parts = None: expected a list of part names"),
+        (lambda: benthic.kinematics.reduce("abc", np.arange(30.0), parts=PARTS), r"track: invalid points: expected real numbers, not dtype <U3"),
+        (lambda: benthic.kinematics.reduce(np.zeros((30, 4, 2)) + 1j, np.arange(30.0), parts=PARTS), r"track: invalid points: expected real numbers, not dtype complex128"),
+        (lambda: benthic.kinematics.reduce(np.zeros((30, 4, 2)), np.ma.masked_array(np.arange(30.0)), parts=PARTS), r"track: invalid time: a masked array"),
+        # serde's flatten named no allowed keys.
+        (lambda: benthic.iterate(gamma=0.1, bogus=1), r"^iterate: unknown field `bogus`, expected one of `alpha0`, `gamma`, `impact`, `kappa`, `steps`, `sweep`, `v0`$"),
+        (lambda: benthic.fixed_points(2.25, 0.1, bogus=2), r"unknown field `bogus`, expected one of .*`samples`"),
         # A list filled a section of settings field by field, in declaration order.
         (lambda: benthic.train("unused", env=[20]), r"a list where a dict of settings is expected \(keys: "),
         (lambda: benthic.robot(protocol=[2]), r"a list where a dict of settings is expected"),
+        # A fixed-size setting took the first elements of a longer list and dropped the rest.
+        (lambda: benthic.train("unused", agent={"obs_scale": [1, 0, 1, 1, 1e308]}), r"agent.obs_scale: invalid length 5, expected 4 elements"),
+        # Speeds far beyond the map's range overflowed to NaN (or inf) and were returned.
+        (lambda: benthic.StepMap(2.25, 100, kappa=100).next(1e300), r"invalid v = 1e300: expected a finite number in \[-10000, 10000\]"),
+        (lambda: benthic.StepMap(2.25, 0.1).partials(1e300), r"invalid v = 1e300: expected a finite number in \[-10000, 10000\]"),
+        (lambda: benthic.StepMap(2.25, 0.1).multiplier(-1e5), r"invalid v = -100000: expected a finite number in \[-10000, 10000\]"),
+        (lambda: benthic.stance_motion(1e300, 0.3, 0.8, 0.5), r"invalid w0 = 1e300: expected a finite number in \[-10000, 10000\]"),
+        (lambda: benthic.DragBody(rho=1e300, area=1e300), r"invalid rho = 1e300: expected a finite number in \[0.001, 100000\] \(kg/m\^3\)"),
+        (lambda: benthic.DragBody(area=5e-324), r"invalid area = 5e-324: expected a finite number in \[1e-12, 100\] \(m\^2\)"),
+        (lambda: benthic.DragBody().force(1e300), r"invalid speed = 1e300: expected a finite number in \[-10000, 10000\] \(m/s\)"),
+        (lambda: benthic.Walker(heading_rate=1e300), r"invalid heading_rate = 1e300: expected a finite number in \[-1e4, 1e4\]"),
+        (lambda: benthic.Walker(velocity=(0.0, -1e5)), r"invalid velocity.y = -100000: expected a finite number in \[-1e4, 1e4\]"),
+        # Complex numbers lost their imaginary part, masked arrays their mask, and strings were
+        # read as numbers.
+        (lambda: benthic.Env().step(np.array([0.5, 0, 0, 1 + 1j])), r"invalid array .*: expected real numbers, not dtype complex128"),
+        (lambda: benthic.VecEnv(1).step(np.array([[0.5, 0, 0, 1 + 1j]])), r"expected real numbers, not dtype complex128"),
+        (lambda: benthic.StepMap(2.25, 0.1).next(1 + 5j), r"invalid array \(1\+5j\): expected real numbers, not dtype complex128"),
+        (lambda: benthic.StepMap(2.25, 0.1).next("1.0"), r"invalid array '1.0': expected real numbers, not dtype <U3"),
+        (lambda: benthic.Env().step(np.ma.masked_array([0.9, 0, 0, 1], mask=[1, 0, 0, 0])), r"a masked array, whose mask would be dropped"),
+        (lambda: benthic.stance_motion(0.2, 0.3, 0.8, None), r"invalid array None: expected real numbers, not dtype object"),
+        # The robot's config given as a number showed a Rust debug print.
+        (lambda: benthic.robot(config=3), r"^invalid config = 3: expected the path of a rig TOML file$"),
+        # A path holding a line break is quoted on one line.
+        (lambda: benthic.kinematics("/tmp/no\nsuch.csv"), r"/tmp/no\\nsuch\.csv: cannot read"),
     ],
 )
 def test_bad_values_raise_one_line(call, message):
@@ -134,6 +171,41 @@ def test_walker_state_is_unchanged_by_a_refused_stance():
     with pytest.raises(ValueError):
         w.step(0.3, 1e-300, 2.25, -1)
     assert w.state == before and len(w) == 1
+
+
+def test_a_walker_run_is_all_or_nothing_and_bounded():
+    w = benthic.Walker()
+    # The second stance fails in the engine: the first is taken back.
+    with pytest.raises(ValueError, match=r"expected a stance that stays finite"):
+        w.run([[0.3, 1.0, 2.25, 1], [0.3, 1e-300, 2.25, -1]])
+    assert len(w) == 0 and w.state == benthic.Walker().state
+    # 5 million rows kept 1.6 GB of stances; a walker keeps at most Walker.alternating's steps.
+    with pytest.raises(ValueError, match=r"invalid commands: 100001 rows after 0 stances: expected at most 100000 stances a walker in all"):
+        w.run(np.tile([0.3, 1.0, 2.25, 1.0], (100_001, 1)))
+    w.run([[0.3, 1.0, 2.25, 1]])
+    with pytest.raises(ValueError, match=r"100000 rows after 1 stances"):
+        w.run(np.tile([0.3, 1.0, 2.25, 1.0], (100_000, 1)))
+    assert len(w) == 1
+
+
+def test_messages_are_bounded():
+    # A key of a million characters was quoted whole.
+    with pytest.raises(ValueError) as e:
+        benthic.iterate(**{"x" * 10**6: 1})
+    assert len(str(e.value)) < 2100 and str(e.value).endswith("more characters)")
+    with pytest.raises(ValueError) as e:
+        benthic.Env(obs_scale=list(range(10**6)))
+    assert len(str(e.value)) < 2100
+
+
+def test_a_named_pipe_without_a_writer_does_not_hang(tmp_path):
+    # The open waited for a writer forever, and Ctrl-C did not end it.
+    import os
+
+    fifo = tmp_path / "track.csv"
+    os.mkfifo(fifo)
+    kind, text = isolated(f"benthic.kinematics({str(fifo)!r})", timeout=30)
+    assert kind == "ValueError" and "\n" not in text, (kind, text)
 
 
 def test_good_values_still_pass():

@@ -287,6 +287,9 @@ def test_render_rgb_array():
         ({"obs_scale": (1.0, "y", 1.0, 1.0)}, r"invalid obs_scale = \(1.0, 'y', 1.0, 1.0\)"),
         ({"render_mode": "human"}, r"invalid render_mode = 'human': expected None or 'rgb_array'"),
         ({"render_size": (8, 8)}, r"invalid render_size = \(8, 8\)"),
+        # int() raised an OverflowError naming nothing, and cut 100.9 to 100.
+        ({"render_size": (float("inf"), 100)}, r"invalid render_size = \(inf, 100\): expected \(width, height\) in whole pixels"),
+        ({"render_size": (100.9, 100.9)}, r"invalid render_size = \(100.9, 100.9\): expected \(width, height\) in whole pixels"),
     ],
 )
 def test_bad_keywords_raise_value_error(kwargs, message):

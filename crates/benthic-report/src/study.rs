@@ -426,7 +426,7 @@ fn algorithms_markdown(al: &AlgorithmReport) -> String {
     for g in &al.by_algorithm {
         s += &(group_row(&g.group) + "\n");
     }
-    s += "\n| algorithm | runs that walked it greedily | first greedy alternating evaluation: median (range) | final greedy reward: median (range) |\n|---|---|---|---|\n";
+    s += "\n| algorithm | runs that walked it at some greedy evaluation | first greedy alternating evaluation: median (range) | final greedy reward: median (range) | largest fall of the running average: median (range) |\n|---|---|---|---|---|\n";
     let range = |xs: &[f64], show: fn(f64) -> String| {
         let lo = xs.iter().copied().fold(f64::INFINITY, f64::min);
         let hi = xs.iter().copied().fold(f64::NEG_INFINITY, f64::max);
@@ -444,12 +444,34 @@ fn algorithms_markdown(al: &AlgorithmReport) -> String {
             .flatten()
             .map(|&e| e as f64)
             .collect();
+        let falls: Vec<f64> = g.largest_falls.iter().flatten().map(|f| f.size).collect();
         s += &format!(
-            "| {} | {} | {} | {} |\n",
+            "| {} | {} | {} | {} | {} |\n",
             g.group.value,
             frac(first.len(), g.first_alternating_greedy.len()),
             range(&first, episode),
-            range(&g.greedy_rewards, num)
+            range(&g.greedy_rewards, num),
+            range(&falls, num)
+        );
+    }
+    // The steadiest and the least steady run, by name: a collapse shows as one large fall.
+    let worst = al
+        .by_algorithm
+        .iter()
+        .flat_map(|g| {
+            g.largest_falls
+                .iter()
+                .enumerate()
+                .filter_map(move |(repeat, f)| f.map(|f| (g.group.value.as_str(), repeat, f)))
+        })
+        .max_by(|a, b| a.2.size.total_cmp(&b.2.size));
+    if let Some((alg, repeat, f)) = worst {
+        s += &format!(
+            "\nLargest fall of a running average (the best before it minus the lowest after it, over \
+             full windows): {alg} repeat {repeat}, {} from episode {} to episode {}.\n",
+            num(f.size),
+            f.from_episode,
+            f.to_episode
         );
     }
     if let Some(best) = &al.most_reliable {
@@ -629,7 +651,7 @@ fn made_paragraph(src: &Path) -> String {
 /// order, without training.
 pub const STORED_ALGORITHM_STUDIES: &[(&str, usize, Option<usize>)] = &[
     ("study-algorithms-600", 10, Some(600)),
-    ("study-algorithms-5000", 5, None),
+    ("study-algorithms-5000", 10, None),
 ];
 
 /// The index entries of the stored algorithms studies (not in the paper, which trained DDPG
@@ -786,6 +808,14 @@ mod tests {
             let row = format!("| {} | {} | ", g.group.value, frac(walked, 2));
             assert!(md.contains(&row), "{row} in\n{md}");
         }
+        for g in &al.by_algorithm {
+            assert_eq!(g.largest_falls.len(), 2);
+            assert!(g
+                .largest_falls
+                .iter()
+                .all(|f| f.is_some_and(|f| f.size >= 0.0)));
+        }
+        assert!(md.contains("Largest fall of a running average"), "{md}");
         // Four episodes learn nothing: every algorithm converges 0 times, all tied.
         let best = al.most_reliable.as_deref().unwrap();
         let top = al

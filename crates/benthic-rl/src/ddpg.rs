@@ -201,18 +201,19 @@ pub struct AgentConfig {
     /// Decay of the noise scale per step (MATLAB's `VarianceDecayRate`).
     ///
     /// Default 2e-5, so that the scale falls to about 6 % of its start over a 5000-episode run
-    /// (about 140 000 steps). MATLAB's default is 0; measured here (README, "Learning the gait"),
+    /// (about 140 000 steps). MATLAB's default is 0; measured here (docs/learning.md),
     /// with 0 the greedy policy finds the alternating gait as fast but loses it again after about
     /// 1500 episodes, while with 2e-5 three seeds of three keep it to episode 5000.
     pub noise_decay: f64,
     /// Observation scale: the networks see `(x, y, vx, vy) * obs_scale`.
     ///
     /// Default `[1, 0, 1, 1]`: the forward position `y` is hidden. The dynamics are invariant under
-    /// forward translation, so `y` says nothing about the best action, but it grows to about 50 L
-    /// over a good episode, far outside the range of the other inputs. Measured (README, "Learning
-    /// the gait"): with `y` in view, seed 0's greedy policy walked the alternating gait in at most
-    /// 12 of 20 evaluations per 200 episodes and lost it by episode 1600; with `y` hidden, three
-    /// seeds of three found it by episode 170 to 280 and kept it in 20 of 20 for a thousand episodes.
+    /// forward translation, so `y` says nothing about the best action, but it grows to 50 to 60 L
+    /// over a good episode, far outside the range of the other inputs. Measured (docs/learning.md):
+    /// with `y` in view, seed 0's greedy policy walked the alternating gait in at most 12 of 20
+    /// evaluations per 200 episodes and lost it by episode 1600; with `y` hidden, three seeds of
+    /// three found it at episodes 120, 240 and 130 and walked it in 41 to 50 of every 50
+    /// evaluations after episode 1000.
     /// `[1, 1, 1, 1]` is the raw state. The Gymnasium environment `benthic/SkateWalk-v0` takes the
     /// same setting with the same default ([`crate::env::DEFAULT_OBS_SCALE`]).
     pub obs_scale: [f64; 4],

@@ -34,10 +34,11 @@ use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
 
 /// How an action in `[-1, 1]` maps onto a physical range.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
 pub enum Scaling {
-    /// `lo + (a + 1)/2 (hi - lo)` (the paper's).
+    /// `lo + (a + 1)/2 (hi - lo)` (the paper's, and every range's default).
+    #[default]
     Linear,
     /// Uniform in `ln`: `lo (hi/lo)^((a+1)/2)` (requires `lo > 0`; useful for `omega`).
     Log,
@@ -50,7 +51,9 @@ pub struct Range {
     pub lo: f64,
     /// Value at `a = +1`.
     pub hi: f64,
-    /// Mapping.
+    /// Mapping (default linear, the paper's: a range given as `lo` and `hi` only, as Python's
+    /// `Env(torque={"lo": 0, "hi": 1})` takes it).
+    #[serde(default)]
     pub scaling: Scaling,
 }
 
@@ -393,6 +396,19 @@ impl Env {
 mod tests {
     use super::*;
     use benthic_model::map::{ImpactRule, StepMap};
+
+    #[test]
+    fn a_range_without_its_scaling_is_linear() {
+        // As Python's Env takes it; TOML and policy JSON refused it (missing field `scaling`).
+        let c: EnvConfig =
+            benthic_io::settings::from_toml("[torque]\nlo = 0.0\nhi = 0.5\n").unwrap();
+        assert_eq!(c.torque, Range::linear(0.0, 0.5));
+        let c: EnvConfig = benthic_io::settings::from_json(
+            r#"{"omega": {"lo": 1.0, "hi": 100.0, "scaling": "log"}}"#,
+        )
+        .unwrap();
+        assert_eq!(c.omega.scaling, Scaling::Log);
+    }
 
     #[test]
     fn ranges_map_and_unmap() {

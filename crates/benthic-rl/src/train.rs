@@ -91,17 +91,37 @@ impl TrainConfig {
                 "invalid average_window = 0: expected at least 1".into(),
             ));
         }
+        // Each rule named with its value (the whole struct's debug print named none).
         let g = &self.gait;
-        if !(g.min_distance.is_finite()
-            && g.one_leg_fraction > 0.5
-            && g.one_leg_fraction <= 1.0
-            && g.periodic_tolerance.is_finite()
-            && g.periodic_tolerance >= 0.0
-            && g.tail >= 2)
-        {
-            return Err(RlError::Config(format!(
-                "invalid gait rules {g:?}: expected finite min_distance, one_leg_fraction in (0.5, 1], periodic_tolerance >= 0, tail >= 2"
-            )));
+        let bad = |name: &str, v: String, expected: &str| {
+            Err(RlError::Config(format!(
+                "invalid gait {name} = {v}: expected {expected}"
+            )))
+        };
+        let show = benthic_model::show;
+        if !g.min_distance.is_finite() {
+            return bad(
+                "min_distance",
+                show(g.min_distance),
+                "a finite distance (L)",
+            );
+        }
+        if !(g.one_leg_fraction > 0.5 && g.one_leg_fraction <= 1.0) {
+            return bad(
+                "one_leg_fraction",
+                show(g.one_leg_fraction),
+                "a fraction in (0.5, 1]",
+            );
+        }
+        if !(g.periodic_tolerance.is_finite() && g.periodic_tolerance >= 0.0) {
+            return bad(
+                "periodic_tolerance",
+                show(g.periodic_tolerance),
+                "a finite number >= 0",
+            );
+        }
+        if g.tail < 2 {
+            return bad("tail", g.tail.to_string(), "at least 2 stances");
         }
         Ok(())
     }

@@ -500,19 +500,15 @@ impl RigConfig {
             .checked_mul(kinds)
             .and_then(|n| n.checked_mul(pr.trials))
             .filter(|&n| n <= MAX_TRIALS_IN_ALL);
+        // Named as the product it is: a long gamma list is as much the cause as the trials.
         let Some(trials) = trials else {
-            let all = pr.gammas.len() as f64 * kinds as f64 * pr.trials as f64;
-            return Err(RobotError::invalid(
-                "protocol.trials",
-                pr.trials as f64,
-                &format!(
-                    "at most {MAX_TRIALS_IN_ALL} trials in all ({} gammas x {kinds} starts x {} = {}, about {} MB)",
-                    pr.gammas.len(),
-                    pr.trials,
-                    benthic_model::show(all),
-                    benthic_model::show((all / 100.0).round())
-                ),
-            ));
+            return Err(RobotError::TooMuchWork {
+                what: "gammas x starts x trials".into(),
+                factors: format!("{} x {kinds} x {}", pr.gammas.len(), pr.trials),
+                total: pr.gammas.len() as f64 * kinds as f64 * pr.trials as f64,
+                unit: "trials (about 10 kB each)",
+                max: MAX_TRIALS_IN_ALL as f64,
+            });
         };
         for &g in &pr.gammas {
             if !(g.is_finite() && (0.0..=2.0).contains(&g)) {
@@ -632,14 +628,21 @@ mod tests {
         c.protocol.gammas = (0..1_000_000).map(|i| i as f64 * 1e-6).collect();
         let start = std::time::Instant::now();
         let e = refusal(&c);
-        assert!(e.contains("at most 20000 trials in all (1000000 gammas x 2 starts x 5 = 1e7, about 100000 MB)"), "{e}");
+        assert_eq!(
+            e,
+            "invalid gammas x starts x trials = 1000000 x 2 x 5 = 1.0e7 trials (about 10 kB each): at most 20000"
+        );
         assert!(start.elapsed() < std::time::Duration::from_secs(1));
         // The most in all is allowed, one more refused.
         c.protocol.gammas = (0..2000).map(|i| i as f64 * 1e-3).collect();
         c.protocol.trials = 5;
         assert_eq!(c.validate(), Ok(()));
         c.protocol.gammas.push(1.9999);
-        assert!(refusal(&c).contains("= 20010, about 200 MB"));
+        assert!(
+            refusal(&c).ends_with("2001 x 2 x 5 = 20010 trials (about 10 kB each): at most 20000"),
+            "{}",
+            refusal(&c)
+        );
     }
 
     #[test]

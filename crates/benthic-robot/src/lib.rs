@@ -55,7 +55,7 @@ pub enum RobotError {
     },
     /// Counts each in range whose product is too much work or memory for one run
     /// ([`config::MAX_TRANSITIONS`], [`config::MAX_FRAMES`]).
-    #[error("invalid {what} = {factors} = {total:.1e} {unit}: at most {}", benthic_model::show(*.max))]
+    #[error("invalid {what} = {factors} = {} {unit}: at most {}", count(*.total), benthic_model::show(*.max))]
     TooMuchWork {
         /// The factors' names, e.g. `"gammas x starts x trials x steps"`.
         what: String,
@@ -74,6 +74,16 @@ pub enum RobotError {
     /// The engine refused a command.
     #[error(transparent)]
     Model(#[from] benthic_model::ModelError),
+}
+
+/// A product of counts for a message: whole below a million (20010 is not 2.0e4 beside a limit
+/// of 20000), else to two figures.
+fn count(total: f64) -> String {
+    if total < 1e6 && total.fract() == 0.0 {
+        format!("{total}")
+    } else {
+        format!("{total:.1e}")
+    }
 }
 
 impl RobotError {

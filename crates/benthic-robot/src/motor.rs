@@ -51,7 +51,7 @@ pub struct MotorSpec {
     /// `true` is the voltage-driven motor line; with these datasheet numbers `gamma ~ 0.1` needs
     /// about 0.4-0.6 V, where the motor's no-load speed is close to the leg's and the torque falls
     /// by about 0.46 `gamma` per radian-per-stance of leg speed, which makes the leg a speed source
-    /// (see the robot section of the project README).
+    /// (docs/robot.md).
     pub back_emf: bool,
 }
 

@@ -84,6 +84,31 @@ fn check_physical(name: &str, value: f64, (lo, hi): (f64, f64), unit: &str) -> R
     }
 }
 
+/// A body from its five physical values, each held to its range as [`DragSettings::body`]
+/// holds them (Python's `DragBody(...)`): a density of 1e300 gave an infinite kappa.
+pub fn checked_body(rho: f64, cd: f64, area: f64, mass: f64, leg_length: f64) -> Result<DragBody> {
+    let s = DragSettings {
+        rho,
+        area,
+        mass,
+        leg_length,
+        ..DragSettings::default()
+    };
+    let body = s.body()?;
+    check_physical("cd", cd, CD_RANGE, "dimensionless")?;
+    Ok(body.with_cd(cd))
+}
+
+/// The speeds a drag force is asked at (m/s), either way: beyond any swimmer's, and the force
+/// stays finite at every body [`checked_body`] allows.
+pub const FORCE_SPEED_MAX: f64 = 1e4;
+
+/// The drag force (N) of `body` at `speed` (m/s), `speed` held to [`FORCE_SPEED_MAX`].
+pub fn drag_force(body: &DragBody, speed: f64) -> Result<f64> {
+    check_physical("speed", speed, (-FORCE_SPEED_MAX, FORCE_SPEED_MAX), "m/s")?;
+    Ok(body.force(speed))
+}
+
 impl DragSettings {
     /// The validated body: each of rho, area, mass and leg length in its range, and the
     /// `kappa / Cd` they imply in [`KAPPA_PER_CD_RANGE`].
@@ -141,6 +166,20 @@ impl DragSettings {
             return Err(input(format!(
                 "invalid drag list of {} values: expected 1 to 12 values",
                 pairs.len()
+            )));
+        }
+        // A value listed twice drew the same diagram twice over itself (the robot's gammas are
+        // refused the same way).
+        let name = if self.kappa.is_some() { "kappa" } else { "cd" };
+        if let Some(i) = (1..pairs.len()).find(|&i| pairs[..i].iter().any(|p| p == &pairs[i])) {
+            let v = if self.kappa.is_some() {
+                pairs[i].1
+            } else {
+                pairs[i].0
+            };
+            return Err(input(format!(
+                "invalid {name} = {}: expected each value once (it is listed twice)",
+                show(v)
             )));
         }
         Ok(pairs)

@@ -37,6 +37,18 @@ pub use benthic_model::params::{GAMMA_MAX, KAPPA_MAX};
 /// The largest post-impact speed a search or diagram covers (the analysis library's bound).
 pub use benthic_analysis::fixed_points::SPEED_MAX;
 
+/// A speed the map (or a stance) is taken at from outside: within [`SPEED_MAX`] of 0 either way
+/// (the signed map's speeds may be negative). At 1e300 the map's arithmetic overflowed to NaN.
+///
+/// ```
+/// assert_eq!(benthic_tasks::map::check_speed("v", -2.5).unwrap(), -2.5);
+/// let e = benthic_tasks::map::check_speed("w0", 1e300).unwrap_err();
+/// assert_eq!(e.to_string(), "invalid w0 = 1e300: expected a finite number in [-10000, 10000]");
+/// ```
+pub fn check_speed(name: &str, v: f64) -> Result<f64> {
+    check_range(name, v, -SPEED_MAX, SPEED_MAX)
+}
+
 impl MapSettings {
     /// Checks every field.
     pub fn validate(&self) -> Result<()> {

@@ -158,8 +158,7 @@ pub fn cascade_rows(c: &[SpecialPoint]) -> Vec<CascadeRow> {
         .collect()
 }
 
-/// The accumulation point of the cascade estimated from its last three doublings (geometric).
-/// The accumulation point of the cascade, estimated geometrically.
+/// The accumulation point of the cascade, estimated geometrically from its last three doublings.
 pub fn accumulation(rows: &[CascadeRow]) -> Option<f64> {
     let n = rows.len();
     if n < 3 {

@@ -45,8 +45,8 @@ pub struct RolloutResult {
 
 /// A policy from the text of a `policy.json`, checked against its environment.
 pub fn parse_policy(name: &str, text: &str) -> Result<Policy> {
-    let policy: Policy = serde_json::from_str(text)
-        .map_err(|e| input(format!("invalid policy {name}: {}", one_line(&e))))?;
+    let policy: Policy = benthic_io::settings::from_json(text)
+        .map_err(|e| input(format!("invalid policy {name}: {e}")))?;
     // Its environment, and an actor that fits it (sizes, parameter count, finite values).
     policy
         .check()
@@ -73,6 +73,18 @@ pub fn parse_actions(name: &str, text: &str) -> Result<Vec<StepCommand>> {
     let mut r = csv::ReaderBuilder::new()
         .trim(csv::Trim::All)
         .from_reader(text.as_bytes());
+    // A column the rows do not use (a misspelt `omgea`, a fifth value) is refused, not dropped.
+    const COLUMNS: [&str; 4] = ["torque", "omega", "alpha0", "leg"];
+    let headers = r
+        .headers()
+        .map_err(|e| input(format!("invalid actions {name}: {}", one_line(&e))))?;
+    if let Some(h) = headers.iter().find(|h| !COLUMNS.contains(h)) {
+        return Err(input(format!(
+            "invalid actions {name}: unknown column {:?}: expected the columns {}",
+            one_line(&h),
+            COLUMNS.join(", ")
+        )));
+    }
     let mut out = Vec::new();
     for (i, row) in r.deserialize::<ActionRow>().enumerate() {
         let row = row.map_err(|e| {

@@ -16,6 +16,17 @@ pub const MAX_SAMPLES: usize = 2_000_000;
 /// The most stances of one simulation.
 pub const MAX_STEPS: usize = 100_000;
 
+/// `more` stances on a walker that has taken `taken`: at most [`MAX_STEPS`] a walker in all (5
+/// million kept 1.6 GB).
+pub fn check_stances(taken: usize, more: usize) -> Result<()> {
+    if more > MAX_STEPS - taken.min(MAX_STEPS) {
+        return Err(input(format!(
+            "invalid commands: {more} rows after {taken} stances: expected at most {MAX_STEPS} stances a walker in all"
+        )));
+    }
+    Ok(())
+}
+
 /// What to simulate.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]

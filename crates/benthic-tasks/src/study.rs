@@ -5,6 +5,7 @@
 use crate::{check_count, input, Result};
 pub use benthic_rl::study::{
     merge as merge_dirs, Event, Plan, Report, RunResult, Shard, Study, Sweep, SweepError,
+    MAX_EPISODES, MAX_RUNS_PER_WEIGHTING, MAX_STUDY_EPISODES,
 };
 use benthic_rl::train::TrainConfig;
 use serde::{Deserialize, Serialize};
@@ -42,9 +43,14 @@ impl StudySettings {
     /// Checks every field and returns the plan.
     pub fn plan(&self) -> Result<Plan> {
         if let Some(n) = self.episodes {
-            check_count("episodes", n, 1, 10_000_000)?;
+            check_count("episodes", n, 1, MAX_EPISODES)?;
         }
-        check_count("runs-per-weighting", self.runs_per_weighting, 1, 100_000)?;
+        check_count(
+            "runs-per-weighting",
+            self.runs_per_weighting,
+            1,
+            MAX_RUNS_PER_WEIGHTING,
+        )?;
         // The 27 hyperparameter runs are fixed; a K given for them would be stored and ignored.
         let k_default = StudySettings::default().runs_per_weighting;
         if self.study == Study::Hyperparameters && self.runs_per_weighting != k_default {
@@ -191,6 +197,15 @@ pub fn run(
 
 /// Joins study directories of one study (shards) into `out`.
 pub fn merge(dirs: &[PathBuf], out: &Path) -> Result<StudyResult> {
+    // A folder given twice merged with itself and was counted twice ("merged 2 directories").
+    for (i, d) in dirs.iter().enumerate() {
+        if dirs[..i].iter().any(|e| same_dir(e, d)) {
+            return Err(input(format!(
+                "cannot merge {} twice: give each study directory once",
+                d.display()
+            )));
+        }
+    }
     let sweep = merge_dirs(dirs, out)?;
     finish(sweep, 0, 0.0)
 }

@@ -47,7 +47,7 @@ impl Default for PageState {
             kappa: map.kappa,
             impact: map.impact,
             sweep: map.sweep,
-            // The flying start of docs/model.md section 7.
+            // The flying start of docs/model.md section 6.
             v0: 2.4,
             start: Start::Both,
         }

@@ -33,7 +33,9 @@ pub struct Args {
     #[arg(long, default_value_t = BasinsSettings::default().max_steps)]
     pub max_steps: usize,
     /// Convergence tolerance on the speed.
-    #[arg(long, default_value_t = BasinsSettings::default().tol)]
+    // Written out: clap's default from the f64 would print as 0.000001. The test of the CLI's
+    // defaults (`cmd::tests`) holds it to the library's.
+    #[arg(long, default_value = "1e-6")]
     pub tol: f64,
     /// Output folder.
     #[arg(long, default_value = "out/basins")]

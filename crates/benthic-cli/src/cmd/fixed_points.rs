@@ -3,6 +3,7 @@
 use super::MapOptions;
 use crate::output::print_json;
 use anyhow::Result;
+use benthic_model::show;
 use benthic_tasks::fixed_points::{self as task, FixedPointSettings};
 
 /// Every fixed point (periodic gait) in a speed range, with multiplier, stability and family.
@@ -54,12 +55,13 @@ pub fn run(a: &Args) -> Result<()> {
     } else {
         crate::outln!(
             "alpha0 = {}, gamma = {}, kappa = {}: {} fixed point(s) in [{}, {}]",
-            map.alpha0,
-            map.gamma,
-            map.kappa,
+            // Short forms: Display writes a tiny value out in full (330 digits for 5e-324).
+            show(map.alpha0),
+            show(map.gamma),
+            show(map.kappa),
             fps.len(),
-            a.v_min,
-            a.v_max
+            show(a.v_min),
+            show(a.v_max)
         );
         crate::outln!(
             "{:>16} {:>12} {:>9} {:>7} {:>5} {:>10}",

@@ -333,5 +333,9 @@ mod tests {
             TrainSettings::default().episodes
         );
         assert!(st.contains(&s), "study --help lacks {s:?}:\n{st}");
+        // Small defaults in the short form the settings are written in, not clap's 0.000001.
+        let b = help("basins");
+        assert!(b.contains("[default: 1e-6]"), "basins --help:\n{b}");
+        assert!(!b.contains("0.00000"), "basins --help:\n{b}");
     }
 }

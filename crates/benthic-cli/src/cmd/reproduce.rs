@@ -26,7 +26,8 @@ pub struct Args {
     /// List the items (id, what, the paper's numbers) and exit.
     #[arg(long)]
     pub list: bool,
-    /// With --list: print JSON.
+    /// Print JSON on stdout: with --list the items, otherwise the entries made (title, the
+    /// paper's caption, images, body, data) and the index files.
     #[arg(long)]
     pub json: bool,
 }
@@ -59,6 +60,8 @@ pub fn run(a: &Args) -> Result<()> {
             if !nums.is_empty() {
                 crate::outln!("{:<14} paper: {}", "", nums.join(", "));
             }
+            let entries: Vec<&str> = i.captions.iter().map(|c| c.0).collect();
+            crate::outln!("{:<14} entries: {}", "", entries.join(", "));
         }
         return Ok(());
     }
@@ -66,6 +69,9 @@ pub fn run(a: &Args) -> Result<()> {
     let r = task::run(&s, &Bar::new("reproduce"))?;
     for i in &r.index {
         crate::errln!("wrote {}", i.display());
+    }
+    if a.json {
+        print_json(&serde_json::json!({"entries": r.entries, "index": r.index}))?;
     }
     Ok(())
 }

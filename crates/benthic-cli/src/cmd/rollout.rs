@@ -22,7 +22,8 @@ pub struct Args {
     #[arg(long)]
     pub actions: Option<PathBuf>,
     /// Environment settings for --actions (a train config TOML; its [env] section is used).
-    #[arg(long, requires = "actions")]
+    // A policy carries its own environment: a config beside it would be ignored.
+    #[arg(long, requires = "actions", conflicts_with = "policy")]
     pub config: Option<PathBuf>,
     /// Print JSON (each step's x, y, vx, vy, reward and more) on stdout.
     #[arg(long)]
@@ -109,8 +110,10 @@ pub fn run(a: &Args) -> Result<()> {
         rows.len(),
         if r.terminated {
             "left the lateral bound"
-        } else {
+        } else if r.truncated {
             "reached max_steps"
+        } else {
+            "the actions ran out"
         },
         r.gait.name()
     );

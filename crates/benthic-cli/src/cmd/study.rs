@@ -120,9 +120,13 @@ impl TryFrom<&Args> for StudyStart {
             study: study.parse()?,
             episodes: a
                 .episodes
-                .map(|n| count("episodes", n, 10_000_000))
+                .map(|n| count("episodes", n, task::MAX_EPISODES as i64))
                 .transpose()?,
-            runs_per_weighting: count("runs-per-weighting", a.runs_per_weighting, 100_000)?,
+            runs_per_weighting: count(
+                "runs-per-weighting",
+                a.runs_per_weighting,
+                task::MAX_RUNS_PER_WEIGHTING as i64,
+            )?,
             base: base_config(a.config.as_deref())?,
         };
         s.plan()?;
@@ -133,6 +137,7 @@ impl TryFrom<&Args> for StudyStart {
 /// `benthic study` (and `benthic study merge`).
 pub fn run(a: &Args) -> Result<()> {
     if let Some(StudyCommand::Merge(m)) = &a.command {
+        super::output_folder(&m.out)?;
         let r = task::merge(&m.dirs, &m.out)?;
         let w = benthic_report::study::write_outputs(&r)?;
         report(&w);
@@ -161,6 +166,9 @@ pub fn run(a: &Args) -> Result<()> {
     };
     let start = StudyStart::try_from(a)?;
     let sources = task::reuse_sources(&a.reuse)?;
+    if matches!(start, StudyStart::New(_)) {
+        super::output_folder(&out)?;
+    }
     let sweep = task::open(&out, start)?;
     if !sources.is_empty() {
         let n = task::reuse(&sweep, &sources)?;

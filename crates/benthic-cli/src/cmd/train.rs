@@ -16,8 +16,8 @@ use std::path::PathBuf;
     after_help = "Examples:\n  benthic train --out out/train\n  benthic train --config rl.toml --seed 3 --episodes 1000 --out out/train3\n  benthic train --algorithm sac --out out/sac\n  benthic train --episodes 200 --out out/t200 --json\n  benthic train --resume --out out/train3   (continues from out/train3/checkpoint.bin)"
 )]
 pub struct Args {
-    /// TOML settings (top level: seed, episodes, checkpoint_every, average_window; sections
-    /// [env], [agent], [gait]); defaults are the paper's.
+    /// TOML settings (top level: seed, episodes, eval_every, checkpoint_every, average_window;
+    /// sections [env], [agent], [gait]); defaults are the paper's.
     #[arg(long)]
     pub config: Option<PathBuf>,
     /// Seed (overrides the config).

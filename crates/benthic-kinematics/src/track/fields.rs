@@ -164,6 +164,18 @@ pub(super) fn number(
 
 /// The `# key = value` notes of a file: calibration and, if given, the coordinate units.
 pub(super) fn parse_meta(file: &str, text: &str) -> Result<(Meta, Option<Units>), KinematicsError> {
+    // The notes read; a note given twice, or one a letter or two from a known name (a misspelt
+    // `leg_lenght_cm` fell back to the default leg length), is refused. Other `# a = b` lines
+    // are the user's comments.
+    const KEYS: [&str; 6] = [
+        "px_per_cm",
+        "fps",
+        "leg_length_cm",
+        "frequency_hz",
+        "y_axis",
+        "units",
+    ];
+    let mut seen: Vec<String> = Vec::new();
     let mut meta = Meta::default();
     let mut units = None;
     for (i, line) in text.lines().enumerate() {
@@ -176,6 +188,27 @@ pub(super) fn parse_meta(file: &str, text: &str) -> Result<(Meta, Option<Units>)
         };
         let key = k.trim().to_ascii_lowercase();
         let val = v.split_whitespace().next().unwrap_or("").to_string();
+        if KEYS.contains(&key.as_str()) {
+            if seen.contains(&key) {
+                return Err(KinematicsError::cell(
+                    file,
+                    i + 1,
+                    &key,
+                    "given twice: expected each note once".to_string(),
+                ));
+            }
+            seen.push(key.clone());
+        } else if let Some(near) = KEYS
+            .iter()
+            .find(|k| strsim::damerau_levenshtein(k, &key) <= 2)
+        {
+            return Err(KinematicsError::cell(
+                file,
+                i + 1,
+                &short(&key),
+                format!("unknown note: expected {near} (notes: {})", KEYS.join(", ")),
+            ));
+        }
         let num = |name: &str| -> Result<Option<f64>, KinematicsError> {
             match val.parse::<f64>() {
                 Ok(x) if x.is_finite() && x > 0.0 => match super::calibration_problem(name, x) {

@@ -597,6 +597,19 @@ pub fn read_str(
         Some(f) => f,
         None => detect(file, text)?,
     };
+    // Only DeepLabCut's and SLEAP's files hold several animals: an --individual beside any other
+    // was ignored (DeepLabCut's own reader refuses it for a one-animal file).
+    if let (Some(i), Format::Plain | Format::Kinovea | Format::KinoveaTxt) =
+        (&opts.individual, format)
+    {
+        return Err(KinematicsError::format(
+            file,
+            format!(
+                "--individual {:?} given, but a {format} file holds one animal (--individual picks one in a multi-animal DeepLabCut or SLEAP file)",
+                i.chars().take(40).collect::<String>()
+            ),
+        ));
+    }
     format.reader().read(file, text, opts)
 }
 
@@ -866,6 +879,18 @@ pub fn prepare(raw: &RawTrack, o: &PrepareOptions) -> Result<Track, KinematicsEr
             });
         }
     }
+    // Frame numbers count frames: a fraction (2.5) or a negative frame is no tracker's, and the
+    // gaps below are whole frames.
+    if raw.time_is_frames {
+        if let Some(k) = (0..n).find(|&k| raw.time[k] < 0.0 || raw.time[k].fract() != 0.0) {
+            return Err(KinematicsError::cell(
+                file,
+                raw.rows[k],
+                &raw.time_column,
+                format!("frame {} is not a whole frame number from 0", raw.time[k]),
+            ));
+        }
+    }
     let fps_file = raw.meta.fps;
     let time_s: Vec<f64> = if raw.time_is_frames {
         let fps = o.fps.or(fps_file).ok_or_else(|| {
@@ -900,6 +925,27 @@ pub fn prepare(raw: &RawTrack, o: &PrepareOptions) -> Result<Track, KinematicsEr
     let mut diffs: Vec<f64> = time_s.windows(2).map(|w| w[1] - w[0]).collect();
     diffs.sort_by(f64::total_cmp);
     let dt = diffs[diffs.len() / 2];
+    // The frame rate the time column gives is held to the range a `--fps` is: a file of one frame
+    // every 1e10 s passed every other check and failed only when its figure was drawn.
+    let (_, fps_lo, fps_hi, _) = CALIBRATION_RANGES[1];
+    if !(fps_lo..=fps_hi).contains(&(1.0 / dt)) {
+        return Err(KinematicsError::format(
+            file,
+            format!(
+                "the time column {} gives {:.3e} frames per second (frames {:.3e} s apart{}): expected {} to {}",
+                raw.time_column,
+                1.0 / dt,
+                dt,
+                if raw.time_is_frames {
+                    ", frame numbers over the frame rate"
+                } else {
+                    ", times in seconds"
+                },
+                benthic_model::show(fps_lo),
+                benthic_model::show(fps_hi)
+            ),
+        ));
+    }
     let mut slots = Vec::with_capacity(n);
     let mut slot = 0usize;
     for k in 0..n {

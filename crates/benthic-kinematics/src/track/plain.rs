@@ -41,6 +41,23 @@ impl TrackReader for PlainReader {
         text: &str,
         options: &ReadOptions,
     ) -> Result<RawTrack, KinematicsError> {
+        // The first line names the format's version: a later one may mean other columns.
+        if let Some(line) = text
+            .lines()
+            .map(|l| l.trim().trim_start_matches('\u{feff}'))
+            .find(|l| l.to_ascii_lowercase().starts_with("# benthic plain track"))
+        {
+            let version = line["# benthic plain track".len()..].trim();
+            if version != "v1" {
+                return Err(KinematicsError::format(
+                    file,
+                    format!(
+                        "a benthic plain track of version {:?}: this version reads v1",
+                        version.chars().take(20).collect::<String>()
+                    ),
+                ));
+            }
+        }
         table::read(file, text, &LAYOUT, options)
     }
 

@@ -28,6 +28,7 @@ the state that the engine computes in ``float64``.
 
 from __future__ import annotations
 
+import operator
 from typing import Any, Optional, Sequence, Tuple
 
 import gymnasium as gym
@@ -48,11 +49,13 @@ RENDER_MODES = ("rgb_array",)
 def _check_render(render_mode: Optional[str], render_size: Sequence[int]) -> Tuple[int, int]:
     if render_mode is not None and render_mode not in RENDER_MODES:
         raise ValueError(f"invalid render_mode = {render_mode!r}: expected None or 'rgb_array'")
+    # Whole numbers only (``operator.index``): ``int()`` cut 100.9 to 100 and raised an
+    # OverflowError that named nothing for an infinite size.
     try:
-        width, height = (int(x) for x in render_size)
-    except (TypeError, ValueError):
+        width, height = (operator.index(x) for x in render_size)
+    except (TypeError, ValueError, OverflowError):
         raise ValueError(
-            f"invalid render_size = {render_size!r}: expected (width, height) in pixels"
+            f"invalid render_size = {render_size!r}: expected (width, height) in whole pixels"
         ) from None
     if not (16 <= width <= 4096 and 16 <= height <= 4096):
         raise ValueError(
@@ -180,12 +183,8 @@ class SkateWalkVectorEnv(VectorEnv):
     def step(
         self, actions: Any
     ) -> Tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, dict]:
-        a = np.asarray(actions, dtype=np.float64)
-        if a.shape != (self.num_envs, 4):
-            raise ValueError(
-                f"invalid actions shape {a.shape}: expected ({self.num_envs}, 4)"
-            )
-        obs, rewards, terminated, truncated, reset = self.engine.step(np.ascontiguousarray(a))
+        # The engine checks the array (numbers, not complex or masked; shape; finite values).
+        obs, rewards, terminated, truncated, reset = self.engine.step(actions)
         return obs, rewards, terminated, truncated, {"reset": reset, "_reset": reset}
 
     def render(self) -> Optional[Tuple[np.ndarray, ...]]:

@@ -49,3 +49,9 @@ pub enum SweepError {
 fn io_err(path: &Path) -> impl Fn(std::io::Error) -> SweepError + '_ {
     move |e| SweepError::Io(format!("{}: {e}", path.display()))
 }
+
+/// A file of a study folder the user gave that cannot be read (a directory where a file should
+/// be, a symlink loop, no permission): the folder is bad input, not a failure of the run.
+fn read_err(path: &Path) -> impl Fn(std::io::Error) -> SweepError + '_ {
+    move |e| SweepError::Input(format!("cannot read {}: {e}", path.display()))
+}

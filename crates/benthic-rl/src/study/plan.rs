@@ -58,6 +58,15 @@ pub const WEIGHTINGS: [(f64, f64); 3] = [(1.0, 3.0), (1.0, 1.0), (3.0, 1.0)];
 /// seeds are per repeat (version 1 numbered them through the weightings).
 pub const FORMAT: u32 = 2;
 
+/// Most episodes per run.
+pub const MAX_EPISODES: usize = 10_000_000;
+/// Most runs per reward weighting (or seeds per algorithm): 30 000 runs at most in a study.
+pub const MAX_RUNS_PER_WEIGHTING: usize = 10_000;
+/// Most training episodes in a whole study (runs x episodes): each bound alone still admits a
+/// study of 3e11 episodes, which would plan (and write a `sweep.json`) for ever. 1e8 is 20 000
+/// runs at the paper's 5000 episodes, about 1700 core-hours.
+pub const MAX_STUDY_EPISODES: u64 = 100_000_000;
+
 /// Which study.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize, Deserialize)]
 #[serde(rename_all = "kebab-case")]
@@ -218,20 +227,34 @@ impl Plan {
         rule: ConvergenceRule,
     ) -> Result<Plan, SweepError> {
         if let Some(n) = episodes {
-            if n == 0 || n > 10_000_000 {
+            if n == 0 || n > MAX_EPISODES {
                 return Err(SweepError::Input(format!(
-                    "invalid episodes = {n}: expected 1 to 10000000"
+                    "invalid episodes = {n}: expected 1 to {MAX_EPISODES}"
                 )));
             }
             base.episodes = n;
         }
-        if runs_per_weighting == 0 || runs_per_weighting > 100_000 {
+        if runs_per_weighting == 0 || runs_per_weighting > MAX_RUNS_PER_WEIGHTING {
             return Err(SweepError::Input(format!(
-                "invalid runs-per-weighting = {runs_per_weighting}: expected 1 to 100000"
+                "invalid runs-per-weighting = {runs_per_weighting}: expected 1 to {MAX_RUNS_PER_WEIGHTING}"
             )));
         }
         base.validate()
             .map_err(|e| SweepError::Input(e.to_string()))?;
+        let hyperparameter_runs = NOISE.len() * DISCOUNT.len() * LEARNING_RATE.len();
+        let planned = match study {
+            Study::Hyperparameters => hyperparameter_runs,
+            Study::RewardWeights => WEIGHTINGS.len() * runs_per_weighting,
+            Study::All => hyperparameter_runs + WEIGHTINGS.len() * runs_per_weighting,
+            Study::Algorithms => Algorithm::ALL.len() * runs_per_weighting,
+        };
+        let total = planned as u64 * base.episodes as u64;
+        if total > MAX_STUDY_EPISODES {
+            return Err(SweepError::Input(format!(
+                "invalid study size: {planned} runs of {} episodes are {total} episodes: expected at most {MAX_STUDY_EPISODES} in all (fewer runs per weighting or episodes)",
+                base.episodes
+            )));
+        }
         rule.validate()?;
         let mut runs = Vec::new();
         let a = &base.agent;

@@ -118,6 +118,43 @@ pub(super) fn best_average(averages: &[f64], window: usize) -> (f64, usize) {
     best
 }
 
+/// The largest fall of a running average from an earlier best: the steadiness of a run that found
+/// something and lost it (DDPG's overestimation collapse) in one number, with no threshold.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Fall {
+    /// The best running average before the fall minus the lowest after it (0 for a curve that
+    /// never falls).
+    pub size: f64,
+    /// Episode (from 1) of that best.
+    pub from_episode: usize,
+    /// Episode (from 1) of the lowest point after it.
+    pub to_episode: usize,
+}
+
+/// The largest fall of `averages` over full windows (the maximum drawdown); the best before each
+/// point is over full windows too. As in [`best_average`], a curve shorter than its window is read
+/// whole; `None` only for an empty one.
+pub fn largest_fall(averages: &[f64], window: usize) -> Option<Fall> {
+    let from = full_windows(averages.len(), window);
+    let mut peak: Option<(f64, usize)> = None;
+    let mut fall: Option<Fall> = None;
+    for (i, &a) in averages.iter().enumerate().skip(from) {
+        let (p, pi) = match peak {
+            Some((p, pi)) if p >= a => (p, pi),
+            _ => (a, i),
+        };
+        peak = Some((p, pi));
+        if fall.is_none_or(|f| p - a > f.size) {
+            fall = Some(Fall {
+                size: p - a,
+                from_episode: pi + 1,
+                to_episode: i + 1,
+            });
+        }
+    }
+    fall
+}
+
 /// A run in the report: its settings, seed, outcome; no curve, no timing.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct RunRow {
@@ -367,6 +404,10 @@ pub struct AlgorithmGroup {
     pub first_alternating_greedy: Vec<Option<usize>>,
     /// Per run: the final greedy policy's reward.
     pub greedy_rewards: Vec<f64>,
+    /// Per run: the largest fall of its running average from an earlier best ([`largest_fall`];
+    /// `None` for a run without episodes). Reports written before it read as empty.
+    #[serde(default)]
+    pub largest_falls: Vec<Option<Fall>>,
 }
 
 /// The algorithms study's counts.
@@ -462,6 +503,13 @@ fn reward_weight_report(rw: &[&RunRow], k: usize) -> RewardWeightReport {
 
 /// Builds the report of `plan` from the results present (any order; each run once).
 pub fn report(plan: &Plan, results: &[RunResult]) -> Report {
+    let falls: BTreeMap<usize, Option<Fall>> = results
+        .iter()
+        .map(|r| {
+            let window = plan.config(&r.spec).average_window;
+            (r.spec.index, largest_fall(&r.averages, window))
+        })
+        .collect();
     let mut rows: Vec<RunRow> = results.iter().map(RunRow::from).collect();
     rows.sort_by_key(|r| r.index);
     rows.dedup_by_key(|r| r.index);
@@ -512,6 +560,7 @@ pub fn report(plan: &Plan, results: &[RunResult]) -> Report {
                             })
                             .collect(),
                         greedy_rewards: sel.iter().map(|r| r.greedy_reward).collect(),
+                        largest_falls: sel.iter().map(|r| falls[&r.index]).collect(),
                     }
                 })
                 .collect();
@@ -596,6 +645,23 @@ pub fn report(plan: &Plan, results: &[RunResult]) -> Report {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn largest_fall_is_the_maximum_drawdown_over_full_windows() {
+        // Window 2: the first entry (a partial window) is neither a peak nor a trough.
+        let a = [90.0, 5.0, 8.0, -30.0, 2.0, 10.0, 4.0];
+        let f = largest_fall(&a, 2).unwrap();
+        assert_eq!((f.size, f.from_episode, f.to_episode), (38.0, 3, 4));
+        // A later, higher peak with a smaller fall does not replace it.
+        let b = [0.0, 1.0, 20.0, 15.0, 40.0, 39.0];
+        let f = largest_fall(&b, 1).unwrap();
+        assert_eq!((f.size, f.from_episode, f.to_episode), (5.0, 3, 4));
+        // A rising curve never falls; a curve shorter than its window is read whole.
+        let f = largest_fall(&[1.0, 2.0, 3.0], 1).unwrap();
+        assert_eq!((f.size, f.from_episode, f.to_episode), (0.0, 1, 1));
+        assert_eq!(largest_fall(&[1.0, 2.0], 3).map(|f| f.size), Some(0.0));
+        assert_eq!(largest_fall(&[], 3), None);
+    }
 
     #[test]
     fn best_average_uses_full_windows() {

@@ -27,9 +27,9 @@
 //!   ([`Sweep::run`]).
 
 use super::report::best_average;
-use super::{io_err, report, Plan, Report, RunSpec, Shard, SweepError, FORMAT};
+use super::{io_err, read_err, report, Plan, Report, RunSpec, Shard, SweepError, FORMAT};
 use crate::gait::{classify, GaitKind, StepSummary};
-use crate::train::{one_line, Trainer};
+use crate::train::Trainer;
 use crate::RlError;
 use benthic_model::engine::StepCommand;
 use rayon::prelude::*;
@@ -191,7 +191,7 @@ impl Sweep {
         match benthic_io::read_text(&manifest) {
             Ok(old) if old == text => {}
             Ok(old) => {
-                let what = serde_json::from_str::<Plan>(&old)
+                let what = benthic_io::settings::from_json::<Plan>(&old)
                     .map(|p| format!("study {}, {} episodes", p.study.name(), p.episodes))
                     .unwrap_or_else(|_| "something else".into());
                 return Err(SweepError::Input(format!(
@@ -202,7 +202,7 @@ impl Sweep {
             Err(e) if e.kind() == std::io::ErrorKind::NotFound => {
                 write_atomic(&manifest, text.as_bytes())?;
             }
-            Err(e) => return Err(io_err(&manifest)(e)),
+            Err(e) => return Err(read_err(&manifest)(e)),
         }
         Ok(Sweep {
             dir: dir.to_path_buf(),
@@ -220,9 +220,9 @@ impl Sweep {
                 manifest.display()
             ))
         })?;
-        let plan: Plan = serde_json::from_str(&text).map_err(|e| {
-            SweepError::Input(format!("invalid {}: {}", manifest.display(), one_line(&e)))
-        })?;
+        // `from_json`'s messages are one line already.
+        let plan: Plan = benthic_io::settings::from_json(&text)
+            .map_err(|e| SweepError::Input(format!("invalid {}: {e}", manifest.display())))?;
         // Settings added to the configuration since the sweep was planned take their defaults,
         // so finished sweeps stay readable; `create` still refuses to mix plans.
         if plan.format != FORMAT {
@@ -380,16 +380,11 @@ impl Sweep {
         let text = match benthic_io::read_text(&p) {
             Ok(t) => t,
             Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Ok(None),
-            Err(e) => return Err(io_err(&p)(e)),
+            Err(e) => return Err(read_err(&p)(e)),
         };
         let again = "delete it to run the run again";
-        let mut r: RunResult = serde_json::from_str(&text).map_err(|e| {
-            SweepError::Input(format!(
-                "invalid {}: {}; {again}",
-                p.display(),
-                one_line(&e)
-            ))
-        })?;
+        let mut r: RunResult = benthic_io::settings::from_json(&text)
+            .map_err(|e| SweepError::Input(format!("invalid {}: {}; {again}", p.display(), e)))?;
         if let Err(what) = check_result(&r, self.plan.episodes) {
             return Err(SweepError::Input(format!(
                 "invalid {}: {what}; {again}",
@@ -552,7 +547,7 @@ pub fn merge(dirs: &[PathBuf], out: &Path) -> Result<Sweep, SweepError> {
             Some((_, s)) if s.dir != target.dir => {
                 let src = s.result_path(spec);
                 let bytes = benthic_io::read_limited(&src, benthic_io::MAX_TEXT_INPUT)
-                    .map_err(io_err(&src))?;
+                    .map_err(read_err(&src))?;
                 write_atomic(&target.result_path(spec), &bytes)?;
                 let _ = std::fs::remove_file(target.checkpoint_path(spec));
             }
@@ -568,7 +563,7 @@ pub fn merge(dirs: &[PathBuf], out: &Path) -> Result<Sweep, SweepError> {
                 if let Some(s) = best {
                     let src = s.checkpoint_path(spec);
                     let bytes = benthic_io::read_limited(&src, crate::train::MAX_CHECKPOINT_BYTES)
-                        .map_err(io_err(&src))?;
+                        .map_err(read_err(&src))?;
                     write_atomic(&target.checkpoint_path(spec), &bytes)?;
                 }
             }
