@@ -182,7 +182,7 @@ fn every_class_of_bad_input_exits_2_with_one_line() {
                 "--out".into(),
                 out("b0"),
             ],
-            "invalid grid x max-steps = 4000 x 4000 x 10000000",
+            "invalid grid x max_steps = 4000 x 4000 x 10000000",
         ),
         (
             "too many robot trials",
@@ -496,7 +496,7 @@ fn every_class_of_bad_input_exits_2_with_one_line() {
                 "--out".into(),
                 out("k4"),
             ],
-            "row 2, column individuals: a multi-animal file: give --individual with one of: m1, m2",
+            "row 2, column individuals: a multi-animal file: give individual (--individual) with one of: m1, m2",
         ),
         (
             "a SLEAP track that is not in the file",
@@ -508,7 +508,7 @@ fn every_class_of_bad_input_exits_2_with_one_line() {
                 "--out".into(),
                 out("k5"),
             ],
-            "row 1, column track: no track \"track_9\" in this file: give --track with one of: track_0",
+            "row 1, column track: no track \"track_9\" in this file: give individual (--track) with one of: track_0",
         ),
         // Physical units of the walker: each value named as given, and the torque they imply.
         (
@@ -540,7 +540,7 @@ fn every_class_of_bad_input_exits_2_with_one_line() {
                 "--out".into(),
                 out("s4"),
             ],
-            "invalid leg-length = NaN",
+            "invalid leg_length = NaN",
         ),
         (
             "a vanishing frequency",
@@ -598,7 +598,7 @@ fn every_class_of_bad_input_exits_2_with_one_line() {
                 "--out".into(),
                 out("k6"),
             ],
-            "invalid frequency-hz = 1e300: expected a finite number in [0.001, 10000] (Hz)",
+            "invalid frequency_hz = 1e300: expected a finite number in [0.001, 10000] (Hz)",
         ),
         (
             "an absurd leg length in a file",
@@ -746,7 +746,7 @@ fn every_class_of_bad_input_exits_2_with_one_line() {
                 "--out".into(),
                 out("f2"),
             ],
-            "invalid gamma-max = 2 with param = alpha0",
+            "invalid gamma_max = 2 with param = alpha0",
         ),
         (
             "gamma with param gamma",

@@ -168,11 +168,11 @@ fn bad_input_exits_2_with_one_line() {
     );
     bad(
         &["bifurcation", "--gamma-max", "0", "--out", "/tmp/never"],
-        "invalid gamma-max = 0",
+        "invalid gamma_max = 0",
     );
     bad(
         &["bifurcation", "--max-period", "3", "--out", "/tmp/never"],
-        "max-period = 3",
+        "invalid max_period = 3",
     );
     // The diagrams' drags and ranges do not apply to --critical: refused, not ignored.
     for extra in [["--cd", "0.5"], ["--kappa", "0.1"], ["--gamma-max", "1"]] {

@@ -287,7 +287,7 @@ fn bad_input_exits_2_with_one_line() {
                 "--out",
                 o,
             ],
-            "invalid runs-per-weighting = 5 for the hyperparameters study",
+            "invalid runs_per_weighting = 5 for the hyperparameters study",
         ),
         (
             vec!["--study", "all", "--threads", "-2", "--out", o],

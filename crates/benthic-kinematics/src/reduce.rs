@@ -158,10 +158,10 @@ impl AnalysisOptions {
     /// Checks every setting.
     pub fn validate(&self) -> Result<(), KinematicsError> {
         if let Some(l) = self.leg_length_cm {
-            crate::track::check_calibration("leg-length-cm", l)?;
+            crate::track::check_calibration("leg_length_cm", l)?;
         }
         if let Some(f) = self.frequency_hz {
-            crate::track::check_calibration("frequency-hz", f)?;
+            crate::track::check_calibration("frequency_hz", f)?;
         }
         check(
             "span",

@@ -287,7 +287,10 @@ fn kinovea_time_codes_are_read_when_named_and_refused_when_ambiguous() {
             (_, Ok(r)) => panic!("{unit:?} read as {:?}", &r.time[..3]),
             (_, Err(e)) => {
                 one_line(&e, "k.csv", 1, "Time");
-                assert!(e.contains("--time-unit s, ms, us, hundredth-min"), "{e}");
+                assert!(
+                    e.contains("give time_unit (--time-unit), one of s, ms, us, hundredth-min"),
+                    "{e}"
+                );
             }
         }
     }

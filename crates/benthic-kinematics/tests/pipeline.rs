@@ -342,7 +342,7 @@ fn bad_input_calibration_missing() {
             ..Default::default()
         },
     );
-    assert!(e.contains("give --fps"), "{e}");
+    assert!(e.contains("give fps (--fps)"), "{e}");
     let e = err(
         &t,
         &PrepareOptions {
@@ -350,7 +350,7 @@ fn bad_input_calibration_missing() {
             ..Default::default()
         },
     );
-    assert!(e.contains("give --px-per-cm"), "{e}");
+    assert!(e.contains("give px_per_cm (--px-per-cm)"), "{e}");
 }
 
 #[test]

@@ -183,8 +183,18 @@ pub fn as_f64_array<'py>(
     py: Python<'py>,
     v: &Bound<'py, PyAny>,
 ) -> PyResult<PyReadonlyArrayDyn<'py, f64>> {
+    real_array(py, v, &format!("invalid array {}", repr(v)))
+}
+
+/// [`as_f64_array`] with its errors headed by `what` (`"track: invalid points"`) instead of the
+/// value's repr.
+pub fn real_array<'py>(
+    py: Python<'py>,
+    v: &Bound<'py, PyAny>,
+    what: &str,
+) -> PyResult<PyReadonlyArrayDyn<'py, f64>> {
     let np = py.import("numpy")?;
-    let bad = |e: &dyn std::fmt::Display| value_err(format!("invalid array {}: {e}", repr(v)));
+    let bad = |e: &dyn std::fmt::Display| value_err(format!("{what}: {e}"));
     if v.is_instance(&np.getattr("ma")?.getattr("MaskedArray")?)? {
         return Err(bad(
             &"a masked array, whose mask would be dropped: fill it first (a.filled(numpy.nan))",

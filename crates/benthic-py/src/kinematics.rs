@@ -2,27 +2,65 @@
 //! `movement`'s pose datasets hold them, reduced by the same pipeline as `benthic kinematics`
 //! (`benthic_tasks::kinematics::run_tracks`; `benthic_kinematics::track::RawTrack::from_arrays`).
 
-use crate::convert::value_err;
+use crate::convert::{real_array, repr, value_err};
 use crate::domains::kinematics_result;
 use crate::result::{task_err, PyTaskResult};
 use crate::settings::{kwargs_val, Val};
 use benthic_kinematics::track::{LengthUnit, RawTrack};
 use benthic_tasks as t;
-use numpy::{PyReadonlyArray1, PyReadonlyArray2, PyReadonlyArray3};
 use pyo3::prelude::*;
-use pyo3::types::PyDict;
+use pyo3::types::{PyBytes, PyDict, PyString};
 
 /// One track as Python gives it: name, times (s) or `None` (frame numbers), part names, points
 /// (frames x parts x 2), confidence (frames x parts) or `None`, units, whether y grows downward.
+/// The arrays are anything NumPy reads as real numbers.
 type PyTrack<'py> = (
     String,
-    Option<PyReadonlyArray1<'py, f64>>,
-    Vec<String>,
-    PyReadonlyArray3<'py, f64>,
-    Option<PyReadonlyArray2<'py, f64>>,
+    Option<Bound<'py, PyAny>>,
+    Bound<'py, PyAny>,
+    Bound<'py, PyAny>,
+    Option<Bound<'py, PyAny>>,
     String,
     bool,
 );
+
+/// The part names: any iterable of values but a string, each read as `str(value)`.
+fn part_names(parts: &Bound<'_, PyAny>) -> PyResult<Vec<String>> {
+    let bad = || {
+        value_err(format!(
+            "invalid parts = {}: expected a list of part names",
+            repr(parts)
+        ))
+    };
+    if parts.is_instance_of::<PyString>() || parts.is_instance_of::<PyBytes>() {
+        return Err(bad());
+    }
+    let mut names = Vec::new();
+    for p in parts.try_iter().map_err(|_| bad())? {
+        names.push(p?.str()?.to_string());
+    }
+    Ok(names)
+}
+
+/// `a` as real numbers in row-major order, with its shape, refused (naming the track and the
+/// array) unless it has `ndim` dimensions (`None`: any).
+fn real_values(
+    py: Python<'_>,
+    a: &Bound<'_, PyAny>,
+    track: &str,
+    what: &str,
+    ndim: Option<(usize, &str)>,
+) -> PyResult<(Vec<f64>, Vec<usize>)> {
+    let arr = real_array(py, a, &format!("{track}: invalid {what}"))?;
+    let view = arr.as_array();
+    let shape = view.shape().to_vec();
+    if let Some((n, expected)) = ndim.filter(|(n, _)| shape.len() != *n) {
+        return Err(value_err(format!(
+            "{track}: {what} of shape {shape:?}: expected {expected} ({n} dimensions)"
+        )));
+    }
+    Ok((view.iter().copied().collect(), shape))
+}
 
 /// Reduces tracks given as arrays; keywords are the settings of `benthic kinematics` (as for
 /// `benthic.kinematics(files, ...)`; `pcutoff` applies to the confidence given). Returns what
@@ -46,7 +84,14 @@ pub fn kinematics_arrays(
                 "invalid units = {units:?}: expected px, mm, cm or m"
             ))
         })?;
-        let shape = points.as_array().shape().to_vec();
+        let parts = part_names(&parts)?;
+        let (flat, shape) = real_values(
+            py,
+            &points,
+            &name,
+            "points",
+            Some((3, "(frames, parts, 2)")),
+        )?;
         if shape[1] != parts.len() || shape[2] != 2 {
             return Err(value_err(format!(
                 "{name}: points of shape {shape:?} for {} part name(s): expected (frames, {}, 2)",
@@ -54,9 +99,16 @@ pub fn kinematics_arrays(
                 parts.len()
             )));
         }
-        let flat: Vec<f64> = points.as_array().iter().copied().collect();
-        let time: Option<Vec<f64>> = time.map(|t| t.as_array().iter().copied().collect());
-        let conf: Option<Vec<f64>> = confidence.map(|c| c.as_array().iter().copied().collect());
+        let time = match time {
+            Some(t) => Some(real_values(py, &t, &name, "time", None)?.0),
+            None => None,
+        };
+        let conf = match confidence {
+            Some(c) => {
+                Some(real_values(py, &c, &name, "confidence", Some((2, "(frames, parts)")))?.0)
+            }
+            None => None,
+        };
         let raw = RawTrack::from_arrays(
             &name,
             time.as_deref(),

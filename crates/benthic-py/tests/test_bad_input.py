@@ -66,7 +66,7 @@ def isolated(expr, timeout=60):
         ("benthic.Walker.alternating(2.25, 0.3, 10**5).sample(per_stance=100000)", r"invalid per_stance = 100000 for 100000 stances: 10000000001 samples, at most 2000000"),
         # Each count in range, their product days of map evaluations: refused before any work.
         ("benthic.orbit_diagram(columns=19000, transient=10**7)", r"invalid columns x \(transient \+ samples\) = 19000 x 10001000 = 1.9e11 map evaluations: at most 2e10"),
-        ("benthic.basins(grid=[4000, 4000], max_steps=10**7)", r"invalid grid x max-steps = 4000 x 4000 x 10000000 = 1.6e14 map evaluations: at most 2e10"),
+        ("benthic.basins(grid=[4000, 4000], max_steps=10**7)", r"invalid grid x max_steps = 4000 x 4000 x 10000000 = 1.6e14 map evaluations: at most 2e10"),
         # 1000 frames of 4096 x 4096 (50 GB).
         ("benthic.VecEnv(1000).render(4096, 4096)", r"invalid render of 1000 environments at 4096 x 4096: 50331 MB of frames, at most 1000 MB"),
         # 11 gammas x 2 starts x 2^63 trials overflowed before the range check: a panic.

@@ -160,7 +160,7 @@ def test_bad_map_arguments_raise_value_error():
         benthic.StepMap(2.25, 0.1, sweep="fast")
     with pytest.raises(ValueError, match="invalid v0 = NaN: expected a finite number"):
         benthic.StepMap(2.25, 0.1).iterate(float("nan"), 3)
-    with pytest.raises(ValueError, match=r"invalid v-max = 1: expected a finite number in \[3"):
+    with pytest.raises(ValueError, match=r"invalid v_max = 1: expected a finite number in \[3"):
         benthic.fixed_points(2.25, 0.1, v_min=3.0, v_max=1.0)
     with pytest.raises(ValueError, match='parameter = "beta"'):
         benthic.bifurcation_diagram(parameter="beta")

@@ -76,7 +76,7 @@ def test_settings_are_the_tasks_serde_form():
     defaults = benthic.defaults("bifurcation")
     assert defaults["gamma_max"] is None and defaults["gamma"] is None
     assert max(max(b["param"]) for b in benthic.bifurcation().branches) == 1.2
-    with pytest.raises(ValueError, match="invalid gamma-max = 1 with param = alpha0"):
+    with pytest.raises(ValueError, match="invalid gamma_max = 1 with param = alpha0"):
         benthic.bifurcation(param="alpha0", gamma_max=1.0)
     assert set(benthic.defaults("two-param")) >= {"plane", "grid", "gamma_range"}
     # Every capability with settings has its defaults, nested sections as dicts.
@@ -99,7 +99,7 @@ def test_settings_are_the_tasks_serde_form():
         (lambda: benthic.bifurcation(gama=0.1), r"bifurcation: unknown field `gama`"),
         (lambda: benthic.bifurcation(alpha0=3.5), r"invalid alpha0 = 3.5: expected "),
         (lambda: benthic.bifurcation(alpha0=float("nan")), r"invalid alpha0 = NaN"),
-        (lambda: benthic.bifurcation(max_period=3), r"invalid max-period = 3"),
+        (lambda: benthic.bifurcation(max_period=3), r"invalid max_period = 3"),
         (lambda: benthic.bifurcation(param="beta"), r"unknown variant `beta`"),
         (lambda: benthic.bifurcation(v_max="fast"), r"invalid type: string \"fast\""),
         (lambda: benthic.simulate(steps=-1), r"invalid value: integer `-1`"),
@@ -109,7 +109,7 @@ def test_settings_are_the_tasks_serde_form():
         (lambda: benthic.two_param(plane="gamma-beta"), r"unknown variant `gamma-beta`"),
         (lambda: benthic.basins(grid=[1, 5]), r"invalid grid NG = 1"),
         (lambda: benthic.orbit_diagram(columns=10**5, samples=10**3), r"invalid columns x samples"),
-        (lambda: benthic.fixed_points(2.25, 0.1, v_min=3.0, v_max=1.0), r"invalid v-max = 1"),
+        (lambda: benthic.fixed_points(2.25, 0.1, v_min=3.0, v_max=1.0), r"invalid v_max = 1"),
         (lambda: benthic.simulate(alpha0=object()), r"invalid alpha0 = <object"),
         (lambda: benthic.two_param(progress=3), r"invalid progress = 3"),
     ],

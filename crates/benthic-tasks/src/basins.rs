@@ -56,13 +56,13 @@ impl BasinsSettings {
     pub fn validate(&self) -> Result<StepMap> {
         let map = self.map.map(self.gamma)?;
         let a = self;
-        check_interval("gamma-range", a.gamma_range, 0.0, GAMMA_MAX, 1e-9)?;
-        check_interval("v0-range", a.v0_range, 0.0, 1e3, 1e-9)?;
-        check_count("max-steps", a.max_steps, 10, 10_000_000)?;
+        check_interval("gamma_range", a.gamma_range, 0.0, GAMMA_MAX, 1e-9)?;
+        check_interval("v0_range", a.v0_range, 0.0, 1e3, 1e-9)?;
+        check_count("max_steps", a.max_steps, 10, 10_000_000)?;
         check_range("tol", a.tol, 1e-14, 1.0)?;
         check_count("grid NG", a.grid[0], 2, 4000)?;
         check_count("grid NV", a.grid[1], 2, 4000)?;
-        crate::check_evaluations("grid x max-steps", &[a.grid[0], a.grid[1], a.max_steps])?;
+        crate::check_evaluations("grid x max_steps", &[a.grid[0], a.grid[1], a.max_steps])?;
         Ok(map)
     }
 }

@@ -79,16 +79,16 @@ impl BifurcationSettings {
     /// Checks every field.
     pub fn validate(&self) -> Result<()> {
         self.map.validate()?;
-        check_range("v-max", self.v_max, 1e-6, SPEED_MAX)?;
+        check_range("v_max", self.v_max, 1e-6, SPEED_MAX)?;
         if self.max_period == 0 || !self.max_period.is_power_of_two() || self.max_period > 64 {
             return Err(input(format!(
-                "invalid max-period = {}: expected 1, 2, 4, ... up to 64",
+                "invalid max_period = {}: expected 1, 2, 4, ... up to 64",
                 self.max_period
             )));
         }
         match self.param {
             Parameter::Gamma => {
-                check_range("gamma-max", self.gamma_max(), 1e-6, GAMMA_MAX)?;
+                check_range("gamma_max", self.gamma_max(), 1e-6, GAMMA_MAX)?;
                 if let Some([lo, hi]) = self.range {
                     return Err(input(format!(
                         "invalid range = {} {} with param = gamma: the range is for param = alpha0 (use gamma-max)",
@@ -106,7 +106,7 @@ impl BifurcationSettings {
             Parameter::Alpha0 => {
                 if let Some(g) = self.gamma_max {
                     return Err(input(format!(
-                        "invalid gamma-max = {} with param = alpha0: gamma-max is for param = gamma (use gamma for the fixed torque, range for alpha0)",
+                        "invalid gamma_max = {} with param = alpha0: gamma-max is for param = gamma (use gamma for the fixed torque, range for alpha0)",
                         show(g)
                     )));
                 }

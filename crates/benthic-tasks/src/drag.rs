@@ -116,7 +116,7 @@ impl DragSettings {
         check_physical("rho", self.rho, RHO_RANGE, "kg/m^3")?;
         check_physical("area", self.area, AREA_RANGE, "m^2")?;
         check_physical("mass", self.mass, MASS_RANGE, "kg")?;
-        check_physical("leg-length", self.leg_length, LEG_LENGTH_RANGE, "m")?;
+        check_physical("leg_length", self.leg_length, LEG_LENGTH_RANGE, "m")?;
         let body = DragBody::new(self.rho, 0.0, self.area, self.mass, self.leg_length)?;
         let per_cd = body.kappa_per_cd();
         let (lo, hi) = KAPPA_PER_CD_RANGE;
@@ -139,8 +139,8 @@ impl DragSettings {
     pub fn validate(&self) -> Result<Vec<(f64, f64)>> {
         let body = self.body()?;
         check_range("alpha0", self.alpha0, 1e-6, std::f64::consts::PI - 1e-6)?;
-        check_range("gamma-max", self.gamma_max, 1e-3, crate::map::GAMMA_MAX)?;
-        check_range("v-max", self.v_max, 0.1, 100.0)?;
+        check_range("gamma_max", self.gamma_max, 1e-3, crate::map::GAMMA_MAX)?;
+        check_range("v_max", self.v_max, 0.1, 100.0)?;
         let pairs: Vec<(f64, f64)> = match &self.kappa {
             Some(ks) => ks
                 .iter()

@@ -100,7 +100,7 @@ pub fn check_interval(
 /// days.
 pub const MAX_EVALUATIONS: f64 = 2e10;
 
-/// Checks the work of a run, `factors` (named in `what`, e.g. `"grid x max-steps"`) multiplied, is
+/// Checks the work of a run, `factors` (named in `what`, e.g. `"grid x max_steps"`) multiplied, is
 /// at most [`MAX_EVALUATIONS`] map evaluations.
 pub fn check_evaluations(what: &str, factors: &[usize]) -> Result<f64, TaskError> {
     let evaluations: f64 = factors.iter().map(|&f| f as f64).product();

@@ -39,8 +39,8 @@ impl FixedPointSettings {
     /// Checks every field.
     pub fn validate(&self) -> Result<StepMap> {
         let map = self.map.map(self.gamma)?;
-        check_range("v-min", self.v_min, 0.0, SPEED_MAX)?;
-        check_range("v-max", self.v_max, self.v_min + 1e-9, SPEED_MAX)?;
+        check_range("v_min", self.v_min, 0.0, SPEED_MAX)?;
+        check_range("v_max", self.v_max, self.v_min + 1e-9, SPEED_MAX)?;
         crate::check_count("samples", self.samples, 16, 10_000_000)?;
         Ok(map)
     }

@@ -122,7 +122,7 @@ impl KinematicsSettings {
                 self.parts.join(",")
             )));
         }
-        for (name, v) in [("px-per-cm", self.px_per_cm), ("fps", self.fps)] {
+        for (name, v) in [("px_per_cm", self.px_per_cm), ("fps", self.fps)] {
             if let Some(v) = v {
                 benthic_kinematics::track::check_calibration(name, v)?;
             }

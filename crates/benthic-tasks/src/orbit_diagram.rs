@@ -55,7 +55,7 @@ impl OrbitDiagramSettings {
     pub fn validate(&self) -> Result<StepMap> {
         let a = self;
         let map = a.map.map(0.0)?;
-        check_interval("gamma-range", a.gamma_range, 0.0, GAMMA_MAX, 1e-9)?;
+        check_interval("gamma_range", a.gamma_range, 0.0, GAMMA_MAX, 1e-9)?;
         check_count("columns", a.columns, 2, 100_000)?;
         check_range("v0", a.v0, 0.0, 1e3)?;
         check_count("transient", a.transient, 0, 10_000_000)?;
@@ -75,7 +75,7 @@ impl OrbitDiagramSettings {
         )?;
         if a.max_period == 0 || !a.max_period.is_power_of_two() || a.max_period > 64 {
             return Err(input(format!(
-                "invalid max-period = {}: expected 1, 2, 4, ... up to 64",
+                "invalid max_period = {}: expected 1, 2, 4, ... up to 64",
                 a.max_period
             )));
         }

@@ -86,9 +86,9 @@ impl SimulateSettings {
         check_range("gamma", self.gamma, 0.0, GAMMA_MAX)?;
         check_range("v0", self.v0, 0.0, 1e3)?;
         check_count("steps", self.steps, 1, MAX_STEPS)?;
-        check_range("inertia-ratio", self.inertia_ratio, 1e-6, 1e6)?;
+        check_range("inertia_ratio", self.inertia_ratio, 1e-6, 1e6)?;
         check_range("kappa", self.kappa, 0.0, KAPPA_MAX)?;
-        check_count("samples-per-step", self.samples_per_step, 1, 10_000)?;
+        check_count("samples_per_step", self.samples_per_step, 1, 10_000)?;
         let samples = self.steps.saturating_mul(self.samples_per_step);
         if samples > MAX_SAMPLES {
             return Err(input(format!(
@@ -108,7 +108,7 @@ impl SimulateSettings {
         match (self.mass, self.leg_length, self.frequency) {
             (Some(m), Some(l), Some(f)) => {
                 check_range("mass", m, PHYSICAL_MIN, PHYSICAL_MAX)?;
-                check_range("leg-length", l, PHYSICAL_MIN, PHYSICAL_MAX)?;
+                check_range("leg_length", l, PHYSICAL_MIN, PHYSICAL_MAX)?;
                 check_range("frequency", f, PHYSICAL_MIN, PHYSICAL_MAX)?;
                 if let Some(t) = self.torque {
                     let unit = m * (f * l) * (f * l);

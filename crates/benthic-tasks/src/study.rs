@@ -55,7 +55,7 @@ impl StudySettings {
         let k_default = StudySettings::default().runs_per_weighting;
         if self.study == Study::Hyperparameters && self.runs_per_weighting != k_default {
             return Err(input(format!(
-                "invalid runs-per-weighting = {} for the hyperparameters study: its 27 runs are fixed (K applies to reward-weights, all and algorithms; leave it at {k_default})",
+                "invalid runs_per_weighting = {} for the hyperparameters study: its 27 runs are fixed (K applies to reward-weights, all and algorithms; leave it at {k_default})",
                 self.runs_per_weighting
             )));
         }

@@ -112,12 +112,12 @@ impl TwoParamSettings {
         check_count("grid NY", a.grid[1], 2, 4000)?;
         if a.max_period == 0 || !a.max_period.is_power_of_two() || a.max_period > 16 {
             return Err(input(format!(
-                "invalid max-period = {}: expected 1, 2, 4, 8 or 16",
+                "invalid max_period = {}: expected 1, 2, 4, 8 or 16",
                 a.max_period
             )));
         }
         check_range("v0", a.v0, 0.0, 1e3)?;
-        check_range("v-max", a.v_max, 0.1, 100.0)?;
+        check_range("v_max", a.v_max, 0.1, 100.0)?;
         Ok(())
     }
 }

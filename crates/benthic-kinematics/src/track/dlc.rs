@@ -98,7 +98,7 @@ fn read_dlc(file: &str, text: &str, opts: &ReadOptions) -> Result<RawTrack, Kine
                     ind_line,
                     "individuals",
                     format!(
-                        "{}: give --individual with one of: {}",
+                        "{}: give individual (--individual) with one of: {}",
                         match asked {
                             Some(i) =>
                                 format!("no individual {:?} in this multi-animal file", short(i)),

@@ -302,7 +302,7 @@ pub(super) fn resolve_units(
                 file,
                 row,
                 column,
-                "the file does not say its coordinate unit (Kinovea writes calibrated units, or pixels without a calibration): give --units px|mm|cm|m",
+                "the file does not say its coordinate unit (Kinovea writes calibrated units, or pixels without a calibration): give units (--units) px, mm, cm or m",
             )
         }),
     }

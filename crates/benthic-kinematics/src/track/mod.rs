@@ -503,7 +503,7 @@ pub fn detect_time_unit(times: &[f64]) -> Result<TimeUnit, String> {
     let fps = |unit: TimeUnit| 1.0 / (d * unit.seconds().unwrap_or(1.0));
     let plausible = |unit: TimeUnit| (lo..=hi).contains(&fps(unit));
     let give = format!(
-        "give --time-unit {} (Kinovea's time format preference; frames also needs --fps)",
+        "give time_unit (--time-unit), one of {} (Kinovea's time format preference; frames also needs fps)",
         TimeUnit::choices()
     );
     let rates = format!(
@@ -637,7 +637,7 @@ pub fn detect(file: &str, text: &str) -> Result<Format, KinematicsError> {
     }
     Err(KinematicsError::format(
         file,
-        "cannot tell the format (expected a DeepLabCut 'scorer' row, a Kinovea 'Time' header or '#Kinovea' line, a SLEAP 'track,frame_idx' header or a plain 'frame'/'time_s' header); give --format",
+        "cannot tell the format (expected a DeepLabCut 'scorer' row, a Kinovea 'Time' header or '#Kinovea' line, a SLEAP 'track,frame_idx' header or a plain 'frame'/'time_s' header); give format (--format)",
     ))
 }
 
@@ -776,15 +776,15 @@ pub const MAX_COORDINATE_CM: f64 = 1e9;
 /// wide enough for any camera and animal or robot, narrow enough that the nondimensional
 /// positions, times and speeds stay finite and drawable.
 pub const CALIBRATION_RANGES: [(&str, f64, f64, &str); 4] = [
-    ("px-per-cm", 1e-3, 1e5, "pixels per cm"),
+    ("px_per_cm", 1e-3, 1e5, "pixels per cm"),
     ("fps", 1e-3, 1e6, "frames per second"),
-    ("leg-length-cm", 1e-3, 1e5, "cm"),
-    ("frequency-hz", 1e-3, 1e4, "Hz"),
+    ("leg_length_cm", 1e-3, 1e5, "cm"),
+    ("frequency_hz", 1e-3, 1e4, "Hz"),
 ];
 
 /// The allowed range of a calibration named as in [`CALIBRATION_RANGES`] (`_` or `-`).
 fn calibration_range(name: &str) -> (f64, f64, &'static str) {
-    let key = name.replace('_', "-");
+    let key = name.replace('-', "_");
     CALIBRATION_RANGES
         .iter()
         .find(|r| r.0 == key)
@@ -805,7 +805,7 @@ pub(crate) fn calibration_problem(name: &str, v: f64) -> Option<String> {
     }
 }
 
-/// Checks a calibration option (`px-per-cm`, `fps`, `leg-length-cm`, `frequency-hz`).
+/// Checks a calibration setting (`px_per_cm`, `fps`, `leg_length_cm`, `frequency_hz`).
 pub fn check_calibration(name: &str, v: f64) -> Result<f64, KinematicsError> {
     match calibration_problem(name, v) {
         None => Ok(v),
@@ -822,7 +822,7 @@ pub fn prepare(raw: &RawTrack, o: &PrepareOptions) -> Result<Track, KinematicsEr
     let file = raw.file.as_str();
     // At most a few hundred characters: a file may have many thousand parts.
     let available = || fields::list(&raw.parts.iter().map(|p| p.name.clone()).collect::<Vec<_>>());
-    for (name, v) in [("px-per-cm", o.px_per_cm), ("fps", o.fps)] {
+    for (name, v) in [("px_per_cm", o.px_per_cm), ("fps", o.fps)] {
         if let Some(v) = v {
             check_calibration(name, v)?;
         }
@@ -896,7 +896,7 @@ pub fn prepare(raw: &RawTrack, o: &PrepareOptions) -> Result<Track, KinematicsEr
         let fps = o.fps.or(fps_file).ok_or_else(|| {
             KinematicsError::format(
                 file,
-                "time is given as frame numbers: give --fps (frames per second)",
+                "time is given as frame numbers: give fps (--fps), the frames per second",
             )
         })?;
         raw.time.iter().map(|f| f / fps).collect()
@@ -1000,7 +1000,7 @@ pub fn prepare(raw: &RawTrack, o: &PrepareOptions) -> Result<Track, KinematicsEr
             let ppc = o.px_per_cm.or(raw.meta.px_per_cm).ok_or_else(|| {
                 KinematicsError::format(
                     file,
-                    "coordinates are in pixels: give --px-per-cm (pixels per centimetre)",
+                    "coordinates are in pixels: give px_per_cm (--px-per-cm), the pixels per centimetre",
                 )
             })?;
             1.0 / ppc
@@ -1133,4 +1133,29 @@ pub fn prepare(raw: &RawTrack, o: &PrepareOptions) -> Result<Track, KinematicsEr
         time_in_frames: raw.time_is_frames,
         meta: raw.meta,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Each calibration is found by its settings name and by its CLI spelling: a name not found
+    /// would have no range at all.
+    #[test]
+    fn every_calibration_has_its_range() {
+        for (name, lo, hi, _) in CALIBRATION_RANGES {
+            for spelled in [name.to_string(), name.replace('_', "-")] {
+                assert!(calibration_problem(&spelled, lo).is_none(), "{spelled}");
+                assert!(calibration_problem(&spelled, hi).is_none(), "{spelled}");
+                assert!(
+                    calibration_problem(&spelled, hi * 1.01).is_some(),
+                    "{spelled}"
+                );
+                assert!(
+                    calibration_problem(&spelled, lo * 0.99).is_some(),
+                    "{spelled}"
+                );
+            }
+        }
+    }
 }

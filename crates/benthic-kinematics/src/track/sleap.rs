@@ -124,7 +124,7 @@ fn read_sleap(file: &str, text: &str, opts: &ReadOptions) -> Result<RawTrack, Ki
                 header_row,
                 "track",
                 format!(
-                    "{}: give --track with one of: {}",
+                    "{}: give individual (--track) with one of: {}",
                     match asked {
                         Some(t) => format!("no track {:?} in this file", short(t)),
                         None => format!("{} tracks", tracks.len()),

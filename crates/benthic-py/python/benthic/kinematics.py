@@ -33,33 +33,9 @@ def files(paths, **settings):
     return _benthic.kinematics(paths, **settings)
 
 
-def _real(name, what, a):
-    """``a`` as a float64 array, naming it if it is not real numbers: NumPy's conversion would drop
-    a masked array's mask and a complex number's imaginary part, and read strings as numbers."""
-    if isinstance(a, np.ma.MaskedArray):
-        raise ValueError(f"{name}: invalid {what}: a masked array, whose mask would be dropped: "
-                         "fill it first (a.filled(numpy.nan))")
-    try:
-        raw = np.asarray(a)
-    except (TypeError, ValueError) as e:
-        raise ValueError(f"{name}: invalid {what}: {e}") from None
-    if raw.dtype.kind not in "biuf":
-        raise ValueError(f"{name}: invalid {what}: expected real numbers, not dtype {raw.dtype}")
-    return np.ascontiguousarray(raw, dtype=np.float64)
-
-
 def _track(name, time, parts, points, confidence, units, y_down):
-    if isinstance(parts, (str, bytes)) or not hasattr(parts, "__iter__"):
-        raise ValueError(f"{name}: invalid parts = {parts!r}: expected a list of part names")
-    points = _real(name, "points", points)
-    if points.ndim != 3:
-        raise ValueError(f"{name}: points of shape {points.shape}: expected (frames, parts, 2)")
-    time = None if time is None else _real(name, "time", time).reshape(-1)
-    if confidence is not None:
-        confidence = _real(name, "confidence", confidence)
-        if confidence.ndim != 2:
-            raise ValueError(f"{name}: confidence of shape {confidence.shape}: expected (frames, parts)")
-    return (str(name), time, [str(p) for p in parts], points, confidence, str(units), bool(y_down))
+    """One track as ``_benthic.kinematics_arrays`` reads it (which checks the arrays)."""
+    return (str(name), time, parts, points, confidence, str(units), bool(y_down))
 
 
 def reduce(points, time=None, *, parts, confidence=None, units="px", name="track", **settings):

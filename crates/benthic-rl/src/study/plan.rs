@@ -236,7 +236,7 @@ impl Plan {
         }
         if runs_per_weighting == 0 || runs_per_weighting > MAX_RUNS_PER_WEIGHTING {
             return Err(SweepError::Input(format!(
-                "invalid runs-per-weighting = {runs_per_weighting}: expected 1 to {MAX_RUNS_PER_WEIGHTING}"
+                "invalid runs_per_weighting = {runs_per_weighting}: expected 1 to {MAX_RUNS_PER_WEIGHTING}"
             )));
         }
         base.validate()
