@@ -13,7 +13,8 @@
 //! machine shared with other work the time another process holds the core is not counted (on
 //! Linux; elsewhere wall time). The rounds interleave the GEMM and the training so that both see
 //! the same conditions (caches, clock); the best round of each is reported, and the ratio of floor
-//! to step.
+//! to step. Last, the forward product on two threads (wall time), to say whether a second core
+//! could carry part of the products.
 
 use benthic_rl::ddpg::Algorithm;
 use benthic_rl::train::{TrainConfig, Trainer};
@@ -92,16 +93,22 @@ impl Form {
     }
 }
 
-/// Seconds per product of `form`, over about `budget` of CPU time.
-fn gemm_seconds(form: Form, budget: Duration) -> f64 {
+/// Seconds per product of `form` run by `par`, over about `budget` of this thread's CPU time
+/// (one thread) or of wall time (more: the other threads' time is not this thread's).
+fn gemm_seconds(form: Form, budget: Duration, par: faer::Par) -> f64 {
     use faer::{MatMut, MatRef};
     let x = data(B * K, 1);
     let w = data(K * N, 2);
     let d = data(B * N, 3);
     let mut out = vec![0f32; K * N];
+    let wall = Instant::now();
+    let clock = || match par {
+        faer::Par::Seq => now(),
+        _ => wall.elapsed().as_secs_f64(),
+    };
     let mut n = 0u32;
-    let t = now();
-    while now() - t < budget.as_secs_f64() {
+    let t = clock();
+    while clock() - t < budget.as_secs_f64() {
         for _ in 0..20 {
             let (dst, a, b) = match form {
                 Form::Forward => (
@@ -120,12 +127,12 @@ fn gemm_seconds(form: Form, budget: Duration) -> f64 {
                     MatRef::from_row_major_slice(&d, B, N),
                 ),
             };
-            faer::linalg::matmul::matmul(dst, faer::Accum::Replace, a, b, 1.0f32, faer::Par::Seq);
+            faer::linalg::matmul::matmul(dst, faer::Accum::Replace, a, b, 1.0f32, par);
             black_box(&out);
         }
         n += 20;
     }
-    (now() - t) / n as f64
+    (clock() - t) / n as f64
 }
 
 /// Seconds per environment step of training (one update each), over about `budget`.
@@ -182,14 +189,20 @@ fn main() {
         })
         .collect();
     let mut forms = [f64::INFINITY; 3];
+    let mut two_threads = f64::INFINITY;
     let mut best = vec![f64::INFINITY; trainers.len()];
     for r in 0..rounds {
         let mut line = format!("round {r}: sgemm");
         for (i, form) in Form::ALL.into_iter().enumerate() {
-            let g = gemm_seconds(form, Duration::from_millis(300));
+            let g = gemm_seconds(form, Duration::from_millis(300), faer::Par::Seq);
             forms[i] = forms[i].min(g);
             line += &format!(" {:.1}", GEMM_FLOP / g / 1e9);
         }
+        two_threads = two_threads.min(gemm_seconds(
+            Form::Forward,
+            Duration::from_millis(300),
+            faer::Par::rayon(2),
+        ));
         line += " GFLOP/s";
         for (i, (alg, t)) in trainers.iter_mut().enumerate() {
             let s = step_seconds(t, Duration::from_millis(1500));
@@ -208,6 +221,13 @@ fn main() {
             g * 1e6
         );
     }
+    // Whether the second core could shorten the products: faer splits one this small across two
+    // threads (by wall time, as the step's other threads' time is not this thread's).
+    println!(
+        "sgemm 64x400x300 as forward X W (faer, two threads, wall time), best round: {:.1} GFLOP/s, {:.1} us a product",
+        GEMM_FLOP / two_threads / 1e9,
+        two_threads * 1e6
+    );
     let at_own_rates: f64 = GEMMS_BY_FORM.iter().zip(forms).map(|(n, g)| n * g).sum();
     println!(
         "the ten products at their own forms' rates: {:.3} ms a step, {:.0} steps/s",
