@@ -126,6 +126,12 @@ def test_no_crash_hang_or_unbounded_allocation(expr, message):
         (lambda: benthic.kinematics.reduce("abc", np.arange(30.0), parts=PARTS), r"track: invalid points: expected real numbers, not dtype <U3"),
         (lambda: benthic.kinematics.reduce(np.zeros((30, 4, 2)) + 1j, np.arange(30.0), parts=PARTS), r"track: invalid points: expected real numbers, not dtype complex128"),
         (lambda: benthic.kinematics.reduce(np.zeros((30, 4, 2)), np.ma.masked_array(np.arange(30.0)), parts=PARTS), r"track: invalid time: a masked array"),
+        (lambda: benthic.kinematics.reduce(np.zeros((30, 4)), np.arange(30.0), parts=PARTS), r"^track: points of shape \[30, 4\]: expected \(frames, parts, 2\) \(3 dimensions\)$"),
+        (lambda: benthic.kinematics.reduce(np.zeros((30, 3, 2)), np.arange(30.0), parts=PARTS), r"^track: points of shape \[30, 3, 2\] for 4 part name\(s\): expected \(frames, 4, 2\)$"),
+        (lambda: benthic.kinematics.reduce(np.zeros((30, 4, 2)), np.arange(30.0), parts=PARTS, confidence=np.ones(30)), r"^track: confidence of shape \[30\]: expected \(frames, parts\) \(2 dimensions\)$"),
+        (lambda: benthic.kinematics.reduce(np.zeros((30, 4, 2)), np.arange(30.0), parts=PARTS, confidence=np.ones((30, 4)) * 1j), r"^track: invalid confidence: expected real numbers, not dtype complex128$"),
+        (lambda: benthic.kinematics.reduce(np.zeros((30, 4, 2)), np.arange(30.0), parts=3), r"^invalid parts = 3: expected a list of part names$"),
+        (lambda: benthic.kinematics.reduce(np.zeros((30, 4, 2)), parts=PARTS), r"^track: time is given as frame numbers: give fps \(--fps\), the frames per second$"),
         # serde's flatten named no allowed keys.
         (lambda: benthic.iterate(gamma=0.1, bogus=1), r"^iterate: unknown field `bogus`, expected one of `alpha0`, `gamma`, `impact`, `kappa`, `steps`, `sweep`, `v0`$"),
         (lambda: benthic.fixed_points(2.25, 0.1, bogus=2), r"unknown field `bogus`, expected one of .*`samples`"),
