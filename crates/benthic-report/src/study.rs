@@ -125,7 +125,8 @@ pub fn write_outputs_to(
             plan.runs_per_weighting.min(10),
             "curves_reward_weights",
         ),
-        // One row per algorithm, repeat r in column r: the paired seeds line up.
+        // The rows of one algorithm, then the next, repeat r in column r mod 10: the paired seeds
+        // line up.
         (
             Study::Algorithms,
             plan.runs_per_weighting.min(10),
@@ -651,12 +652,12 @@ fn made_paragraph(src: &Path) -> String {
 /// order, without training.
 pub const STORED_ALGORITHM_STUDIES: &[(&str, usize, Option<usize>)] = &[
     ("study-algorithms-600", 10, Some(600)),
-    ("study-algorithms-5000", 10, None),
+    ("study-algorithms-5000", 20, None),
 ];
 
 /// The index entries of the stored algorithms studies (not in the paper, which trained DDPG
 /// only): per algorithm the counts, the first greedy alternating evaluation and the final greedy
-/// reward, and the learning curves, one row per algorithm with the paired seeds in columns.
+/// reward, and the learning curves, ten paired seeds a row, one algorithm after another.
 pub fn algorithms_entries(out: &Path, _quick: bool) -> Result<Vec<Entry>> {
     let mut entries = Vec::new();
     for &(name, k, episodes) in STORED_ALGORITHM_STUDIES {

@@ -12,7 +12,7 @@ use benthic_rl::study::{Plan, RunResult, Study, Sweep};
 use benthic_rl::train::{TrainConfig, Trainer};
 
 /// Converged runs of DDPG, TD3 and SAC in `data/study-algorithms-5000` (its README).
-const CONVERGED_5000: [usize; 3] = [10, 9, 0];
+const CONVERGED_5000: [usize; 3] = [18, 19, 0];
 
 /// Episodes retrained per checked run (a few seconds in all).
 const PREFIX: usize = 40;
