@@ -24,19 +24,23 @@ type PyTrack<'py> = (
     bool,
 );
 
-/// The part names: any iterable of values but a string, each read as `str(value)`.
-fn part_names(parts: &Bound<'_, PyAny>) -> PyResult<Vec<String>> {
-    let bad = || {
-        value_err(format!(
-            "invalid parts = {}: expected a list of part names",
-            repr(parts)
-        ))
-    };
+/// The part names: any iterable of values but a string, each read as `str(value)`; at most
+/// `limit` (the points' parts) are read, so an endless iterator is refused, not followed.
+fn part_names(parts: &Bound<'_, PyAny>, limit: usize) -> PyResult<Vec<String>> {
+    let bad = |why: &str| value_err(format!("invalid parts = {}: {why}", repr(parts)));
     if parts.is_instance_of::<PyString>() || parts.is_instance_of::<PyBytes>() {
-        return Err(bad());
+        return Err(bad("expected a list of part names"));
     }
     let mut names = Vec::new();
-    for p in parts.try_iter().map_err(|_| bad())? {
+    for p in parts
+        .try_iter()
+        .map_err(|_| bad("expected a list of part names"))?
+    {
+        if names.len() == limit {
+            return Err(bad(&format!(
+                "more than the {limit} part(s) the points have"
+            )));
+        }
         names.push(p?.str()?.to_string());
     }
     Ok(names)
@@ -84,7 +88,6 @@ pub fn kinematics_arrays(
                 "invalid units = {units:?}: expected px, mm, cm or m"
             ))
         })?;
-        let parts = part_names(&parts)?;
         let (flat, shape) = real_values(
             py,
             &points,
@@ -92,6 +95,7 @@ pub fn kinematics_arrays(
             "points",
             Some((3, "(frames, parts, 2)")),
         )?;
+        let parts = part_names(&parts, shape[1])?;
         if shape[1] != parts.len() || shape[2] != 2 {
             return Err(value_err(format!(
                 "{name}: points of shape {shape:?} for {} part name(s): expected (frames, {}, 2)",

@@ -3,6 +3,7 @@ arrays): a clean ValueError of one line, never a crash of the interpreter, a han
 allocation or a NaN returned in silence. Calls that once crashed or hung run in a subprocess with
 a memory limit and a timeout, so that a regression fails the test instead of killing pytest."""
 
+import itertools
 import resource
 import subprocess
 import sys
@@ -127,10 +128,13 @@ def test_no_crash_hang_or_unbounded_allocation(expr, message):
         (lambda: benthic.kinematics.reduce(np.zeros((30, 4, 2)) + 1j, np.arange(30.0), parts=PARTS), r"track: invalid points: expected real numbers, not dtype complex128"),
         (lambda: benthic.kinematics.reduce(np.zeros((30, 4, 2)), np.ma.masked_array(np.arange(30.0)), parts=PARTS), r"track: invalid time: a masked array"),
         (lambda: benthic.kinematics.reduce(np.zeros((30, 4)), np.arange(30.0), parts=PARTS), r"^track: points of shape \[30, 4\]: expected \(frames, parts, 2\) \(3 dimensions\)$"),
-        (lambda: benthic.kinematics.reduce(np.zeros((30, 3, 2)), np.arange(30.0), parts=PARTS), r"^track: points of shape \[30, 3, 2\] for 4 part name\(s\): expected \(frames, 4, 2\)$"),
+        (lambda: benthic.kinematics.reduce(np.zeros((30, 3, 2)), np.arange(30.0), parts=PARTS), r"^invalid parts = \['pelvis', .*\]: more than the 3 part\(s\) the points have$"),
+        (lambda: benthic.kinematics.reduce(np.zeros((30, 5, 2)), np.arange(30.0), parts=PARTS), r"^track: points of shape \[30, 5, 2\] for 4 part name\(s\): expected \(frames, 4, 2\)$"),
         (lambda: benthic.kinematics.reduce(np.zeros((30, 4, 2)), np.arange(30.0), parts=PARTS, confidence=np.ones(30)), r"^track: confidence of shape \[30\]: expected \(frames, parts\) \(2 dimensions\)$"),
         (lambda: benthic.kinematics.reduce(np.zeros((30, 4, 2)), np.arange(30.0), parts=PARTS, confidence=np.ones((30, 4)) * 1j), r"^track: invalid confidence: expected real numbers, not dtype complex128$"),
         (lambda: benthic.kinematics.reduce(np.zeros((30, 4, 2)), np.arange(30.0), parts=3), r"^invalid parts = 3: expected a list of part names$"),
+        # An endless iterator of part names was followed until memory ran out.
+        (lambda: benthic.kinematics.reduce(np.zeros((30, 4, 2)), np.arange(30.0), parts=itertools.count()), r"^invalid parts = count\(\d+\): more than the 4 part\(s\) the points have$"),
         (lambda: benthic.kinematics.reduce(np.zeros((30, 4, 2)), parts=PARTS), r"^track: time is given as frame numbers: give fps \(--fps\), the frames per second$"),
         # serde's flatten named no allowed keys.
         (lambda: benthic.iterate(gamma=0.1, bogus=1), r"^iterate: unknown field `bogus`, expected one of `alpha0`, `gamma`, `impact`, `kappa`, `steps`, `sweep`, `v0`$"),
