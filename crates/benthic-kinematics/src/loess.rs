@@ -17,7 +17,8 @@
 //! interior `i`, so it is one fixed linear filter (the fit's equivalent kernel), applied to the whole
 //! record at once by FFT convolution (`realfft`): O(n log n) instead of O(n k). Points whose
 //! neighbourhood is not a uniform run (the `k` points at the ends, and those around missing frames)
-//! are fitted one by one, O(k) each, since their weights differ from point to point. With the
+//! are fitted one by one, O(k) each, since their weights differ from point to point (their
+//! neighbourhoods are found by bisection, and they are shared among the threads). With the
 //! paper's span (`k` = 10 % of `n`) the ends therefore still cost O(k^2) = O(n^2 / 100), which is
 //! what remains of the time on long records (BENCHMARKS.md); a span given in points (`span >= 1`)
 //! makes the whole smooth O(n log n). The two paths agree to rounding (tests check 1e-12 of the
@@ -27,6 +28,8 @@
 //! because the general LOESS crates follow R's `loess` (span rounding `floor(f n)`, no odd-span rule,
 //! interpolation on a kd-tree surface by default), which gives different numbers from MATLAB's
 //! `smooth` near the ends and for even spans; matching MATLAB exactly is the point.
+
+use rayon::prelude::*;
 
 /// The number of points a MATLAB span covers for `n` points (before the odd-span rule).
 pub fn span_points(span: f64, n: usize) -> usize {
@@ -66,24 +69,35 @@ pub fn smooth(x: &[f64], y: &[f64], span: f64) -> Vec<f64> {
         return y[..n].to_vec();
     }
     let h = k / 2;
+    let direct = || {
+        (0..n)
+            .into_par_iter()
+            .with_min_len(DIRECT_FITS_PER_TASK)
+            .map(|i| fit_at(x, y, n, i, k))
+            .collect()
+    };
     if h < KERNEL_MIN_HALF_WIDTH || n < 2 * h + 1 {
-        return (0..n).map(|i| fit_at(x, y, n, i, k)).collect();
+        return direct();
     }
     let uniform = uniform_windows(&x[..n], h);
     // Values whose sums overflow (near `f64::MAX`) leave no usable spectrum: the direct fits.
-    let Some(filtered) = convolve_centred(&y[..n], &equivalent_kernel(h)) else {
-        return (0..n).map(|i| fit_at(x, y, n, i, k)).collect();
+    let Some(mut out) = convolve_centred(&y[..n], &equivalent_kernel(h)) else {
+        return direct();
     };
-    (0..n)
-        .map(|i| {
-            if uniform[i] {
-                filtered[i]
-            } else {
-                fit_at(x, y, n, i, k)
-            }
-        })
-        .collect()
+    // The ends and the points around missing frames, fitted one by one: O(k) each, and each on
+    // its own, so they are shared among the threads (every fit is the same arithmetic on any
+    // thread, so the result does not depend on their number).
+    out.par_iter_mut()
+        .enumerate()
+        .with_min_len(DIRECT_FITS_PER_TASK)
+        .filter(|(i, _)| !uniform[*i])
+        .for_each(|(i, o)| *o = fit_at(x, y, n, i, k));
+    out
 }
+
+/// The least number of points a thread takes at once for the direct fits (a fit costs O(k), and a
+/// short record is not worth a second thread).
+const DIRECT_FITS_PER_TASK: usize = 64;
 
 /// The same smooth computed by its definition, one local fit per point: O(n k). The reference
 /// the kernel path of [`smooth`] is tested and benchmarked against.
@@ -192,29 +206,51 @@ fn convolve_centred(y: &[f64], kernel: &[f64]) -> Option<Vec<f64>> {
     Some(out)
 }
 
+/// The `k` nearest points of `x[i]` in sorted `x`: a window `lo..=hi` of `k` points holding `i`,
+/// and `dmax`, its largest distance from `x[i]` (the `k`-th smallest distance).
+///
+/// The `k` nearest points of sorted data are contiguous, and over the windows `lo..lo + k` holding
+/// `i` the left distance `x_i - x_lo` falls as `lo` grows while the right one rises, so the best
+/// window is where they cross: found by bisection, O(log k), where growing the window a point at a
+/// time cost O(k) a point and half of a long record's time. The distances are the same float
+/// expressions as a point-by-point merge would compare, so `dmax` is the same number bit for bit.
+fn nearest_window(x: &[f64], n: usize, i: usize, k: usize) -> (usize, usize, f64) {
+    let xi = x[i];
+    let left = |lo: usize| xi - x[lo];
+    let right = |lo: usize| x[lo + k - 1] - xi;
+    let (first, last) = (i.saturating_sub(k - 1), i.min(n - k));
+    // The first `lo` whose left distance is no longer the larger (or `last + 1` if none is).
+    let (mut a, mut b) = (first, last + 1);
+    while a < b {
+        let mid = a + (b - a) / 2;
+        if left(mid) <= right(mid) {
+            b = mid;
+        } else {
+            a = mid + 1;
+        }
+    }
+    // Left of the crossing the window's reach is its left distance, right of it its right one.
+    let from_left = (a > first).then(|| (a - 1, left(a - 1)));
+    let from_right = (a <= last).then(|| (a, right(a)));
+    let (lo, dmax) = match (from_left, from_right) {
+        (Some(l), Some(r)) => {
+            if r.1 <= l.1 {
+                r
+            } else {
+                l
+            }
+        }
+        (Some(l), None) => l,
+        (None, Some(r)) => r,
+        (None, None) => (i, 0.0),
+    };
+    (lo, lo + k - 1, dmax)
+}
+
 /// The local quadratic fit at point `i` over its `k` nearest neighbours.
 fn fit_at(x: &[f64], y: &[f64], n: usize, i: usize, k: usize) -> f64 {
     let xi = x[i];
-    // The k nearest points of sorted data are contiguous: grow a window from i.
-    let (mut lo, mut hi) = (i, i);
-    while hi - lo + 1 < k {
-        let left = if lo > 0 {
-            xi - x[lo - 1]
-        } else {
-            f64::INFINITY
-        };
-        let right = if hi + 1 < n {
-            x[hi + 1] - xi
-        } else {
-            f64::INFINITY
-        };
-        if left <= right {
-            lo -= 1;
-        } else {
-            hi += 1;
-        }
-    }
-    let mut dmax = (xi - x[lo]).max(x[hi] - xi);
+    let (mut lo, mut hi, mut dmax) = nearest_window(x, n, i, k);
     // Points tied with the farthest neighbour belong to the neighbourhood too (MATLAB's `<=`).
     while lo > 0 && xi - x[lo - 1] <= dmax {
         lo -= 1;
@@ -352,6 +388,59 @@ mod tests {
             m0[k][0] = r[k];
         }
         det(m0) / det(m)
+    }
+
+    /// The `k` nearest points by the definition: merge outwards from `i`, a point at a time, taking
+    /// the nearer side (the left one on a tie); the largest distance taken.
+    fn merged_window(x: &[f64], i: usize, k: usize) -> f64 {
+        let (xi, n) = (x[i], x.len());
+        let (mut lo, mut hi) = (i, i);
+        while hi - lo + 1 < k {
+            let left = if lo > 0 {
+                xi - x[lo - 1]
+            } else {
+                f64::INFINITY
+            };
+            let right = if hi + 1 < n {
+                x[hi + 1] - xi
+            } else {
+                f64::INFINITY
+            };
+            if left <= right {
+                lo -= 1;
+            } else {
+                hi += 1;
+            }
+        }
+        (xi - x[lo]).max(x[hi] - xi)
+    }
+
+    #[test]
+    fn the_bisected_window_reaches_as_far_as_the_merge() {
+        use rand::{Rng, SeedableRng};
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(7);
+        for trial in 0..300 {
+            let n = rng.random_range(2..60);
+            // Sorted times with repeated values and gaps, so that ties and one-sided ends occur.
+            let mut x: Vec<f64> = (0..n)
+                .map(|_| f64::from(rng.random_range(0..(n as u32 + 3))) * 0.1)
+                .collect();
+            x.sort_by(f64::total_cmp);
+            for k in 1..=n {
+                for i in 0..n {
+                    let (lo, hi, dmax) = nearest_window(&x, n, i, k);
+                    assert_eq!(hi - lo + 1, k, "trial {trial}, n {n}, i {i}, k {k}");
+                    assert!(lo <= i && i <= hi);
+                    let want = merged_window(&x, i, k);
+                    assert_eq!(
+                        dmax.to_bits(),
+                        want.to_bits(),
+                        "trial {trial}, i {i}, k {k}"
+                    );
+                    assert_eq!(dmax, (x[i] - x[lo]).max(x[hi] - x[i]));
+                }
+            }
+        }
     }
 
     #[test]
