@@ -382,10 +382,12 @@ pub fn analyze(track: &Track, o: &AnalysisOptions) -> Result<Analysis, Kinematic
             .map(|s| s.touchdown)
             .unwrap_or(steps[i].liftoff)
             .min(last_t);
-        let seg: Vec<f64> = (0..n)
-            .filter(|&k| tau[k] >= from && tau[k] < to)
-            .map(|k| speed[k])
-            .collect();
+        // The frames with `from <= tau < to`: the times increase (the readers refuse a record
+        // whose times do not), so they are one run, found by bisection rather than by a scan of
+        // the whole record for each of its steps (quadratic on a long record).
+        let start = tau.partition_point(|&t| t < from);
+        let end = tau.partition_point(|&t| t < to).max(start);
+        let seg = &speed[start..end];
         if !seg.is_empty() {
             steps[i].mean_speed = seg.iter().sum::<f64>() / seg.len() as f64;
             steps[i].min_speed = seg.iter().copied().fold(f64::INFINITY, f64::min);
