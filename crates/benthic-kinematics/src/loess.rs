@@ -17,8 +17,9 @@
 //! interior `i`, so it is one fixed linear filter (the fit's equivalent kernel), applied to the whole
 //! record at once by FFT convolution (`realfft`): O(n log n) instead of O(n k). Points whose
 //! neighbourhood is not a uniform run (the `k` points at the ends, and those around missing frames)
-//! are fitted one by one, O(k) each, since their weights differ from point to point (their
-//! neighbourhoods are found by bisection, and they are shared among the threads). With the
+//! are fitted directly, O(k) each, since their weights differ from point to point (their
+//! neighbourhoods are found by bisection, eight fits run side by side in vector lanes, and they are
+//! shared among the threads; every fit gives the same bits as the one-point definition). With the
 //! paper's span (`k` = 10 % of `n`) the ends therefore still cost O(k^2) = O(n^2 / 100), which is
 //! what remains of the time on long records (BENCHMARKS.md); a span given in points (`span >= 1`)
 //! makes the whole smooth O(n log n). The two paths agree to rounding (tests check 1e-12 of the
@@ -69,30 +70,35 @@ pub fn smooth(x: &[f64], y: &[f64], span: f64) -> Vec<f64> {
         return y[..n].to_vec();
     }
     let h = k / 2;
-    let direct = || {
-        (0..n)
-            .into_par_iter()
-            .with_min_len(DIRECT_FITS_PER_TASK)
-            .map(|i| fit_at(x, y, n, i, k))
-            .collect()
-    };
+    let all: Vec<usize> = (0..n).collect();
     if h < KERNEL_MIN_HALF_WIDTH || n < 2 * h + 1 {
-        return direct();
+        return direct_fits(x, y, n, k, &all);
     }
     let uniform = uniform_windows(&x[..n], h);
     // Values whose sums overflow (near `f64::MAX`) leave no usable spectrum: the direct fits.
     let Some(mut out) = convolve_centred(&y[..n], &equivalent_kernel(h)) else {
-        return direct();
+        return direct_fits(x, y, n, k, &all);
     };
-    // The ends and the points around missing frames, fitted one by one: O(k) each, and each on
-    // its own, so they are shared among the threads (every fit is the same arithmetic on any
-    // thread, so the result does not depend on their number).
-    out.par_iter_mut()
-        .enumerate()
-        .with_min_len(DIRECT_FITS_PER_TASK)
-        .filter(|(i, _)| !uniform[*i])
-        .for_each(|(i, o)| *o = fit_at(x, y, n, i, k));
+    // The ends and the points around missing frames, fitted directly.
+    let others: Vec<usize> = all.into_iter().filter(|&i| !uniform[i]).collect();
+    for (i, fit) in others.iter().zip(direct_fits(x, y, n, k, &others)) {
+        out[*i] = fit;
+    }
     out
+}
+
+/// The direct fits at `points` (increasing), O(k) each: eight neighbours at a time side by side
+/// ([`fit_lanes`]), and shared among the threads (every fit is the same arithmetic on any thread
+/// and in any lane, so the result depends on neither).
+fn direct_fits(x: &[f64], y: &[f64], n: usize, k: usize, points: &[usize]) -> Vec<f64> {
+    points
+        .par_chunks(LANES)
+        .with_min_len(DIRECT_FITS_PER_TASK / LANES)
+        .flat_map_iter(|chunk| match <&[usize; LANES]>::try_from(chunk) {
+            Ok(lanes) => fit_lanes(x, y, n, k, lanes).to_vec(),
+            Err(_) => chunk.iter().map(|&i| fit_at(x, y, n, i, k)).collect(),
+        })
+        .collect()
 }
 
 /// The least number of points a thread takes at once for the direct fits (a fit costs O(k), and a
@@ -247,8 +253,9 @@ fn nearest_window(x: &[f64], n: usize, i: usize, k: usize) -> (usize, usize, f64
     (lo, lo + k - 1, dmax)
 }
 
-/// The local quadratic fit at point `i` over its `k` nearest neighbours.
-fn fit_at(x: &[f64], y: &[f64], n: usize, i: usize, k: usize) -> f64 {
+/// The neighbourhood of point `i` (its `k` nearest points and any tied with the farthest) as
+/// `lo..=hi`, and `1 / d_max`, the scale of the fit's variable `u = (x - x_i) / d_max`.
+fn neighbourhood(x: &[f64], n: usize, i: usize, k: usize) -> (usize, usize, f64) {
     let xi = x[i];
     let (mut lo, mut hi, mut dmax) = nearest_window(x, n, i, k);
     // Points tied with the farthest neighbour belong to the neighbourhood too (MATLAB's `<=`).
@@ -261,20 +268,36 @@ fn fit_at(x: &[f64], y: &[f64], n: usize, i: usize, k: usize) -> f64 {
     if dmax == 0.0 {
         dmax = 1.0;
     }
-    // Weighted least squares in the scaled, centred variable u = (x - x_i) / d_max, from the
-    // weighted moments sum w u^p (p <= 4) and sum w u^p y (p <= 2), in one pass without allocation.
-    let inv = 1.0 / dmax;
+    (lo, hi, 1.0 / dmax)
+}
+
+/// The tricube weight `(1 - |u|^3)^3` (0 from `|u| = 1` on).
+fn tricube(u: f64) -> f64 {
+    let a = u.abs().min(1.0);
+    let c = 1.0 - a * a * a;
+    c * c * c
+}
+
+/// The fit's value at `u = 0` from its moments: the quadratic, or a line or a constant where the
+/// points with weight are too few for it, or `y_i` where even that fails.
+fn intercept(s: &[f64; 5], t: &[f64; 3], y_i: f64) -> f64 {
+    (0..=2usize)
+        .rev()
+        .find_map(|degree| weighted_poly_intercept(s, t, degree))
+        .unwrap_or(y_i)
+}
+
+/// The local quadratic fit at point `i` over its `k` nearest neighbours.
+fn fit_at(x: &[f64], y: &[f64], n: usize, i: usize, k: usize) -> f64 {
+    let xi = x[i];
+    let (lo, hi, inv) = neighbourhood(x, n, i, k);
+    // Weighted least squares in the scaled, centred variable u, from the weighted moments, in
+    // one pass without allocation.
     let moments = |unit_weights: bool| {
         let (mut s, mut t, mut w_max) = ([0.0f64; 5], [0.0f64; 3], 0.0f64);
         for j in lo..=hi {
             let u = (x[j] - xi) * inv;
-            let w = if unit_weights {
-                1.0
-            } else {
-                let a = u.abs().min(1.0);
-                let c = 1.0 - a * a * a;
-                c * c * c
-            };
+            let w = if unit_weights { 1.0 } else { tricube(u) };
             w_max = w_max.max(w);
             let (u2, wy) = (u * u, w * y[j]);
             s[0] += w;
@@ -292,12 +315,107 @@ fn fit_at(x: &[f64], y: &[f64], n: usize, i: usize, k: usize) -> f64 {
     if w_max < f64::EPSILON {
         (s, t, _) = moments(true);
     }
-    for degree in (0..=2usize).rev() {
-        if let Some(c0) = weighted_poly_intercept(&s, &t, degree) {
-            return c0;
-        }
+    intercept(&s, &t, y[i])
+}
+
+/// How many points [`fit_lanes`] fits side by side.
+const LANES: usize = 8;
+
+/// The fits at the points `points`, each the number [`fit_at`] gives bit for bit, computed side
+/// by side: one pass over the union of their neighbourhoods with a lane per point.
+///
+/// A single fit's sums are chains of dependent additions, one term a point; eight fits at once
+/// keep eight independent chains in flight (and in vector registers), several times the
+/// throughput. Each lane adds its own terms in the order `fit_at` does; outside its
+/// neighbourhood it adds exact zeros, which change no sum (a sum that starts at `+0` never
+/// becomes `-0`, and `s + 0 = s` otherwise). Points whose neighbourhoods lie far apart, or with
+/// no weighted neighbour, are fitted one by one.
+fn fit_lanes(x: &[f64], y: &[f64], n: usize, k: usize, points: &[usize; LANES]) -> [f64; LANES] {
+    let mut lo = [0usize; LANES];
+    let mut hi = [0usize; LANES];
+    let mut xi = [0.0f64; LANES];
+    let mut inv = [0.0f64; LANES];
+    for (l, &i) in points.iter().enumerate() {
+        (lo[l], hi[l], inv[l]) = neighbourhood(x, n, i, k);
+        xi[l] = x[i];
     }
-    y[i]
+    let (first, last) = (
+        *lo.iter().min().unwrap_or(&0),
+        *hi.iter().max().unwrap_or(&0),
+    );
+    let widest = (0..LANES).map(|l| hi[l] - lo[l] + 1).max().unwrap_or(0);
+    if last - first + 1 > widest + 2 * LANES {
+        return points.map(|i| fit_at(x, y, n, i, k));
+    }
+    let (s, t, w_max) = pulp::Arch::new().dispatch(LaneMoments {
+        x,
+        y,
+        first,
+        last,
+        lo: lo.map(|v| v as f64),
+        hi: hi.map(|v| v as f64),
+        xi,
+        inv,
+    });
+    let mut out = [0.0f64; LANES];
+    for (l, &i) in points.iter().enumerate() {
+        out[l] = if w_max[l] < f64::EPSILON {
+            fit_at(x, y, n, i, k)
+        } else {
+            intercept(&s.map(|p| p[l]), &t.map(|p| p[l]), y[i])
+        };
+    }
+    out
+}
+
+/// The weighted moments of [`LANES`] fits over `first..=last`, lane `l` over its neighbourhood
+/// `lo[l]..=hi[l]` (bounds as floats: exact, and compared in vector registers on every core).
+///
+/// A `pulp::WithSimd` operation so that the loop is compiled for the widest vectors the core has
+/// (eight lanes are one AVX-512 register, two AVX2 ones) with the moments held lane by lane
+/// (`s[p][l]`); the lanes' bodies are selects, not branches, so that they vectorise. The
+/// arithmetic is [`fit_at`]'s, operation by operation (no fused multiply-add is introduced).
+struct LaneMoments<'a> {
+    x: &'a [f64],
+    y: &'a [f64],
+    first: usize,
+    last: usize,
+    lo: [f64; LANES],
+    hi: [f64; LANES],
+    xi: [f64; LANES],
+    inv: [f64; LANES],
+}
+
+impl pulp::WithSimd for LaneMoments<'_> {
+    type Output = ([[f64; LANES]; 5], [[f64; LANES]; 3], [f64; LANES]);
+
+    #[inline(always)]
+    fn with_simd<S: pulp::Simd>(self, _simd: S) -> Self::Output {
+        let mut s = [[0.0f64; LANES]; 5];
+        let mut t = [[0.0f64; LANES]; 3];
+        let mut w_max = [0.0f64; LANES];
+        for j in self.first..=self.last {
+            let (xj, yj, at) = (self.x[j], self.y[j], j as f64);
+            for l in 0..LANES {
+                let inside = self.lo[l] <= at && at <= self.hi[l];
+                let u = (xj - self.xi[l]) * self.inv[l];
+                let w = tricube(u);
+                // Outside its neighbourhood a lane adds exact zeros.
+                let (u, w, y_l) = if inside { (u, w, yj) } else { (0.0, 0.0, 0.0) };
+                w_max[l] = w_max[l].max(w);
+                let (u2, wy) = (u * u, w * y_l);
+                s[0][l] += w;
+                s[1][l] += w * u;
+                s[2][l] += w * u2;
+                s[3][l] += w * u2 * u;
+                s[4][l] += w * u2 * u2;
+                t[0][l] += wy;
+                t[1][l] += wy * u;
+                t[2][l] += wy * u2;
+            }
+        }
+        (s, t, w_max)
+    }
 }
 
 /// Intercept of the weighted least-squares polynomial of `degree` whose normal equations have the
@@ -439,6 +557,44 @@ mod tests {
                     );
                     assert_eq!(dmax, (x[i] - x[lo]).max(x[hi] - x[i]));
                 }
+            }
+        }
+    }
+
+    #[test]
+    fn side_by_side_fits_equal_single_fits_bit_for_bit() {
+        use rand::{Rng, SeedableRng};
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(11);
+        for trial in 0..200 {
+            let n = rng.random_range(LANES..120);
+            // Uneven, sometimes tied times with a few long gaps; values of mixed sign and scale,
+            // and a NaN far from some of the points (it must reach only the fits it is part of).
+            let mut x: Vec<f64> = (0..n)
+                .map(|_| f64::from(rng.random_range(0..4 * n as u32)) * 0.01)
+                .collect();
+            x.sort_by(f64::total_cmp);
+            let mut y: Vec<f64> = (0..n)
+                .map(|_| rng.random_range(-1.0..1.0) * 10f64.powi(rng.random_range(-3..4)))
+                .collect();
+            if trial % 5 == 0 {
+                y[n - 1] = f64::NAN;
+            }
+            let k = rng.random_range(2..=n);
+            let start = rng.random_range(0..=n - LANES);
+            // Neighbouring points (as at the ends), and scattered ones (as around missing frames).
+            let mut points: [usize; LANES] = std::array::from_fn(|l| start + l);
+            if trial % 2 == 1 {
+                points = std::array::from_fn(|_| rng.random_range(0..n));
+                points.sort_unstable();
+            }
+            let side = fit_lanes(&x, &y, n, k, &points);
+            for (l, &i) in points.iter().enumerate() {
+                let one = fit_at(&x, &y, n, i, k);
+                assert_eq!(
+                    side[l].to_bits(),
+                    one.to_bits(),
+                    "trial {trial}: n {n}, k {k}, i {i}"
+                );
             }
         }
     }
