@@ -1,7 +1,9 @@
 //! The step map (paper eqs. 1-5), its fixed points (eq. 4) and bifurcation diagram (Fig. 3), from
 //! `benthic_model::map` and `benthic_analysis`.
 
-use crate::convert::{elementwise, impact_name, parse_impact, parse_sweep, sweep_name, value_err};
+use crate::convert::{
+    elementwise, impact_name, number, parse_impact, parse_sweep, sweep_name, value_err,
+};
 use benthic_analysis::continuation::{Branch, ContinuationSettings, SpecialPoint};
 use benthic_analysis::diagram::{self, DiagramSettings};
 use benthic_analysis::fixed_points::{self as fp, FixedPoint, SearchOptions};
@@ -83,7 +85,13 @@ impl PyStepMap {
     /// `StepMap(alpha0, gamma, kappa=0.0, sweep="consistent", impact="magnitude")`.
     #[new]
     #[pyo3(signature = (alpha0, gamma, kappa = 0.0, sweep = "consistent", impact = "magnitude"))]
-    fn new(alpha0: f64, gamma: f64, kappa: f64, sweep: &str, impact: &str) -> PyResult<Self> {
+    fn new(
+        #[pyo3(from_py_with = number)] alpha0: f64,
+        #[pyo3(from_py_with = number)] gamma: f64,
+        #[pyo3(from_py_with = number)] kappa: f64,
+        sweep: &str,
+        impact: &str,
+    ) -> PyResult<Self> {
         let sweep = parse_sweep(sweep).map_err(value_err)?;
         let impact = parse_impact(impact).map_err(value_err)?;
         let inner = StepMap::new(alpha0, gamma, kappa, sweep, impact).map_err(value_err)?;
@@ -120,9 +128,9 @@ impl PyStepMap {
     #[pyo3(signature = (*, alpha0 = None, gamma = None, kappa = None, sweep = None, impact = None))]
     fn replace(
         &self,
-        alpha0: Option<f64>,
-        gamma: Option<f64>,
-        kappa: Option<f64>,
+        #[pyo3(from_py_with = number)] alpha0: Option<f64>,
+        #[pyo3(from_py_with = number)] gamma: Option<f64>,
+        #[pyo3(from_py_with = number)] kappa: Option<f64>,
         sweep: Option<&str>,
         impact: Option<&str>,
     ) -> PyResult<Self> {
@@ -170,7 +178,11 @@ impl PyStepMap {
 
     /// The value and first derivatives of the map at `v`: `value`, `d_speed`, `d_gamma`,
     /// `d_alpha0`, `d_kappa`.
-    fn partials<'py>(&self, py: Python<'py>, v: f64) -> PyResult<Bound<'py, PyDict>> {
+    fn partials<'py>(
+        &self,
+        py: Python<'py>,
+        #[pyo3(from_py_with = number)] v: f64,
+    ) -> PyResult<Bound<'py, PyDict>> {
         post_impact_speed(v).map_err(value_err)?;
         let p = self.inner.partials(v);
         let d = PyDict::new(py);
@@ -187,8 +199,8 @@ impl PyStepMap {
     fn iterate<'py>(
         &self,
         py: Python<'py>,
-        v0: f64,
-        steps: usize,
+        #[pyo3(from_py_with = number)] v0: f64,
+        #[pyo3(from_py_with = number)] steps: usize,
     ) -> PyResult<Bound<'py, PyArray1<f64>>> {
         let s = self.iterate_settings(v0, steps);
         let r = py
@@ -200,7 +212,12 @@ impl PyStepMap {
     /// `steps` steps from `v0` with their energy bookkeeping: a dict of arrays (`index`,
     /// `v_start`, `v_pre`, `v_post`, `delta`, `swept_angle`, `ke_start`, `ke_pre`, `ke_post`,
     /// `impact_loss`, `torque_work`, `drag_loss`, `displacement`, `cost_of_transport`).
-    fn run<'py>(&self, py: Python<'py>, v0: f64, steps: usize) -> PyResult<Bound<'py, PyDict>> {
+    fn run<'py>(
+        &self,
+        py: Python<'py>,
+        #[pyo3(from_py_with = number)] v0: f64,
+        #[pyo3(from_py_with = number)] steps: usize,
+    ) -> PyResult<Bound<'py, PyDict>> {
         let s = self.iterate_settings(v0, steps);
         let r = py
             .detach(|| benthic_tasks::iterate::run(&s))
@@ -213,9 +230,9 @@ impl PyStepMap {
     fn fixed_points<'py>(
         &self,
         py: Python<'py>,
-        v_min: f64,
-        v_max: f64,
-        samples: usize,
+        #[pyo3(from_py_with = number)] v_min: f64,
+        #[pyo3(from_py_with = number)] v_max: f64,
+        #[pyo3(from_py_with = number)] samples: usize,
     ) -> PyResult<Bound<'py, PyList>> {
         let fps = search(&self.inner, v_min, v_max, samples)?;
         let items = fps
@@ -241,7 +258,10 @@ impl PyStepMap {
 /// The zero-cost gaits at `gamma = 0`, `v = 2 alpha0 - n pi` in `(0, v_max]`, as `(n, v)` pairs.
 #[pyfunction]
 #[pyo3(signature = (alpha0, v_max = 10.0))]
-pub fn zero_cost_gaits(alpha0: f64, v_max: f64) -> PyResult<Vec<(i64, f64)>> {
+pub fn zero_cost_gaits(
+    #[pyo3(from_py_with = number)] alpha0: f64,
+    #[pyo3(from_py_with = number)] v_max: f64,
+) -> PyResult<Vec<(i64, f64)>> {
     benthic_model::params::validate_alpha0(alpha0).map_err(value_err)?;
     // One gait per pi of speed: the speed limit of `benthic fixed-points` bounds the list.
     benthic_tasks::check_range("v_max", v_max, 0.0, MAX_SPEED).map_err(crate::result::task_err)?;
@@ -355,21 +375,21 @@ pub fn branch_dict<'py>(py: Python<'py>, index: usize, b: &Branch) -> PyResult<B
 #[allow(clippy::too_many_arguments)]
 pub fn bifurcation_diagram<'py>(
     py: Python<'py>,
-    alpha0: f64,
-    gamma: f64,
-    kappa: f64,
+    #[pyo3(from_py_with = number)] alpha0: f64,
+    #[pyo3(from_py_with = number)] gamma: f64,
+    #[pyo3(from_py_with = number)] kappa: f64,
     sweep: &str,
     impact: &str,
     parameter: &str,
-    p_min: Option<f64>,
-    p_max: Option<f64>,
-    v_min: f64,
-    v_max: f64,
-    max_period: usize,
-    seeds: usize,
-    h_init: f64,
-    h_max: f64,
-    max_points: usize,
+    #[pyo3(from_py_with = number)] p_min: Option<f64>,
+    #[pyo3(from_py_with = number)] p_max: Option<f64>,
+    #[pyo3(from_py_with = number)] v_min: f64,
+    #[pyo3(from_py_with = number)] v_max: f64,
+    #[pyo3(from_py_with = number)] max_period: usize,
+    #[pyo3(from_py_with = number)] seeds: usize,
+    #[pyo3(from_py_with = number)] h_init: f64,
+    #[pyo3(from_py_with = number)] h_max: f64,
+    #[pyo3(from_py_with = number)] max_points: usize,
 ) -> PyResult<Bound<'py, PyDict>> {
     let map = PyStepMap::new(alpha0, gamma, kappa, sweep, impact)?.inner;
     let param = parse_parameter(parameter)?;

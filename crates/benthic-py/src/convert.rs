@@ -5,9 +5,10 @@ use benthic_model::engine::Leg;
 use benthic_model::map::ImpactRule;
 use benthic_model::stance::SweepModel;
 use numpy::{IntoPyArray, PyReadonlyArrayDyn};
-use pyo3::exceptions::PyValueError;
+use pyo3::exceptions::{PyTypeError, PyValueError};
 use pyo3::prelude::*;
-use pyo3::types::PyBool;
+use pyo3::sync::PyOnceLock;
+use pyo3::types::{PyBool, PyFloat, PyInt, PyType};
 
 /// A `ValueError` carrying an error's message.
 pub fn value_err(e: impl std::fmt::Display) -> PyErr {
@@ -65,8 +66,15 @@ pub fn leg_of_number(x: f64) -> Result<Leg, String> {
     }
 }
 
-/// A leg from a Python value: `-1`, `1`, `"left"` or `"right"`.
+/// A leg from a Python value: `-1`, `1`, `"left"` or `"right"` (a bool is refused: `True` was
+/// taken as 1, the right leg).
 pub fn extract_leg(v: &Bound<'_, PyAny>) -> PyResult<Leg> {
+    if is_bool(v) {
+        return Err(value_err(format!(
+            "invalid leg = {}: expected -1, 1, \"left\" or \"right\"",
+            repr(v)
+        )));
+    }
     if let Ok(s) = v.extract::<String>() {
         return match s.as_str() {
             "left" => Ok(Leg::Left),
@@ -104,9 +112,121 @@ pub fn repr(v: &Bound<'_, PyAny>) -> String {
     }
 }
 
+/// Whether `v` is a Python bool or a NumPy bool scalar (`numpy.bool_`). Where a number is
+/// expected these are refused: `True` would be taken as 1 (`bool` is a subclass of `int`, and
+/// `numpy.bool_` has `__float__`), and a flag passed in the wrong place would go unnoticed.
+pub fn is_bool(v: &Bound<'_, PyAny>) -> bool {
+    static NUMPY_BOOL: PyOnceLock<Py<PyType>> = PyOnceLock::new();
+    if v.is_instance_of::<PyBool>() {
+        return true;
+    }
+    // Python floats and ints (NumPy's float64 among them) are not bools: no look-up for them.
+    if v.is_instance_of::<PyFloat>() || v.is_instance_of::<PyInt>() {
+        return false;
+    }
+    NUMPY_BOOL
+        .import(v.py(), "numpy", "bool_")
+        .is_ok_and(|t| v.is_instance(t).unwrap_or(false))
+}
+
+/// The `TypeError` of a bool given where `expected` (`"a number"`, `"an integer"`) is.
+fn bool_err(v: &Bound<'_, PyAny>, expected: &str) -> PyErr {
+    PyTypeError::new_err(format!("expected {expected}, not the bool {}", repr(v)))
+}
+
+/// A real-number argument: what PyO3's `f64` extraction takes (a Python float or int, NumPy
+/// floats and integers, anything with `__float__` or `__index__`), except a Python or NumPy bool,
+/// which raises `TypeError` ("expected a number, not the bool True"; PyO3 adds the note
+/// "while processing 'gamma'" naming the argument).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Real(pub f64);
+
+impl<'a, 'py> FromPyObject<'a, 'py> for Real {
+    type Error = PyErr;
+
+    fn extract(obj: Borrowed<'a, 'py, PyAny>) -> PyResult<Self> {
+        if is_bool(&obj) {
+            return Err(bool_err(&obj, "a number"));
+        }
+        obj.extract::<f64>().map(Real)
+    }
+}
+
+/// The integer types of arguments (counts, seeds, pixel sizes, ports).
+pub trait Integer: for<'a, 'py> FromPyObject<'a, 'py, Error = PyErr> {}
+
+/// An integer argument: what PyO3's extraction of `T` takes (a Python int or an object with
+/// `__index__`, such as a NumPy integer; a float raises `TypeError`, a negative int for an
+/// unsigned `T` `OverflowError`), except a Python or NumPy bool, which raises `TypeError`
+/// ("expected an integer, not the bool True").
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Int<T>(pub T);
+
+impl<'a, 'py, T: Integer> FromPyObject<'a, 'py> for Int<T> {
+    type Error = PyErr;
+
+    fn extract(obj: Borrowed<'a, 'py, PyAny>) -> PyResult<Self> {
+        if is_bool(&obj) {
+            return Err(bool_err(&obj, "an integer"));
+        }
+        obj.extract::<T>().map(Int)
+    }
+}
+
+/// A Rust type of a numeric argument and the argument type it is read as ([`Real`], [`Int`],
+/// and options and pairs of them).
+pub trait Numeric: Sized {
+    type Arg: for<'a, 'py> FromPyObject<'a, 'py, Error = PyErr>;
+    fn from_arg(a: Self::Arg) -> Self;
+}
+
+impl Numeric for f64 {
+    type Arg = Real;
+    fn from_arg(a: Real) -> f64 {
+        a.0
+    }
+}
+
+macro_rules! integers {
+    ($($t:ty),*) => {$(
+        impl Integer for $t {}
+        impl Numeric for $t {
+            type Arg = Int<$t>;
+            fn from_arg(a: Int<$t>) -> $t {
+                a.0
+            }
+        }
+    )*};
+}
+integers!(usize, u64, u32, i64);
+
+impl<T: Numeric> Numeric for Option<T> {
+    type Arg = Option<T::Arg>;
+    fn from_arg(a: Option<T::Arg>) -> Self {
+        a.map(T::from_arg)
+    }
+}
+
+impl<A: Numeric, B: Numeric> Numeric for (A, B) {
+    type Arg = (A::Arg, B::Arg);
+    fn from_arg((a, b): (A::Arg, B::Arg)) -> Self {
+        (A::from_arg(a), B::from_arg(b))
+    }
+}
+
+/// Every numeric parameter of a `#[pyfunction]` / `#[pymethods]` function is declared
+/// `#[pyo3(from_py_with = number)] name: f64` (or `usize`, `Option<f64>`, `(f64, f64)`, ...):
+/// read as [`Real`] / [`Int`], so that a bool raises `TypeError` instead of passing as 1 or 0.
+/// (Declaring the parameters as `Real` would do the same, but PyO3 writes a default into the
+/// Python signature only when it is a literal of the parameter's type: `kappa = 0.0` stays
+/// `kappa=0.0` for an `f64`, while `kappa = Real(0.0)` would show as `kappa=...`.)
+pub fn number<T: Numeric>(v: &Bound<'_, PyAny>) -> PyResult<T> {
+    v.extract::<T::Arg>().map(T::from_arg)
+}
+
 /// A float argument (bools refused: `True` is not a number here).
 pub fn extract_f64(name: &str, v: &Bound<'_, PyAny>, allowed: &str) -> PyResult<f64> {
-    if v.is_instance_of::<PyBool>() {
+    if is_bool(v) {
         return Err(value_err(format!(
             "invalid {name} = {}: expected {allowed}",
             repr(v)
@@ -129,7 +249,7 @@ pub fn finite(name: &str, x: f64) -> PyResult<f64> {
 
 /// Applies `f` to a float (returning a float) or elementwise to an array-like (returning a
 /// float64 array of the same shape). Every value must be finite (`name` names it otherwise: NaN
-/// in, NaN out would hide the mistake) and pass `check`.
+/// in, NaN out would hide the mistake) and pass `check`. A bool is refused ([`scalar_bool`]).
 pub fn elementwise<'py>(
     py: Python<'py>,
     name: &str,
@@ -138,6 +258,7 @@ pub fn elementwise<'py>(
     f: impl Fn(f64) -> f64,
 ) -> PyResult<Bound<'py, PyAny>> {
     let ok = |x: f64| finite(name, x).and_then(|x| check(x).map_err(value_err));
+    scalar_bool(name, v)?;
     // A real number (not a complex one, whose `__float__` would drop its imaginary part).
     if is_real_scalar(py, v)? {
         let x = v
@@ -157,9 +278,20 @@ pub fn elementwise<'py>(
     Ok(arr.mapv(f).into_pyarray(py).into_any())
 }
 
-/// A Python int or float, or a NumPy bool, integer or float scalar.
+/// Refuses a bool given for a float-or-array argument `name` (`StepMap.next(True)` was
+/// `next(1.0)`). Arrays of bools are still read as 0 and 1, as NumPy converts them.
+pub fn scalar_bool(name: &str, v: &Bound<'_, PyAny>) -> PyResult<()> {
+    if is_bool(v) {
+        return Err(value_err(format!(
+            "invalid {name} = {}: expected a number or an array of numbers, not a bool",
+            repr(v)
+        )));
+    }
+    Ok(())
+}
+
+/// A Python int or float, or a NumPy integer or float scalar (bools are refused before).
 fn is_real_scalar(py: Python<'_>, v: &Bound<'_, PyAny>) -> PyResult<bool> {
-    use pyo3::types::{PyFloat, PyInt};
     if v.is_instance_of::<PyFloat>() || v.is_instance_of::<PyInt>() {
         return Ok(true);
     }

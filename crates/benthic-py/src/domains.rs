@@ -1,7 +1,7 @@
 //! The Python counterparts of `benthic robot`, `benthic kinematics`, `benthic train` and
 //! `benthic rollout`, over the same `benthic-tasks` functions (see `tasks.rs` for the pattern).
 
-use crate::convert::{as_f64_array, leg_of_number, value_err};
+use crate::convert::{as_f64_array, leg_of_number, number, value_err};
 use crate::figure::{render, PyFigure};
 use crate::result::{report_err, task_err, PyProgress, PyTaskResult};
 use crate::settings::{json_to_py, kwargs_val, to_py, Val};
@@ -545,7 +545,7 @@ pub fn study(
     out: PathBuf,
     config: Option<PathBuf>,
     shard: Option<String>,
-    threads: Option<usize>,
+    #[pyo3(from_py_with = number)] threads: Option<usize>,
     merge: Option<Vec<PathBuf>>,
     reuse: Option<Vec<PathBuf>>,
     progress: Option<Bound<'_, PyAny>>,

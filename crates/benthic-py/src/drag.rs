@@ -2,7 +2,7 @@
 //! (`benthic_model::drag`), the stance in closed form with drag (`benthic_model::stance`) and the
 //! critical drag where bistability vanishes (`benthic_analysis::critical`).
 
-use crate::convert::{as_f64_array, elementwise, parse_sweep, value_err};
+use crate::convert::{as_f64_array, elementwise, number, parse_sweep, scalar_bool, value_err};
 use benthic_model::drag::DragBody;
 use benthic_model::stance::motion_with_sweep;
 use numpy::{IntoPyArray, PyArrayDyn};
@@ -23,7 +23,13 @@ impl PyDragBody {
     /// `DragBody(rho=1025, cd=0.5, area=4e-4, mass=0.012, leg_length=0.0115)` (SI units).
     #[new]
     #[pyo3(signature = (*, rho = benthic_model::drag::SEAWATER_DENSITY, cd = benthic_model::drag::SPHERE_CD, area = benthic_model::drag::SKATE_FRONTAL_AREA, mass = benthic_model::drag::SKATE_MASS, leg_length = benthic_model::drag::SKATE_LEG_LENGTH))]
-    fn new(rho: f64, cd: f64, area: f64, mass: f64, leg_length: f64) -> PyResult<Self> {
+    fn new(
+        #[pyo3(from_py_with = number)] rho: f64,
+        #[pyo3(from_py_with = number)] cd: f64,
+        #[pyo3(from_py_with = number)] area: f64,
+        #[pyo3(from_py_with = number)] mass: f64,
+        #[pyo3(from_py_with = number)] leg_length: f64,
+    ) -> PyResult<Self> {
         Ok(PyDragBody {
             inner: benthic_tasks::drag::checked_body(rho, cd, area, mass, leg_length)
                 .map_err(crate::result::task_err)?,
@@ -67,7 +73,7 @@ impl PyDragBody {
     }
 
     /// The same body with another drag coefficient.
-    fn with_cd(&self, cd: f64) -> PyResult<Self> {
+    fn with_cd(&self, #[pyo3(from_py_with = number)] cd: f64) -> PyResult<Self> {
         let b = self.inner;
         Self::new(b.fluid_density, cd, b.frontal_area, b.mass, b.leg_length)
     }
@@ -122,9 +128,9 @@ impl PyDragBody {
 #[pyo3(signature = (w0, gamma, kappa, tau, sweep = "consistent"))]
 pub fn stance_motion<'py>(
     py: Python<'py>,
-    w0: f64,
-    gamma: f64,
-    kappa: f64,
+    #[pyo3(from_py_with = number)] w0: f64,
+    #[pyo3(from_py_with = number)] gamma: f64,
+    #[pyo3(from_py_with = number)] kappa: f64,
     tau: &Bound<'py, PyAny>,
     sweep: &str,
 ) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyAny>)> {
@@ -133,6 +139,7 @@ pub fn stance_motion<'py>(
     benthic_model::params::validate_kappa(kappa).map_err(value_err)?;
     let sweep = parse_sweep(sweep).map_err(value_err)?;
     let check_tau = |t: f64| benthic_model::params::validate_tau(t).map_err(value_err);
+    scalar_bool("tau", tau)?;
     if let Ok(t) = tau.extract::<f64>() {
         let m = motion_with_sweep(w0, gamma, kappa, check_tau(t)?, sweep);
         return Ok((
@@ -152,7 +159,10 @@ pub fn stance_motion<'py>(
 
 /// Terminal speed `sqrt(gamma / kappa)` (infinite without drag).
 #[pyfunction]
-pub fn terminal_speed(gamma: f64, kappa: f64) -> PyResult<f64> {
+pub fn terminal_speed(
+    #[pyo3(from_py_with = number)] gamma: f64,
+    #[pyo3(from_py_with = number)] kappa: f64,
+) -> PyResult<f64> {
     benthic_model::params::validate_gamma(gamma).map_err(value_err)?;
     benthic_model::params::validate_kappa(kappa).map_err(value_err)?;
     Ok(benthic_model::stance::terminal_speed(gamma, kappa))
@@ -166,7 +176,7 @@ pub fn terminal_speed(gamma: f64, kappa: f64) -> PyResult<f64> {
 #[pyo3(signature = (alpha0 = 2.25, *, sweep = "consistent", body = None))]
 pub fn critical_drag<'py>(
     py: Python<'py>,
-    alpha0: f64,
+    #[pyo3(from_py_with = number)] alpha0: f64,
     sweep: &str,
     body: Option<PyRef<'_, PyDragBody>>,
 ) -> PyResult<Bound<'py, PyDict>> {

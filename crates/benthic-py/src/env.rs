@@ -1,14 +1,18 @@
 //! The learning environment (`benthic_rl::env`, paper Methods "Reinforcement learning framework",
 //! docs/model.md section 5) and a vector of them stepped in one call.
 
-use crate::convert::{extract_f64, extract_leg, repr, value_err};
-use crate::walker::{footfalls, frame, sample, samples_dict, stance_dict, stances_dict};
+use crate::convert::{extract_f64, extract_leg, is_bool, number, repr, value_err};
+use crate::shared::Shared;
+use crate::walker::{
+    check_size, footfalls, frame_array, frame_pixels, sample, samples_dict, stance_dict,
+    stances_dict,
+};
 use benthic_model::engine::StepCommand;
 use benthic_rl::env::{scale_observation, Env, EnvConfig, Range, Scaling, StepResult};
 use numpy::ndarray::{Array1, Array2};
 use numpy::{IntoPyArray, PyArray1, PyArray2, PyArray3};
 use pyo3::prelude::*;
-use pyo3::types::{PyBool, PyDict, PyList, PyTuple};
+use pyo3::types::{PyDict, PyList, PyTuple};
 
 /// Every setting of the environment: those of `EnvConfig` by their field names (the keys of the
 /// `[env]` TOML section), and `obs_scale`, the agent's observation scale (`[agent]`, same default).
@@ -107,7 +111,7 @@ fn parse_obs_scale(v: &Bound<'_, PyAny>) -> PyResult<[f64; 4]> {
     }
     let mut out = [0.0; 4];
     for (o, x) in out.iter_mut().zip(&items) {
-        if x.is_instance_of::<PyBool>() {
+        if is_bool(x) {
             return Err(bad());
         }
         *o = x.extract::<f64>().map_err(|_| bad())?;
@@ -143,7 +147,7 @@ pub fn config_from_kwargs(kwargs: Option<&Bound<'_, PyDict>>) -> PyResult<(EnvCo
                         repr(&v)
                     ))
                 };
-                if v.is_instance_of::<PyBool>() {
+                if is_bool(&v) {
                     return Err(bad());
                 }
                 let n: i64 = v.extract().map_err(|_| bad())?;
@@ -247,10 +251,13 @@ type StepTuple<'py> = (
 /// `-w_v |vy - vT| + w_d dy (1 - T/Tmax)`. Keyword arguments are the `EnvConfig` settings and
 /// `obs_scale`: the observation is `(x, y, vx, vy) * obs_scale`, by default `[1, 0, 1, 1]` (the
 /// forward position hidden, as the Rust agent sees it); `info["state"]` is the unscaled state.
-#[pyclass(name = "Env", module = "benthic._benthic")]
+// Python threads may share an environment: calls on it run one at a time (`crate::shared`).
+#[pyclass(name = "Env", module = "benthic._benthic", frozen)]
 pub struct PyEnv {
-    pub inner: Env,
-    pub obs_scale: [f64; 4],
+    env: Shared<Env>,
+    /// The environment's settings (fixed when it is made), read without waiting for `env`.
+    config: EnvConfig,
+    obs_scale: [f64; 4],
 }
 
 #[pymethods]
@@ -263,7 +270,8 @@ impl PyEnv {
     fn new(kwargs: Option<&Bound<'_, PyDict>>) -> PyResult<Self> {
         let (c, obs_scale) = config_from_kwargs(kwargs)?;
         Ok(PyEnv {
-            inner: Env::new(c).map_err(value_err)?,
+            env: Shared::new("Env", Env::new(c.clone()).map_err(value_err)?),
+            config: c,
             obs_scale,
         })
     }
@@ -271,38 +279,41 @@ impl PyEnv {
     /// Every setting as a dict.
     #[getter]
     fn config<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
-        config_dict(py, &self.inner.config, &self.obs_scale)
+        config_dict(py, &self.config, &self.obs_scale)
     }
 
     /// Puts the body at the origin at rest; returns the observation. The dynamics are
     /// deterministic: `seed` is accepted for the Gymnasium interface.
     #[pyo3(signature = (seed = None))]
-    fn reset<'py>(&mut self, py: Python<'py>, seed: Option<u64>) -> Bound<'py, PyArray1<f64>> {
-        let o = self.inner.reset(seed);
-        obs_array(py, scale_observation(&o, &self.obs_scale))
+    fn reset<'py>(
+        &self,
+        py: Python<'py>,
+        #[pyo3(from_py_with = number)] seed: Option<u64>,
+    ) -> PyResult<Bound<'py, PyArray1<f64>>> {
+        let o = self.env.with(py, |e| Ok(e.reset(seed)))?;
+        Ok(obs_array(py, scale_observation(&o, &self.obs_scale)))
     }
 
     /// One stance from an action in `[-1, 1]^4` (clipped): `(obs, reward, terminated, truncated,
     /// info)`.
-    fn step<'py>(
-        &mut self,
-        py: Python<'py>,
-        action: &Bound<'py, PyAny>,
-    ) -> PyResult<StepTuple<'py>> {
+    fn step<'py>(&self, py: Python<'py>, action: &Bound<'py, PyAny>) -> PyResult<StepTuple<'py>> {
         let a = action_of(py, action)?;
-        let r = self.inner.step(&a).map_err(value_err)?;
-        self.result(py, &r)
+        let (r, steps) = self.env.with(py, |e| {
+            let r = e.step(&a).map_err(value_err)?;
+            Ok((r, e.steps()))
+        })?;
+        self.result(py, &r, steps)
     }
 
     /// One stance from a physical command (as in `benthic rollout --actions`): torque `T`,
     /// frequency `omega`, placement `alpha0` (rad) within the configured ranges, leg -1 / 1 or
     /// "left" / "right".
     fn step_command<'py>(
-        &mut self,
+        &self,
         py: Python<'py>,
-        torque: f64,
-        omega: f64,
-        alpha0: f64,
+        #[pyo3(from_py_with = number)] torque: f64,
+        #[pyo3(from_py_with = number)] omega: f64,
+        #[pyo3(from_py_with = number)] alpha0: f64,
         leg: &Bound<'py, PyAny>,
     ) -> PyResult<StepTuple<'py>> {
         let c = StepCommand {
@@ -311,13 +322,16 @@ impl PyEnv {
             frequency: omega,
             alpha0,
         };
-        let r = self.inner.step_command(&c).map_err(value_err)?;
-        self.result(py, &r)
+        let (r, steps) = self.env.with(py, |e| {
+            let r = e.step_command(&c).map_err(value_err)?;
+            Ok((r, e.steps()))
+        })?;
+        self.result(py, &r, steps)
     }
 
     /// The physical command `(torque, omega, alpha0, leg)` of an action in `[-1, 1]^4`.
     fn command(&self, py: Python<'_>, action: &Bound<'_, PyAny>) -> PyResult<(f64, f64, f64, i64)> {
-        let c = self.inner.config.command(&finite_action_of(py, action)?);
+        let c = self.config.command(&finite_action_of(py, action)?);
         Ok((c.torque, c.frequency, c.alpha0, c.leg.sign() as i64))
     }
 
@@ -325,9 +339,9 @@ impl PyEnv {
     fn action<'py>(
         &self,
         py: Python<'py>,
-        torque: f64,
-        omega: f64,
-        alpha0: f64,
+        #[pyo3(from_py_with = number)] torque: f64,
+        #[pyo3(from_py_with = number)] omega: f64,
+        #[pyo3(from_py_with = number)] alpha0: f64,
         leg: &Bound<'py, PyAny>,
     ) -> PyResult<Bound<'py, PyArray1<f64>>> {
         let c = StepCommand {
@@ -336,55 +350,60 @@ impl PyEnv {
             frequency: omega,
             alpha0,
         };
-        self.inner.config.check_command(&c).map_err(value_err)?;
-        Ok(obs_array(py, self.inner.config.action(&c)))
+        self.config.check_command(&c).map_err(value_err)?;
+        Ok(obs_array(py, self.config.action(&c)))
     }
 
     /// The current observation (scaled by `obs_scale`).
     #[getter]
-    fn observation<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
-        obs_array(
-            py,
-            scale_observation(&self.inner.observation(), &self.obs_scale),
-        )
+    fn observation<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray1<f64>>> {
+        let o = self.env.with(py, |e| Ok(e.observation()))?;
+        Ok(obs_array(py, scale_observation(&o, &self.obs_scale)))
     }
 
     /// The current unscaled state `(x, y, vx, vy)`.
     #[getter]
-    fn state<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
-        obs_array(py, self.inner.observation())
+    fn state<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray1<f64>>> {
+        let o = self.env.with(py, |e| Ok(e.observation()))?;
+        Ok(obs_array(py, o))
     }
 
     /// Stances taken in this episode.
     #[getter]
-    fn steps(&self) -> usize {
-        self.inner.steps()
+    fn steps(&self, py: Python<'_>) -> PyResult<usize> {
+        self.env.with(py, |e| Ok(e.steps()))
     }
 
     /// The episode's stances as a dict of arrays.
     fn stances<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
-        stances_dict(py, &self.inner.walker.stances)
+        self.env.with(py, |e| stances_dict(py, &e.walker.stances))
     }
 
     /// The feet of the episode's stances, `(n, 2)`.
-    fn footfalls<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
-        footfalls(py, &self.inner.walker.stances)
+    fn footfalls<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        self.env.with(py, |e| Ok(footfalls(py, &e.walker.stances)))
     }
 
     /// The episode's motion sampled at `per_stance` points per stance (see `Walker.sample`).
     #[pyo3(signature = (per_stance = 20))]
-    fn sample<'py>(&self, py: Python<'py>, per_stance: usize) -> PyResult<Bound<'py, PyDict>> {
-        samples_dict(py, &sample(&self.inner.walker, per_stance)?)
+    fn sample<'py>(
+        &self,
+        py: Python<'py>,
+        #[pyo3(from_py_with = number)] per_stance: usize,
+    ) -> PyResult<Bound<'py, PyDict>> {
+        self.env
+            .with(py, |e| samples_dict(py, &sample(&e.walker, per_stance)?))
     }
 
     /// The last stance as a dict (`None` right after reset).
     fn last_stance<'py>(&self, py: Python<'py>) -> PyResult<Option<Bound<'py, PyDict>>> {
-        self.inner
-            .walker
-            .stances
-            .last()
-            .map(|s| stance_dict(py, s))
-            .transpose()
+        self.env.with(py, |e| {
+            e.walker
+                .stances
+                .last()
+                .map(|s| stance_dict(py, s))
+                .transpose()
+        })
     }
 
     /// The episode drawn as an `(height, width, 3)` uint8 array: the lateral bounds, footfalls
@@ -393,27 +412,32 @@ impl PyEnv {
     fn render<'py>(
         &self,
         py: Python<'py>,
-        width: u32,
-        height: u32,
+        #[pyo3(from_py_with = number)] width: u32,
+        #[pyo3(from_py_with = number)] height: u32,
     ) -> PyResult<Bound<'py, PyArray3<u8>>> {
-        frame(
-            py,
-            &self.inner.walker,
-            Some(self.inner.config.lateral_bound),
-            width,
-            height,
-        )
+        check_size(width, height)?;
+        let bound = self.config.lateral_bound;
+        let rgb = self
+            .env
+            .detached(py, |e| frame_pixels(&e.walker, Some(bound), width, height))??;
+        frame_array(py, rgb, width, height)
     }
 }
 
 impl PyEnv {
-    fn result<'py>(&self, py: Python<'py>, r: &StepResult) -> PyResult<StepTuple<'py>> {
+    /// A step's tuple; `steps`: the stances of the episode after it.
+    fn result<'py>(
+        &self,
+        py: Python<'py>,
+        r: &StepResult,
+        steps: usize,
+    ) -> PyResult<StepTuple<'py>> {
         Ok((
             obs_array(py, scale_observation(&r.obs, &self.obs_scale)),
             r.reward,
             r.terminated,
             r.truncated,
-            info_dict(py, r, self.inner.steps())?,
+            info_dict(py, r, steps)?,
         ))
     }
 }
@@ -429,11 +453,20 @@ type VecStep<'py> = (
 /// `num_envs` environments with the same settings, stepped in one call (Gymnasium's
 /// "next-step" autoreset: the step after an episode ends resets that environment and returns
 /// its first observation with reward 0).
-#[pyclass(name = "VecEnv", module = "benthic._benthic")]
+// Python threads may share a vector: calls on it run one at a time (`crate::shared`).
+#[pyclass(name = "VecEnv", module = "benthic._benthic", frozen)]
 pub struct PyVecEnv {
+    state: Shared<VecState>,
+    /// The number of environments and their settings (fixed when it is made).
+    num_envs: usize,
+    config: EnvConfig,
+    obs_scale: [f64; 4],
+}
+
+/// The environments of a [`PyVecEnv`] and which of them the next step resets.
+struct VecState {
     envs: Vec<Env>,
     needs_reset: Vec<bool>,
-    obs_scale: [f64; 4],
 }
 
 fn obs_matrix<'py>(
@@ -456,17 +489,25 @@ impl PyVecEnv {
     /// `VecEnv(num_envs, **settings)` (the settings of `Env`).
     #[new]
     #[pyo3(signature = (num_envs, **kwargs))]
-    fn new(num_envs: usize, kwargs: Option<&Bound<'_, PyDict>>) -> PyResult<Self> {
+    fn new(
+        #[pyo3(from_py_with = number)] num_envs: usize,
+        kwargs: Option<&Bound<'_, PyDict>>,
+    ) -> PyResult<Self> {
         if !(1..=MAX_ENVS).contains(&num_envs) {
             return Err(value_err(format!(
                 "invalid num_envs = {num_envs}: expected 1 to {MAX_ENVS}"
             )));
         }
         let (c, obs_scale) = config_from_kwargs(kwargs)?;
-        let env = Env::new(c).map_err(value_err)?;
-        Ok(PyVecEnv {
+        let env = Env::new(c.clone()).map_err(value_err)?;
+        let state = VecState {
             envs: vec![env; num_envs],
             needs_reset: vec![false; num_envs],
+        };
+        Ok(PyVecEnv {
+            state: Shared::new("VecEnv", state),
+            num_envs,
+            config: c,
             obs_scale,
         })
     }
@@ -474,39 +515,42 @@ impl PyVecEnv {
     /// Number of environments.
     #[getter]
     fn num_envs(&self) -> usize {
-        self.envs.len()
+        self.num_envs
     }
 
     /// Every setting as a dict.
     #[getter]
     fn config<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
-        config_dict(py, &self.envs[0].config, &self.obs_scale)
+        config_dict(py, &self.config, &self.obs_scale)
     }
 
     /// Resets every environment; returns the `(num_envs, 4)` observations.
     #[pyo3(signature = (seed = None))]
-    fn reset<'py>(&mut self, py: Python<'py>, seed: Option<u64>) -> Bound<'py, PyArray2<f64>> {
-        let obs: Vec<[f64; 4]> = self
-            .envs
-            .iter_mut()
-            .enumerate()
-            .map(|(i, e)| e.reset(seed.map(|s| s.wrapping_add(i as u64))))
-            .collect();
-        self.needs_reset.iter_mut().for_each(|r| *r = false);
-        obs_matrix(py, &obs, &self.obs_scale)
+    fn reset<'py>(
+        &self,
+        py: Python<'py>,
+        #[pyo3(from_py_with = number)] seed: Option<u64>,
+    ) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        let obs = self.state.with(py, |v| {
+            let obs: Vec<[f64; 4]> = v
+                .envs
+                .iter_mut()
+                .enumerate()
+                .map(|(i, e)| e.reset(seed.map(|s| s.wrapping_add(i as u64))))
+                .collect();
+            v.needs_reset.iter_mut().for_each(|r| *r = false);
+            Ok(obs)
+        })?;
+        Ok(obs_matrix(py, &obs, &self.obs_scale))
     }
 
     /// Steps every environment with a row of `actions` (`(num_envs, 4)` in `[-1, 1]`): returns
     /// `(obs, rewards, terminated, truncated, reset)` arrays; `reset[i]` marks an environment that
     /// was reset by this call instead of stepped.
-    fn step<'py>(
-        &mut self,
-        py: Python<'py>,
-        actions: &Bound<'py, PyAny>,
-    ) -> PyResult<VecStep<'py>> {
+    fn step<'py>(&self, py: Python<'py>, actions: &Bound<'py, PyAny>) -> PyResult<VecStep<'py>> {
         let a = crate::convert::as_f64_array(py, actions)?;
         let a = a.as_array();
-        let n = self.envs.len();
+        let n = self.num_envs;
         if a.shape() != [n, 4] {
             let shape: Vec<String> = a.shape().iter().map(usize::to_string).collect();
             return Err(value_err(format!(
@@ -526,8 +570,8 @@ impl PyVecEnv {
                 acts[i]
             )));
         }
-        let (envs, needs) = (&mut self.envs, &mut self.needs_reset);
-        let out = py.detach(|| {
+        let out = self.state.detached(py, |v| {
+            let (envs, needs) = (&mut v.envs, &mut v.needs_reset);
             let mut obs = vec![[0.0; 4]; n];
             let mut rew = vec![0.0; n];
             let mut term = vec![false; n];
@@ -548,7 +592,7 @@ impl PyVecEnv {
                 needs[i] = r.terminated || r.truncated;
             }
             Ok::<_, benthic_rl::RlError>((obs, rew, term, trunc, reset))
-        });
+        })?;
         let (obs, rew, term, trunc, reset) = out.map_err(value_err)?;
         Ok((
             obs_matrix(py, &obs, &self.obs_scale),
@@ -564,27 +608,35 @@ impl PyVecEnv {
     fn render<'py>(
         &self,
         py: Python<'py>,
-        width: u32,
-        height: u32,
+        #[pyo3(from_py_with = number)] width: u32,
+        #[pyo3(from_py_with = number)] height: u32,
     ) -> PyResult<Vec<Bound<'py, PyArray3<u8>>>> {
-        let bytes = (self.envs.len() as u64) * u64::from(width) * u64::from(height) * 3;
+        let bytes = (self.num_envs as u64) * u64::from(width) * u64::from(height) * 3;
         if bytes > MAX_RENDER_BYTES {
             return Err(value_err(format!(
                 "invalid render of {} environments at {width} x {height}: {} MB of frames, at most {} MB (render fewer or smaller frames)",
-                self.envs.len(),
+                self.num_envs,
                 bytes / 1_000_000,
                 MAX_RENDER_BYTES / 1_000_000
             )));
         }
-        self.envs
-            .iter()
-            .map(|e| frame(py, &e.walker, Some(e.config.lateral_bound), width, height))
+        check_size(width, height)?;
+        let bound = self.config.lateral_bound;
+        let frames = self.state.detached(py, |v| {
+            v.envs
+                .iter()
+                .map(|e| frame_pixels(&e.walker, Some(bound), width, height))
+                .collect::<PyResult<Vec<_>>>()
+        })??;
+        frames
+            .into_iter()
+            .map(|rgb| frame_array(py, rgb, width, height))
             .collect()
     }
 
     /// The physical command of an action (see `Env.command`).
     fn command(&self, py: Python<'_>, action: &Bound<'_, PyAny>) -> PyResult<(f64, f64, f64, i64)> {
-        let c = self.envs[0].config.command(&finite_action_of(py, action)?);
+        let c = self.config.command(&finite_action_of(py, action)?);
         Ok((c.torque, c.frequency, c.alpha0, c.leg.sign() as i64))
     }
 }

@@ -2,6 +2,7 @@
 //! (`benthic_tasks::explore`) from a background thread and returns an `Explorer` that shows the
 //! page inline in Jupyter and stops when asked, when its `with` block ends, or when it is dropped.
 
+use crate::convert::number;
 use crate::result::task_err;
 use crate::settings::Val;
 use benthic_tasks::explore::Explorer;
@@ -110,7 +111,7 @@ impl Drop for PyExplorer {
 #[pyo3(signature = (*, port = 0, **settings))]
 pub fn explore(
     py: Python<'_>,
-    port: i64,
+    #[pyo3(from_py_with = number)] port: i64,
     settings: Option<&Bound<'_, PyDict>>,
 ) -> PyResult<PyExplorer> {
     let s: ExploreSettings =

@@ -2,7 +2,7 @@
 //! to an SVG string, PNG bytes, an RGB array or a file. No drawing code here: every figure is a
 //! recipe of `benthic-figures` over a task's result type.
 
-use crate::convert::value_err;
+use crate::convert::{number, value_err};
 use benthic_figures::{Figure, FigureError, Sized};
 use numpy::{IntoPyArray, PyArray3};
 use pyo3::prelude::*;
@@ -120,7 +120,11 @@ impl PyFigure {
     }
 
     /// The same figure at another size (pixels).
-    fn resized(&self, width: u32, height: u32) -> PyResult<Self> {
+    fn resized(
+        &self,
+        #[pyo3(from_py_with = number)] width: u32,
+        #[pyo3(from_py_with = number)] height: u32,
+    ) -> PyResult<Self> {
         Ok(PyFigure {
             size: check_size(width, height)?,
             ..self.clone()

@@ -17,6 +17,7 @@ mod figure;
 mod kinematics;
 mod result;
 mod settings;
+mod shared;
 mod tasks;
 mod walker;
 

@@ -4,6 +4,7 @@
 //! whose figures are `benthic-figures`' recipes. Nothing here computes, validates or draws.
 
 use crate::analysis::{branch_dict, fixed_point_dict, special_dict};
+use crate::convert::number;
 use crate::figure::{render, PyFigure};
 use crate::result::{task_err, PyProgress, PyTaskResult};
 use crate::settings::{kwargs_val, to_py, Val};
@@ -76,9 +77,9 @@ pub fn settings_with<T: serde::de::DeserializeOwned + serde::Serialize + Default
 #[pyo3(signature = (alpha0 = None, gamma = None, *, samples = 4000, **settings))]
 pub fn fixed_points<'py>(
     py: Python<'py>,
-    alpha0: Option<f64>,
-    gamma: Option<f64>,
-    samples: usize,
+    #[pyo3(from_py_with = number)] alpha0: Option<f64>,
+    #[pyo3(from_py_with = number)] gamma: Option<f64>,
+    #[pyo3(from_py_with = number)] samples: usize,
     settings: Option<&Bound<'py, PyDict>>,
 ) -> PyResult<Bound<'py, PyList>> {
     let mut given = Vec::new();
@@ -213,10 +214,7 @@ pub fn simulate(py: Python<'_>, settings: Option<&Bound<'_, PyDict>>) -> PyResul
     data.set_item("stances", stances_dict(py, &sim.walker.stances)?)?;
     data.set_item(
         "walker",
-        PyWalker {
-            inner: sim.walker.clone(),
-        }
-        .into_pyobject(py)?,
+        PyWalker::of(sim.walker.clone()).into_pyobject(py)?,
     )?;
     let (a, b, c, e, sv) = (
         sim.clone(),

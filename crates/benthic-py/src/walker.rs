@@ -2,8 +2,9 @@
 //! stepped by commands, its stances and its sampled trajectory as NumPy arrays.
 
 use crate::convert::{
-    as_f64_array, extract_leg, finite, leg_of_number, parse_sweep, sweep_name, value_err,
+    as_f64_array, extract_leg, finite, leg_of_number, number, parse_sweep, sweep_name, value_err,
 };
+use crate::shared::Shared;
 use benthic_figures::walker::{WalkerFrame, WalkerScene};
 use benthic_model::engine::{
     alternating_commands, state_entering_gait, Body, BodyState, Leg, MotionSample, Stance,
@@ -158,22 +159,30 @@ pub fn check_size(width: u32, height: u32) -> PyResult<()> {
     Ok(())
 }
 
-/// An RGB frame as an `(height, width, 3)` uint8 array: the walker scene of `benthic-figures`
-/// (the one renderer of the figures, `walk.gif` and `render()`), following the body.
-pub fn frame<'py>(
-    py: Python<'py>,
+/// The RGB pixels of a frame, row by row: the walker scene of `benthic-figures` (the one
+/// renderer of the figures, `walk.gif` and `render()`), following the body. Pure Rust, run
+/// without the GIL; [`frame_array`] makes the array.
+pub fn frame_pixels(
     walker: &Walker,
     lateral_bound: Option<f64>,
     width: u32,
     height: u32,
-) -> PyResult<Bound<'py, PyArray3<u8>>> {
+) -> PyResult<Vec<u8>> {
     check_size(width, height)?;
     let scene = WalkerScene::of_walker(walker, lateral_bound);
     let title = format!("stance {}", walker.stances.len());
     let fig = WalkerFrame::following(scene, title, (width, height));
-    let (rgb, _) = py
-        .detach(|| benthic_figures::to_rgb(&fig))
-        .map_err(value_err)?;
+    let (rgb, _) = benthic_figures::to_rgb(&fig).map_err(value_err)?;
+    Ok(rgb)
+}
+
+/// A frame's pixels ([`frame_pixels`]) as an `(height, width, 3)` uint8 array.
+pub fn frame_array(
+    py: Python<'_>,
+    rgb: Vec<u8>,
+    width: u32,
+    height: u32,
+) -> PyResult<Bound<'_, PyArray3<u8>>> {
     let a = numpy::ndarray::Array3::from_shape_vec((height as usize, width as usize, 3), rgb)
         .map_err(value_err)?;
     Ok(a.into_pyarray(py))
@@ -183,10 +192,18 @@ pub fn frame<'py>(
 /// legs, stepped one stance per command (inelastic impact at touchdown, then the torque for
 /// `1/frequency`, drag included). Units are those of `mass`, `leg_length` and time; with
 /// `mass = leg_length = 1` and `frequency = 1` everything is nondimensional.
-#[pyclass(name = "Walker", module = "benthic._benthic")]
-#[derive(Clone)]
+// Python threads may share a walker: calls on it run one at a time (`crate::shared`).
+#[pyclass(name = "Walker", module = "benthic._benthic", frozen)]
 pub struct PyWalker {
-    pub inner: Walker,
+    walker: Shared<Walker>,
+}
+
+impl PyWalker {
+    pub fn of(walker: Walker) -> Self {
+        PyWalker {
+            walker: Shared::new("Walker", walker),
+        }
+    }
 }
 
 fn pair(name: &str, v: (f64, f64)) -> PyResult<Vec2> {
@@ -214,15 +231,15 @@ impl PyWalker {
     #[pyo3(signature = (*, mass = 1.0, inertia = 1.0, leg_length = 1.0, kappa = 0.0, sweep = "consistent", position = (0.0, 0.0), velocity = (0.0, 0.0), heading = 0.0, heading_rate = 0.0))]
     #[allow(clippy::too_many_arguments)]
     fn new(
-        mass: f64,
-        inertia: f64,
-        leg_length: f64,
-        kappa: f64,
+        #[pyo3(from_py_with = number)] mass: f64,
+        #[pyo3(from_py_with = number)] inertia: f64,
+        #[pyo3(from_py_with = number)] leg_length: f64,
+        #[pyo3(from_py_with = number)] kappa: f64,
         sweep: &str,
-        position: (f64, f64),
-        velocity: (f64, f64),
-        heading: f64,
-        heading_rate: f64,
+        #[pyo3(from_py_with = number)] position: (f64, f64),
+        #[pyo3(from_py_with = number)] velocity: (f64, f64),
+        #[pyo3(from_py_with = number)] heading: f64,
+        #[pyo3(from_py_with = number)] heading_rate: f64,
     ) -> PyResult<Self> {
         let mut body = Body::new(mass, inertia, leg_length, kappa).map_err(value_err)?;
         body.sweep = parse_sweep(sweep).map_err(value_err)?;
@@ -234,9 +251,7 @@ impl PyWalker {
             heading_rate: finite("heading_rate", heading_rate)?,
         };
         state.validate().map_err(value_err)?;
-        Ok(PyWalker {
-            inner: Walker::new(body, state),
-        })
+        Ok(PyWalker::of(Walker::new(body, state)))
     }
 
     /// The open-loop bipedal gait of the paper: `steps` stances alternating legs from `first`
@@ -247,17 +262,17 @@ impl PyWalker {
     #[pyo3(signature = (alpha0, torque, steps, *, frequency = 1.0, speed = 0.0, first = None, decoupled = true, mass = 1.0, inertia = 1.0, leg_length = 1.0, kappa = 0.0, sweep = "consistent"))]
     #[allow(clippy::too_many_arguments)]
     fn alternating(
-        alpha0: f64,
-        torque: f64,
-        steps: usize,
-        frequency: f64,
-        speed: f64,
+        #[pyo3(from_py_with = number)] alpha0: f64,
+        #[pyo3(from_py_with = number)] torque: f64,
+        #[pyo3(from_py_with = number)] steps: usize,
+        #[pyo3(from_py_with = number)] frequency: f64,
+        #[pyo3(from_py_with = number)] speed: f64,
         first: Option<&Bound<'_, PyAny>>,
         decoupled: bool,
-        mass: f64,
-        inertia: f64,
-        leg_length: f64,
-        kappa: f64,
+        #[pyo3(from_py_with = number)] mass: f64,
+        #[pyo3(from_py_with = number)] inertia: f64,
+        #[pyo3(from_py_with = number)] leg_length: f64,
+        #[pyo3(from_py_with = number)] kappa: f64,
         sweep: &str,
     ) -> PyResult<Self> {
         if steps > MAX_STEPS {
@@ -277,22 +292,22 @@ impl PyWalker {
         let state = state_entering_gait(&body, &c0, speed * frequency * leg_length, decoupled);
         let mut w = Walker::new(body, state);
         w.run(&cmds).map_err(value_err)?;
-        Ok(PyWalker { inner: w })
+        Ok(PyWalker::of(w))
     }
 
     /// Takes one stance; returns it as a dict (`leg`, `torque`, `frequency`, `alpha0`, `foot`,
     /// `start`, `end`, `w_start`, `w_end`, `swept_angle`, `impact_loss`, `torque_work`,
     /// `drag_loss`). `leg` is -1 / 1 or "left" / "right".
     fn step<'py>(
-        &mut self,
+        &self,
         py: Python<'py>,
-        torque: f64,
-        frequency: f64,
-        alpha0: f64,
+        #[pyo3(from_py_with = number)] torque: f64,
+        #[pyo3(from_py_with = number)] frequency: f64,
+        #[pyo3(from_py_with = number)] alpha0: f64,
         leg: &Bound<'py, PyAny>,
     ) -> PyResult<Bound<'py, PyDict>> {
         let c = command(torque, frequency, alpha0, extract_leg(leg)?)?;
-        let s = self.inner.step(&c).map_err(value_err)?;
+        let s = self.walker.with(py, |w| w.step(&c).map_err(value_err))?;
         stance_dict(py, &s)
     }
 
@@ -300,7 +315,7 @@ impl PyWalker {
     /// leg` (the columns of `benthic rollout --actions`; leg -1 left, 1 right). All rows are
     /// checked before any is taken, and if a stance fails the walker is left as it was; at most
     /// 100 000 stances a walker in all.
-    fn run(&mut self, py: Python<'_>, commands: &Bound<'_, PyAny>) -> PyResult<()> {
+    fn run(&self, py: Python<'_>, commands: &Bound<'_, PyAny>) -> PyResult<()> {
         let a = as_f64_array(py, commands)?;
         let a = a.as_array();
         if a.ndim() != 2 || a.shape()[1] != 4 {
@@ -309,50 +324,63 @@ impl PyWalker {
                 a.shape()
             )));
         }
-        benthic_tasks::simulate::check_stances(self.inner.stances.len(), a.shape()[0])
-            .map_err(crate::result::task_err)?;
-        let cmds = a
-            .outer_iter()
-            .map(|r| command(r[0], r[1], r[2], leg_of_number(r[3]).map_err(value_err)?))
-            .collect::<PyResult<Vec<_>>>()?;
-        let w = &mut self.inner;
-        py.detach(|| w.run(&cmds)).map_err(value_err)
+        let n = a.shape()[0];
+        let check = |stances: usize| {
+            benthic_tasks::simulate::check_stances(stances, n).map_err(crate::result::task_err)
+        };
+        // Too many rows are refused before they are copied, and checked again where no other
+        // thread's call can add stances meanwhile.
+        check(self.walker.with(py, |w| Ok(w.stances.len()))?)?;
+        let rows: Vec<[f64; 4]> = a.outer_iter().map(|r| [r[0], r[1], r[2], r[3]]).collect();
+        self.walker.detached(py, |w| {
+            check(w.stances.len())?;
+            let cmds = rows
+                .iter()
+                .map(|r| command(r[0], r[1], r[2], leg_of_number(r[3]).map_err(value_err)?))
+                .collect::<PyResult<Vec<_>>>()?;
+            w.run(&cmds).map_err(value_err)
+        })?
     }
 
     /// The motion sampled at `per_stance` points per stance plus the final state: a dict of
     /// arrays `time, x, y, vx, vy, heading, stance_leg, alpha_left, alpha_right, foot_x, foot_y,
     /// kinetic_energy, rotational_energy, torque_work`.
     #[pyo3(signature = (per_stance = 20))]
-    fn sample<'py>(&self, py: Python<'py>, per_stance: usize) -> PyResult<Bound<'py, PyDict>> {
-        let s = sample(&self.inner, per_stance)?;
-        samples_dict(py, &s)
+    fn sample<'py>(
+        &self,
+        py: Python<'py>,
+        #[pyo3(from_py_with = number)] per_stance: usize,
+    ) -> PyResult<Bound<'py, PyDict>> {
+        self.walker
+            .with(py, |w| samples_dict(py, &sample(w, per_stance)?))
     }
 
     /// Every stance so far as a dict of arrays.
     fn stances<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
-        stances_dict(py, &self.inner.stances)
+        self.walker.with(py, |w| stances_dict(py, &w.stances))
     }
 
     /// The feet of the stances, `(n, 2)`.
-    fn footfalls<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
-        footfalls(py, &self.inner.stances)
+    fn footfalls<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        self.walker.with(py, |w| Ok(footfalls(py, &w.stances)))
     }
 
     /// Number of stances taken.
-    fn __len__(&self) -> usize {
-        self.inner.stances.len()
+    fn __len__(&self, py: Python<'_>) -> PyResult<usize> {
+        self.walker.with(py, |w| Ok(w.stances.len()))
     }
 
     /// The current state (`time`, `position`, `velocity`, `heading`, `heading_rate`).
     #[getter]
     fn state<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
-        state_dict(py, &self.inner.state)
+        let s = self.walker.with(py, |w| Ok(w.state))?;
+        state_dict(py, &s)
     }
 
     /// The body (`mass`, `inertia`, `leg_length`, `kappa`, `sweep`).
     #[getter]
     fn body<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
-        let b = self.inner.body;
+        let b = self.walker.with(py, |w| Ok(w.body))?;
         let d = PyDict::new(py);
         d.set_item("mass", b.mass)?;
         d.set_item("inertia", b.inertia)?;
@@ -368,21 +396,21 @@ impl PyWalker {
     fn render<'py>(
         &self,
         py: Python<'py>,
-        width: u32,
-        height: u32,
+        #[pyo3(from_py_with = number)] width: u32,
+        #[pyo3(from_py_with = number)] height: u32,
     ) -> PyResult<Bound<'py, PyArray3<u8>>> {
-        frame(py, &self.inner, None, width, height)
+        check_size(width, height)?;
+        let rgb = self
+            .walker
+            .detached(py, |w| frame_pixels(w, None, width, height))??;
+        frame_array(py, rgb, width, height)
     }
 
-    fn __repr__(&self) -> String {
-        let s = &self.inner.state;
-        format!(
-            "Walker(stances={}, position=({:.6}, {:.6}), velocity=({:.6}, {:.6}))",
-            self.inner.stances.len(),
-            s.position.x,
-            s.position.y,
-            s.velocity.x,
-            s.velocity.y
-        )
+    fn __repr__(&self, py: Python<'_>) -> PyResult<String> {
+        let (n, s) = self.walker.with(py, |w| Ok((w.stances.len(), w.state)))?;
+        Ok(format!(
+            "Walker(stances={n}, position=({:.6}, {:.6}), velocity=({:.6}, {:.6}))",
+            s.position.x, s.position.y, s.velocity.x, s.velocity.y
+        ))
     }
 }

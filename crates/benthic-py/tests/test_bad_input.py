@@ -3,7 +3,11 @@ arrays): a clean ValueError of one line, never a crash of the interpreter, a han
 allocation or a NaN returned in silence. Calls that once crashed or hung run in a subprocess with
 a memory limit and a timeout, so that a regression fails the test instead of killing pytest."""
 
+import ast
+import inspect
 import itertools
+import pathlib
+import re
 import resource
 import subprocess
 import sys
@@ -90,8 +94,6 @@ def test_no_crash_hang_or_unbounded_allocation(expr, message):
     kind, text = isolated(expr)
     assert kind == "ValueError", (kind, text)
     assert "\n" not in text
-    import re
-
     assert re.search(message, text), text
 
 
@@ -166,6 +168,20 @@ def test_no_crash_hang_or_unbounded_allocation(expr, message):
         (lambda: benthic.robot(config=3), r"^invalid config = 3: expected the path of a rig TOML file$"),
         # A path holding a line break is quoted on one line.
         (lambda: benthic.kinematics("/tmp/no\nsuch.csv"), r"/tmp/no\\nsuch\.csv: cannot read"),
+        # A bool read by hand where a number is expected was taken as 1 or 0 (True: the right leg).
+        (lambda: benthic.Env().step_command(0.3, 1.0, 2.25, True), r"^invalid leg = True: expected -1, 1, \"left\" or \"right\"$"),
+        (lambda: benthic.Walker.alternating(2.25, 0.3, 5, first=np.False_), r"^invalid leg = (np\.)?False_?: expected -1, 1"),
+        (lambda: benthic.StepMap(2.25, 0.1).next(True), r"^invalid v = True: expected a number or an array of numbers, not a bool$"),
+        (lambda: benthic.DragBody().force(np.True_), r"^invalid speed = (np\.)?True_?: expected a number or an array of numbers, not a bool$"),
+        (lambda: benthic.stance_motion(0.2, 0.3, 0.8, True), r"^invalid tau = True: expected a number or an array of numbers, not a bool$"),
+        (lambda: benthic.Env(target_speed=np.True_), r"^invalid target_speed = (np\.)?True_?: expected a finite number$"),
+        (lambda: benthic.Env(torque=(np.False_, 1.0)), r"^invalid torque lo = (np\.)?False_?: expected a finite number$"),
+        (lambda: benthic.Env(obs_scale=np.array([True, False, True, True])), r"^invalid obs_scale = array\(\[ True, False, True, True\]\): expected four finite numbers"),
+        (lambda: benthic.VecEnv(2, max_steps=True), r"^invalid max_steps = True: expected an integer 1 to 100000$"),
+        # The settings of the capabilities (serde) already refused them.
+        (lambda: benthic.iterate(gamma=True), r"^iterate: gamma: invalid type: boolean `true`, expected f64$"),
+        (lambda: benthic.robot(trials=np.True_), r"^robot trials: invalid type: boolean `true`, expected usize$"),
+        (lambda: benthic.fixed_points(2.25, 0.1, v_max=False), r"^fixed_points: v_max: invalid type: boolean `false`, expected f64$"),
     ],
 )
 def test_bad_values_raise_one_line(call, message):
@@ -254,3 +270,169 @@ def test_a_negative_count_names_its_argument(call, name):
     with pytest.raises(OverflowError) as e:
         call()
     assert f"while processing '{name}'" in getattr(e.value, "__notes__", []), e.value
+
+
+# A bool where a number is expected passed as 1 or 0 (`benthic.terminal_speed(True, 0.5)` was
+# terminal_speed(1.0, 0.5)): PyO3 converts a bool as an int. Now the argument types of the compiled
+# module refuse Python and NumPy bools (TypeError; PyO3's note names the argument). One function or
+# method of each module of crates/benthic-py/src; test_every_numeric_argument_refuses_a_bool covers
+# all of them.
+BOOL_MESSAGE = r"expected (a number|an integer), not the bool (np\.)?(True|False)_?"
+
+
+@pytest.mark.parametrize(
+    "call,name",
+    [
+        (lambda b: benthic.StepMap(b, 0.1), "alpha0"),  # analysis
+        (lambda b: benthic.StepMap(2.25, 0.1).iterate(0.5, b), "steps"),
+        (lambda b: benthic.bifurcation_diagram(p_min=b), "p_min"),
+        (lambda b: benthic.terminal_speed(b, 0.5), "gamma"),  # drag
+        (lambda b: benthic.DragBody(cd=b), "cd"),
+        (lambda b: benthic.Env().step_command(b, 1.0, 2.25, 1), "torque"),  # env
+        (lambda b: benthic.Env().reset(seed=b), "seed"),
+        (lambda b: benthic.VecEnv(b), "num_envs"),
+        (lambda b: benthic.fixed_points(2.25, b), "gamma"),  # tasks
+        (lambda b: benthic.fixed_points(2.25, 0.1, samples=b), "samples"),
+        (lambda b: benthic.Walker.alternating(2.25, 0.3, b), "steps"),  # walker
+        (lambda b: benthic.Walker(position=(0.0, b)), "position"),
+        (lambda b: benthic.Walker().step(0.3, b, 2.25, 1), "frequency"),
+        (lambda b: benthic.bifurcation().figure().resized(b, 400), "width"),  # figure
+        (lambda b: benthic.explore(port=b), "port"),  # explore
+        (lambda b: benthic.study("unused", threads=b), "threads"),  # domains
+    ],
+)
+@pytest.mark.parametrize("flag", [True, False, np.True_, np.False_], ids=["True", "False", "np.True_", "np.False_"])
+def test_a_bool_is_not_a_number(call, name, flag):
+    with pytest.raises(TypeError) as e:
+        call(flag)
+    assert re.fullmatch(BOOL_MESSAGE, str(e.value)), e.value
+    assert f"while processing '{name}'" in getattr(e.value, "__notes__", []), e.value
+
+
+@pytest.mark.parametrize(
+    "one", [1, 1.0, np.float64(1.0), np.int64(1), np.float32(1.0), np.uint8(1)], ids=repr
+)
+def test_numbers_of_every_kind_still_pass(one):
+    assert benthic.terminal_speed(one, one) == 1.0
+    assert benthic.StepMap(2.25, one).gamma == 1.0
+    assert benthic.StepMap(2.25, 0.1).replace(kappa=one).kappa == 1.0
+    assert benthic.StepMap(2.25, 0.1).partials(one) == benthic.StepMap(2.25, 0.1).partials(1.0)
+    assert benthic.DragBody(cd=one).cd == 1.0
+    assert benthic.Walker(mass=one, position=(one, 0)).state["position"] == (1.0, 0.0)
+    assert benthic.Walker().step(0.3, one, 2.25, one)["frequency"] == 1.0
+    assert benthic.Env().step_command(0.3, one, 2.25, one)[4]["omega"] == 1.0
+    assert benthic.fixed_points(2.25, one) == benthic.fixed_points(2.25, 1.0)
+
+
+@pytest.mark.parametrize("three", [3, np.int64(3), np.uint8(3)], ids=repr)
+def test_integers_of_every_kind_still_pass(three):
+    assert len(benthic.Walker.alternating(2.25, 0.3, three)) == 3
+    assert len(benthic.StepMap(2.25, 0.1).iterate(0.5, three)) == 4
+    assert benthic.VecEnv(three).num_envs == 3
+    assert benthic.VecEnv(three).reset(seed=three).shape == (3, 4)
+    assert benthic.Env().sample(per_stance=three) is not None
+
+
+def test_a_float_is_still_not_a_count():
+    # Unchanged: PyO3 refuses a float where an integer is expected.
+    with pytest.raises(TypeError, match=r"'float' object cannot be interpreted as an integer") as e:
+        benthic.VecEnv(2.0)
+    assert "while processing 'num_envs'" in e.value.__notes__
+
+
+STUB = pathlib.Path(benthic._benthic.__file__).with_name("_benthic.pyi")
+NUMERIC = {"float": 1.0, "int": 1, "Optional[float]": 1.0, "Optional[int]": 1, "Tuple[float, float]": (1.0, 1.0)}
+# A valid value of each type the sweep below gives to required arguments.
+DUMMY = {**NUMERIC, "Sweep": "consistent", "LegLike": 1, "Any": "unused", "ArrayLike": 0.5, "overloaded": 0.5}
+INSTANCES = {
+    "StepMap": lambda: benthic.StepMap(2.25, 0.1),
+    "Walker": benthic.Walker,
+    "DragBody": benthic.DragBody,
+    "Env": benthic.Env,
+    "VecEnv": lambda: benthic.VecEnv(1),
+    "Figure": lambda: benthic.bifurcation().figure(),
+}
+
+
+def stub_functions():
+    """Every function and method of the stub that the compiled module has (slots such as
+    __getattr__ are no attributes): (class or None, name, runtime object, {argument: (annotation,
+    "keyword" or "positional", default source or None)}), overloads merged (an argument whose
+    annotation differs between them is "overloaded")."""
+    merged = {}
+    tree = ast.parse(STUB.read_text())
+    defs = [(None, n) for n in tree.body if isinstance(n, ast.FunctionDef)]
+    for c in (n for n in tree.body if isinstance(n, ast.ClassDef)):
+        defs += [(c.name, n) for n in c.body if isinstance(n, ast.FunctionDef)]
+    for owner, fn in defs:
+        if "property" in [ast.unparse(d) for d in fn.decorator_list]:
+            continue
+        a = fn.args
+        defaults = [None] * (len(a.args) - len(a.defaults)) + list(a.defaults)
+        args = {}
+        for x, d, kind in [(x, d, "positional") for x, d in zip(a.args, defaults)] + [
+            (x, d, "keyword") for x, d in zip(a.kwonlyargs, a.kw_defaults)
+        ]:
+            if x.arg != "self":
+                ann = ast.unparse(x.annotation) if x.annotation else ""
+                args[x.arg] = (ann, kind, None if d is None else ast.unparse(d))
+        old = merged.get((owner, fn.name))
+        if old:
+            args = {k: v if old.get(k) == v else ("overloaded",) + v[1:] for k, v in args.items()}
+        merged[(owner, fn.name)] = args
+    out = []
+    for (owner, name), args in merged.items():
+        obj = getattr(benthic._benthic, owner or name)
+        if owner and name != "__init__":
+            obj = getattr(obj, name, None)
+        if obj is not None:
+            out.append((owner, name, obj, args))
+    return out
+
+
+def numeric_arguments():
+    for owner, name, obj, args in stub_functions():
+        params = inspect.signature(obj).parameters
+        for arg, (annotation, _, _) in args.items():
+            # Keywords of **settings are read by serde (test_bad_values_raise_one_line).
+            if annotation in NUMERIC and arg in params:
+                yield pytest.param(owner, name, arg, id=f"{owner + '.' if owner else ''}{name}({arg})")
+
+
+@pytest.mark.parametrize("owner,name,arg", list(numeric_arguments()))
+def test_every_numeric_argument_refuses_a_bool(owner, name, arg):
+    args = next(a for o, n, _, a in stub_functions() if (o, n) == (owner, name))
+    f = getattr(benthic._benthic, owner or name)
+    if owner and name != "__init__":
+        f = getattr(INSTANCES[owner](), name)
+    required = [p.name for p in inspect.signature(f).parameters.values() if p.default is p.empty]
+    given = {p: DUMMY[args[p][0]] for p in required if p in args}
+    given[arg] = (True, 1.0) if args[arg][0].startswith("Tuple") else True
+    with pytest.raises(TypeError) as e:
+        f(**given)
+    assert re.fullmatch(BOOL_MESSAGE, str(e.value)), e.value
+    assert f"while processing '{arg}'" in getattr(e.value, "__notes__", []), e.value
+
+
+def test_the_sweep_covers_the_arguments():
+    # 81 numeric arguments at the time of writing: a stub that no longer parses would pass vacuously.
+    assert len(list(numeric_arguments())) >= 80
+
+
+def test_the_stub_declares_the_runtime_signatures():
+    # The sweep above reads the argument types from the stub: its names, order, kinds and defaults
+    # must be those of the compiled module (whose **settings the stub spells out as keywords).
+    for owner, name, obj, args in stub_functions():
+        where = f"{owner}.{name}" if owner else name
+        runtime = [
+            p
+            for p in inspect.signature(obj).parameters.values()
+            if p.name != "self" and p.kind not in (p.VAR_POSITIONAL, p.VAR_KEYWORD)
+        ]
+        assert [a for a in args if a in {r.name for r in runtime}] == [r.name for r in runtime], where
+        for r in runtime:
+            _, kind, default = args[r.name]
+            assert (r.kind == r.KEYWORD_ONLY) == (kind == "keyword"), (where, r.name)
+            assert (r.default is r.empty) == (default is None), (where, r.name)
+            if default not in (None, "...") and r.default is not Ellipsis:
+                assert ast.literal_eval(default) == r.default, (where, r.name)

@@ -1,0 +1,147 @@
+//! The state of a pyclass that Python threads may share (`Env`, `VecEnv`, `Walker`): one call at
+//! a time.
+//!
+//! Some calls release the GIL while they compute (`VecEnv.step`, `Walker.run`, every `render`), so
+//! another thread can call the same object meanwhile; PyO3's borrow flag (`&mut self` methods)
+//! then raised `RuntimeError: Already borrowed`. Instead that call waits its turn. Why not a
+//! clearer error: releasing the GIL is an optimisation and should not change what a call means.
+//! `Env.step`, which keeps the GIL, already runs one call at a time, as does every pure-Python
+//! Gymnasium environment, so a Gymnasium user expects e.g. rendering from one thread while another
+//! steps to work, not an error that comes and goes with timing. Each call sees the object wholly
+//! before or after the other. (Which of two steps from two threads comes first is up to the
+//! user's program; for parallel stepping, one environment per thread.)
+//!
+//! No deadlock: a call never waits for the state while holding the GIL (it tries the lock and, if
+//! another call has it, waits with the GIL released, then tries again), so the holder can always
+//! take the GIL back to finish. A call back into the same object from inside a call on the same
+//! thread (a `__del__` run while the first allocates) would wait for itself: it raises
+//! `RuntimeError` instead.
+
+use pyo3::exceptions::PyRuntimeError;
+use pyo3::prelude::*;
+use std::sync::atomic::{AtomicU64, Ordering};
+use std::sync::{Mutex, MutexGuard, PoisonError, TryLockError};
+
+/// A number for the current thread (never 0: 0 marks a free state).
+fn thread_number() -> u64 {
+    static NEXT: AtomicU64 = AtomicU64::new(1);
+    thread_local! {
+        static NUMBER: u64 = NEXT.fetch_add(1, Ordering::Relaxed);
+    }
+    NUMBER.with(|n| *n)
+}
+
+/// A value used by one call at a time (see the module documentation).
+pub struct Shared<T> {
+    state: Mutex<T>,
+    /// The [`thread_number`] of the thread whose call holds `state`, 0 if none.
+    holder: AtomicU64,
+    /// The Python class, for messages (`"VecEnv"`).
+    class: &'static str,
+}
+
+/// The state held by a call; marks the holder's thread while it lives.
+struct Held<'a, T> {
+    guard: MutexGuard<'a, T>,
+    holder: &'a AtomicU64,
+}
+
+impl<T> Drop for Held<'_, T> {
+    fn drop(&mut self) {
+        self.holder.store(0, Ordering::Release);
+    }
+}
+
+impl<T: Send> Shared<T> {
+    pub fn new(class: &'static str, value: T) -> Self {
+        Shared {
+            state: Mutex::new(value),
+            holder: AtomicU64::new(0),
+            class,
+        }
+    }
+
+    fn held<'a>(&'a self, guard: MutexGuard<'a, T>) -> Held<'a, T> {
+        self.holder.store(thread_number(), Ordering::Release);
+        Held {
+            guard,
+            holder: &self.holder,
+        }
+    }
+
+    /// Refuses to wait when this thread's own call holds the state.
+    fn check_not_holder(&self) -> PyResult<()> {
+        if self.holder.load(Ordering::Acquire) == thread_number() {
+            return Err(PyRuntimeError::new_err(format!(
+                "this {} is in use by a call further up this thread (a callback or __del__ \
+                 calling it back?): it cannot wait for itself",
+                self.class
+            )));
+        }
+        Ok(())
+    }
+
+    /// Runs `f` on the value with the GIL held, after any other thread's call on it has ended
+    /// (waiting with the GIL released).
+    pub fn with<R>(&self, py: Python<'_>, f: impl FnOnce(&mut T) -> PyResult<R>) -> PyResult<R> {
+        loop {
+            match self.state.try_lock() {
+                Ok(guard) => return f(&mut self.held(guard).guard),
+                // A panic in an earlier call (a bug, raised then as PanicException): carry on
+                // with the value as that call left it, as PyO3's borrow flag did.
+                Err(TryLockError::Poisoned(p)) => return f(&mut self.held(p.into_inner()).guard),
+                Err(TryLockError::WouldBlock) => {
+                    self.check_not_holder()?;
+                    // Wait for the other call to end without the GIL, which it may need to end;
+                    // then try again with the GIL (a third thread may have come first).
+                    py.detach(|| drop(self.state.lock()));
+                }
+            }
+        }
+    }
+
+    /// Runs `f` on the value with the GIL released, after any other thread's call on it has
+    /// ended.
+    pub fn detached<R: Send>(
+        &self,
+        py: Python<'_>,
+        f: impl FnOnce(&mut T) -> R + Send,
+    ) -> PyResult<R> {
+        self.check_not_holder()?;
+        Ok(py.detach(|| {
+            let guard = self.state.lock().unwrap_or_else(PoisonError::into_inner);
+            f(&mut self.held(guard).guard)
+        }))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_call_back_from_inside_a_call_raises_instead_of_waiting_for_itself() {
+        Python::initialize();
+        Python::attach(|py| {
+            let s = Shared::new("Walker", 0);
+            let inner = s.with(py, |_| Ok(s.with(py, |_| Ok(()))));
+            let e = inner.unwrap().unwrap_err().to_string();
+            assert!(
+                e.contains("this Walker is in use by a call further up this thread"),
+                "{e}"
+            );
+            assert!(s.with(py, |_| Ok(s.detached(py, |_| ()))).unwrap().is_err());
+            // Free again afterwards, from this thread and from another one.
+            assert_eq!(s.with(py, |v| Ok(*v + 1)).unwrap(), 1);
+            assert_eq!(s.detached(py, |v| *v + 2).unwrap(), 2);
+            let other = py.detach(|| {
+                std::thread::scope(|t| {
+                    t.spawn(|| Python::attach(|py| s.with(py, |v| Ok(*v + 3)).unwrap()))
+                        .join()
+                        .unwrap()
+                })
+            });
+            assert_eq!(other, 3);
+        });
+    }
+}
