@@ -92,7 +92,8 @@ pub struct Step {
     pub footfall: [f64; 2],
     /// Slip over the stance (leg lengths).
     pub slip: f64,
-    /// Mean pelvis speed from this touchdown to the next.
+    /// Mean pelvis speed from this touchdown to the next later one (or, for the last, to its
+    /// lift-off).
     pub mean_speed: f64,
     /// Lowest pelvis speed over the same interval.
     pub min_speed: f64,
@@ -170,25 +171,25 @@ impl AnalysisOptions {
             "a fraction in (0, 1) or a number of points >= 1",
         )?;
         check(
-            "tip-span",
+            "tip_span",
             self.tip_span,
             self.tip_span > 0.0,
             "a fraction in (0, 1) or a number of points >= 1",
         )?;
         check(
-            "stance-threshold",
+            "stance_threshold",
             self.stance_threshold,
             self.stance_threshold > 0.0 && self.stance_threshold < 1.0,
             "a fraction in (0, 1)",
         )?;
         check(
-            "min-stance",
+            "min_stance",
             self.min_stance,
             self.min_stance > 0.0 && self.min_stance < 1.0,
             "a fraction of a stance in (0, 1)",
         )?;
         check(
-            "steady-tolerance",
+            "steady_tolerance",
             self.steady_tolerance,
             self.steady_tolerance > 0.0 && self.steady_tolerance < 1.0,
             "a fraction in (0, 1)",
@@ -377,9 +378,12 @@ pub fn analyze(track: &Track, o: &AnalysisOptions) -> Result<Analysis, Kinematic
     for i in 0..steps.len() {
         steps[i].slip *= period;
         let from = steps[i].touchdown;
-        let to = steps
-            .get(i + 1)
+        // The next touchdown after this one: a step that touches down in the same frame (both
+        // legs at once) would leave an empty interval, and a NaN speed in the result.
+        let to = steps[i + 1..]
+            .iter()
             .map(|s| s.touchdown)
+            .find(|&t| t > from)
             .unwrap_or(steps[i].liftoff)
             .min(last_t);
         // The frames with `from <= tau < to`: the times increase (the readers refuse a record

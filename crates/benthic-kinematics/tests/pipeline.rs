@@ -404,3 +404,73 @@ fn committed_dataset_equals_the_generator() {
     }
     assert!(total < 1_000_000, "dataset is {total} bytes");
 }
+
+/// A plain file of a walk drawn by hand: the pelvis at 2 px a frame along +y, each leg tip still
+/// through its stances (`[start, end)` frames, per leg) and moving straight from one footfall to
+/// the next between them (at least twice the pelvis speed). Calibrated as the synthetic files.
+fn hand_drawn_walk(frames: usize, stances: [&[(usize, usize)]; 2]) -> String {
+    let pelvis_y = |f: f64| 2.0 * f;
+    let tip = |f: usize, list: &[(usize, usize)]| -> f64 {
+        let footfall = |&(a, b): &(usize, usize)| pelvis_y((a + b) as f64 / 2.0);
+        if let Some(s) = list.iter().find(|s| s.0 <= f && f < s.1) {
+            return footfall(s);
+        }
+        let next = list
+            .iter()
+            .position(|s| s.0 > f)
+            .expect("a stance after every frame");
+        if next == 0 {
+            // Swinging in at twice the pelvis speed before the first stance.
+            return footfall(&list[0]) - 4.0 * (list[0].0 - f) as f64;
+        }
+        let (before, after) = (&list[next - 1], &list[next]);
+        let u = (f - before.1) as f64 / (after.0 - before.1) as f64;
+        footfall(before) + u * (footfall(after) - footfall(before))
+    };
+    let mut text = String::from(
+        "# benthic plain track v1\n# units = px\n# px_per_cm = 40\n# fps = 27.5\n# y_axis = up\n\
+         # leg_length_cm = 1.15\n# frequency_hz = 1.1\n\
+         frame,time_s,pelvis_x,pelvis_y,mouth_x,mouth_y,left_foot_x,left_foot_y,right_foot_x,right_foot_y\n",
+    );
+    for f in 0..frames {
+        let y = pelvis_y(f as f64);
+        let (l, r) = (tip(f, stances[0]), tip(f, stances[1]));
+        text += &format!(
+            "{f},{:.6},0,{y:.3},0,{:.3},-30,{l:.3},30,{r:.3}\n",
+            f as f64 / 27.5,
+            y + 40.0
+        );
+    }
+    text
+}
+
+#[test]
+fn two_legs_touching_down_in_the_same_frame_leave_no_step_without_a_speed() {
+    // Alternating stances of 25 frames, except that the right leg's fourth stance begins with
+    // the left leg's (frame 160), after a short third one and a quick swing: two steps share a
+    // touchdown. The first of them used to average the speed over an empty interval (NaN), and
+    // the NaN reached the steady speed v* of an analysis that returned Ok.
+    let left: Vec<(usize, usize)> = (0..26).map(|k| (10 + 50 * k, 35 + 50 * k)).collect();
+    let mut right: Vec<(usize, usize)> = (0..26).map(|k| (35 + 50 * k, 60 + 50 * k)).collect();
+    right[2] = (135, 147);
+    right[3] = (160, 210);
+    let text = hand_drawn_walk(1250, [&left, &right]);
+    let (_, a) = analyze_text(&text, &PrepareOptions::default(), &Default::default()).unwrap();
+    let shared = a
+        .steps
+        .windows(2)
+        .filter(|w| w[0].touchdown == w[1].touchdown);
+    assert_eq!(shared.count(), 1, "the shared touchdown was found");
+    for s in &a.steps {
+        assert!(s.mean_speed.is_finite() && s.min_speed.is_finite(), "{s:?}");
+    }
+    assert!(a.v_star.is_finite(), "v* = {}", a.v_star);
+    // The pelvis moves at 2 px a frame: 2 * 27.5 / 40 / 1.15 leg lengths a second, over 1.1
+    // stances a second.
+    let v = 2.0 * 27.5 / 40.0 / 1.15 / 1.1;
+    assert!(
+        (a.table.v_m.mean - v).abs() < 1e-3 * v,
+        "{} vs {v}",
+        a.table.v_m.mean
+    );
+}

@@ -46,7 +46,7 @@ impl StudySettings {
             check_count("episodes", n, 1, MAX_EPISODES)?;
         }
         check_count(
-            "runs-per-weighting",
+            "runs_per_weighting",
             self.runs_per_weighting,
             1,
             MAX_RUNS_PER_WEIGHTING,

@@ -92,7 +92,7 @@ impl TwoParamSettings {
         benthic_model::params::validate_alpha0(a.alpha0)?;
         check_range("kappa", a.kappa, 0.0, crate::map::KAPPA_MAX)?;
         check_interval(
-            "gamma-range",
+            "gamma_range",
             a.gamma_range,
             0.0,
             crate::map::GAMMA_MAX,
