@@ -446,6 +446,27 @@ pub fn analyze(track: &Track, o: &AnalysisOptions) -> Result<Analysis, Kinematic
         torque_work: None,
     };
     let metrics = gait_metrics(&window_series, o.prominence);
+    // Table 1's peak angle and phase difference are means over the leg angles' peaks: with none
+    // they would be NaN in a result that looks whole.
+    for (summary, what) in [
+        (
+            &metrics.peak_angle,
+            "leg-angle peaks in the steady steps (rises and falls of at least the prominence, 0.3 rad)",
+        ),
+        (
+            &metrics.phase_deg,
+            "left peaks with a right peak after them in the steady steps (for the phase difference)",
+        ),
+    ] {
+        if summary.n == 0 {
+            return Err(KinematicsError::TooFew {
+                file: file.into(),
+                what: what.into(),
+                found: 0,
+                needed: 1,
+            });
+        }
+    }
     let table = TableRow {
         v_m: metrics.mean_speed,
         phi: metrics.phase_deg,

@@ -407,8 +407,9 @@ fn committed_dataset_equals_the_generator() {
 
 /// A plain file of a walk drawn by hand: the pelvis at 2 px a frame along +y, each leg tip still
 /// through its stances (`[start, end)` frames, per leg) and moving straight from one footfall to
-/// the next between them (at least twice the pelvis speed). Calibrated as the synthetic files.
-fn hand_drawn_walk(frames: usize, stances: [&[(usize, usize)]; 2]) -> String {
+/// the next between them (at least twice the pelvis speed), `lateral` px to each side of the
+/// pelvis. Calibrated as the synthetic files.
+fn hand_drawn_walk(frames: usize, stances: [&[(usize, usize)]; 2], lateral: f64) -> String {
     let pelvis_y = |f: f64| 2.0 * f;
     let tip = |f: usize, list: &[(usize, usize)]| -> f64 {
         let footfall = |&(a, b): &(usize, usize)| pelvis_y((a + b) as f64 / 2.0);
@@ -436,9 +437,10 @@ fn hand_drawn_walk(frames: usize, stances: [&[(usize, usize)]; 2]) -> String {
         let y = pelvis_y(f as f64);
         let (l, r) = (tip(f, stances[0]), tip(f, stances[1]));
         text += &format!(
-            "{f},{:.6},0,{y:.3},0,{:.3},-30,{l:.3},30,{r:.3}\n",
+            "{f},{:.6},0,{y:.3},0,{:.3},{:.3},{l:.3},{lateral:.3},{r:.3}\n",
             f as f64 / 27.5,
-            y + 40.0
+            y + 40.0,
+            -lateral
         );
     }
     text
@@ -454,7 +456,7 @@ fn two_legs_touching_down_in_the_same_frame_leave_no_step_without_a_speed() {
     let mut right: Vec<(usize, usize)> = (0..26).map(|k| (35 + 50 * k, 60 + 50 * k)).collect();
     right[2] = (135, 147);
     right[3] = (160, 210);
-    let text = hand_drawn_walk(1250, [&left, &right]);
+    let text = hand_drawn_walk(1250, [&left, &right], 30.0);
     let (_, a) = analyze_text(&text, &PrepareOptions::default(), &Default::default()).unwrap();
     let shared = a
         .steps
@@ -473,4 +475,32 @@ fn two_legs_touching_down_in_the_same_frame_leave_no_step_without_a_speed() {
         "{} vs {v}",
         a.table.v_m.mean
     );
+}
+
+#[test]
+fn a_walk_whose_leg_angles_have_no_peaks_is_refused_not_given_nan_angles() {
+    // Feet ten times farther out than the steps are long: each leg angle sweeps about 0.17 rad a
+    // stance, under the 0.3 rad a peak must rise and fall, so Table 1's peak angle and phase
+    // difference have nothing to average (they were NaN in an Ok analysis).
+    let left: Vec<(usize, usize)> = (0..26).map(|k| (10 + 50 * k, 35 + 50 * k)).collect();
+    let right: Vec<(usize, usize)> = (0..26).map(|k| (35 + 50 * k, 60 + 50 * k)).collect();
+    let text = hand_drawn_walk(1250, [&left, &right], 300.0);
+    let e = err(&text, &PrepareOptions::default());
+    assert!(
+        e.contains("leg-angle peaks in the steady steps") && e.contains("0 found, at least 1"),
+        "{e}"
+    );
+    // With the feet near the body the same walk has its peaks, and every number of the row.
+    let (_, a) = analyze_text(
+        &hand_drawn_walk(1250, [&left, &right], 30.0),
+        &PrepareOptions::default(),
+        &Default::default(),
+    )
+    .unwrap();
+    let t = a.table;
+    for s in [t.v_m, t.phi, t.alpha_p, t.slip_per_step] {
+        assert!(s.n > 0 && s.mean.is_finite() && s.sd.is_finite(), "{s:?}");
+    }
+    // Alternating stances of equal length: the legs half a cycle apart.
+    assert!((t.phi.mean - 180.0).abs() < 5.0, "phi = {}", t.phi.mean);
 }
