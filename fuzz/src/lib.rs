@@ -2,6 +2,7 @@
 //! or an error whose message is one line; a panic, a hang (libFuzzer's `-timeout`) or a runaway
 //! allocation (`-rss_limit_mb`) is a crash.
 
+use benthic_kinematics::reduce::{analyze, AnalysisOptions};
 use benthic_kinematics::track::{self, Format, LengthUnit, PrepareOptions, ReadOptions};
 use std::fmt::Display;
 
@@ -27,7 +28,8 @@ pub fn text(data: &[u8]) -> std::borrow::Cow<'_, str> {
 }
 
 /// Reads a tracking file in `format` (`None`: detected), then prepares it with the defaults and
-/// with a calibration and frame rate given (so pixel and frame-number files go all the way).
+/// with a calibration and frame rate given (so pixel and frame-number files go all the way), and
+/// reduces what is prepared.
 pub fn track(data: &[u8], format: Option<Format>) {
     let text = text(data);
     let raw = track::read_str("fuzz.csv", &text, format, &ReadOptions::default());
@@ -48,7 +50,8 @@ pub fn track(data: &[u8], format: Option<Format>) {
         ..PrepareOptions::default()
     };
     for o in [PrepareOptions::default(), given] {
-        check(&track::prepare(&raw, &o), |t| {
+        let prepared = track::prepare(&raw, &o);
+        check(&prepared, |t| {
             t.fps.is_finite()
                 && t.time.iter().all(|x| x.is_finite())
                 && t.points
@@ -56,5 +59,21 @@ pub fn track(data: &[u8], format: Option<Format>) {
                     .flatten()
                     .all(|p| p[0].is_finite() && p[1].is_finite())
         });
+        // And the reduction (the LOESS smoothing, stances, Table 1): a whole row or an error.
+        if let Ok(t) = prepared {
+            check(&analyze(&t, &AnalysisOptions::default()), |a| {
+                let row = [
+                    a.table.v_m,
+                    a.table.phi,
+                    a.table.alpha_p,
+                    a.table.slip_per_step,
+                ];
+                row.iter()
+                    .all(|s| s.n > 0 && s.mean.is_finite() && s.sd.is_finite())
+                    && a.v_star.is_finite()
+                    && a.step_period.is_finite()
+                    && a.series.speed.iter().all(|v| v.is_finite())
+            });
+        }
     }
 }
