@@ -451,17 +451,21 @@ pub fn analyze(track: &Track, o: &AnalysisOptions) -> Result<Analysis, Kinematic
     for (summary, what) in [
         (
             &metrics.peak_angle,
-            "leg-angle peaks in the steady steps (rises and falls of at least the prominence, 0.3 rad)",
+            format!(
+                "leg-angle peaks in the steady steps (rises and falls of at least the prominence, {} rad)",
+                o.prominence
+            ),
         ),
         (
             &metrics.phase_deg,
-            "left peaks with a right peak after them in the steady steps (for the phase difference)",
+            "right leg-angle peaks between two successive left ones in the steady steps (for the phase difference)"
+                .to_string(),
         ),
     ] {
         if summary.n == 0 {
             return Err(KinematicsError::TooFew {
                 file: file.into(),
-                what: what.into(),
+                what,
                 found: 0,
                 needed: 1,
             });

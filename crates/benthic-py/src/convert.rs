@@ -112,7 +112,7 @@ pub fn repr(v: &Bound<'_, PyAny>) -> String {
     }
 }
 
-/// Whether `v` is a Python bool or a NumPy bool scalar (`numpy.bool_`). Where a number is
+/// Whether `v` is a Python bool, a NumPy bool scalar (`numpy.bool_`) or a 0-d bool array. Where a number is
 /// expected these are refused: `True` would be taken as 1 (`bool` is a subclass of `int`, and
 /// `numpy.bool_` has `__float__`), and a flag passed in the wrong place would go unnoticed.
 pub fn is_bool(v: &Bound<'_, PyAny>) -> bool {
@@ -124,9 +124,17 @@ pub fn is_bool(v: &Bound<'_, PyAny>) -> bool {
     if v.is_instance_of::<PyFloat>() || v.is_instance_of::<PyInt>() {
         return false;
     }
-    NUMPY_BOOL
+    if NUMPY_BOOL
         .import(v.py(), "numpy", "bool_")
         .is_ok_and(|t| v.is_instance(t).unwrap_or(false))
+    {
+        return true;
+    }
+    // A 0-d bool array (`numpy.array(True)`) converts with `__float__` as a scalar does.
+    v.cast::<numpy::PyUntypedArray>().is_ok_and(|a| {
+        use numpy::{PyArrayDescrMethods, PyUntypedArrayMethods};
+        a.ndim() == 0 && a.dtype().kind() == b'b'
+    })
 }
 
 /// The `TypeError` of a bool given where `expected` (`"a number"`, `"an integer"`) is.

@@ -15,12 +15,19 @@
 //! another call has it, waits with the GIL released, then tries again), so the holder can always
 //! take the GIL back to finish. A call back into the same object from inside a call on the same
 //! thread (a `__del__` run while the first allocates) would wait for itself: it raises
-//! `RuntimeError` instead.
+//! `RuntimeError` instead. So does a call that finds another object busy while its thread holds
+//! one (a `__del__` inside a call on `A` calling `B` while another thread, inside a call on `B`,
+//! calls `A`, would wait in a circle): a thread waits only while it holds nothing.
 
 use pyo3::exceptions::PyRuntimeError;
 use pyo3::prelude::*;
 use std::sync::atomic::{AtomicU64, Ordering};
 use std::sync::{Mutex, MutexGuard, PoisonError, TryLockError};
+
+thread_local! {
+    /// How many [`Shared`] states this thread's calls hold (more than one only through callbacks).
+    static HELD: std::cell::Cell<usize> = const { std::cell::Cell::new(0) };
+}
 
 /// A number for the current thread (never 0: 0 marks a free state).
 fn thread_number() -> u64 {
@@ -49,6 +56,7 @@ struct Held<'a, T> {
 impl<T> Drop for Held<'_, T> {
     fn drop(&mut self) {
         self.holder.store(0, Ordering::Release);
+        HELD.with(|h| h.set(h.get() - 1));
     }
 }
 
@@ -63,18 +71,27 @@ impl<T: Send> Shared<T> {
 
     fn held<'a>(&'a self, guard: MutexGuard<'a, T>) -> Held<'a, T> {
         self.holder.store(thread_number(), Ordering::Release);
+        HELD.with(|h| h.set(h.get() + 1));
         Held {
             guard,
             holder: &self.holder,
         }
     }
 
-    /// Refuses to wait when this thread's own call holds the state.
-    fn check_not_holder(&self) -> PyResult<()> {
+    /// Refuses to wait when this thread's own call holds the state, or holds another one.
+    fn check_may_wait(&self) -> PyResult<()> {
         if self.holder.load(Ordering::Acquire) == thread_number() {
             return Err(PyRuntimeError::new_err(format!(
                 "this {} is in use by a call further up this thread (a callback or __del__ \
                  calling it back?): it cannot wait for itself",
+                self.class
+            )));
+        }
+        if HELD.with(|h| h.get()) > 0 {
+            return Err(PyRuntimeError::new_err(format!(
+                "this {} is in use by another thread, and this thread is inside a call on another \
+                 object (a callback or __del__?), which may not wait: two such waits could wait \
+                 for each other",
                 self.class
             )));
         }
@@ -91,7 +108,7 @@ impl<T: Send> Shared<T> {
                 // with the value as that call left it, as PyO3's borrow flag did.
                 Err(TryLockError::Poisoned(p)) => return f(&mut self.held(p.into_inner()).guard),
                 Err(TryLockError::WouldBlock) => {
-                    self.check_not_holder()?;
+                    self.check_may_wait()?;
                     // Wait for the other call to end without the GIL, which it may need to end;
                     // then try again with the GIL (a third thread may have come first).
                     py.detach(|| drop(self.state.lock()));
@@ -107,7 +124,11 @@ impl<T: Send> Shared<T> {
         py: Python<'_>,
         f: impl FnOnce(&mut T) -> R + Send,
     ) -> PyResult<R> {
-        self.check_not_holder()?;
+        if HELD.with(|h| h.get()) > 0 {
+            // Inside a call on an object (a callback): run here, with the GIL, as `with` does,
+            // which refuses to wait.
+            return self.with(py, |v| Ok(f(v)));
+        }
         Ok(py.detach(|| {
             let guard = self.state.lock().unwrap_or_else(PoisonError::into_inner);
             f(&mut self.held(guard).guard)
@@ -142,6 +163,43 @@ mod tests {
                 })
             });
             assert_eq!(other, 3);
+        });
+    }
+
+    #[test]
+    fn a_call_inside_a_call_does_not_wait_for_an_object_another_thread_holds() {
+        use std::sync::Barrier;
+        Python::initialize();
+        Python::attach(|py| {
+            let (a, b) = (Shared::new("Env", 0), Shared::new("VecEnv", 0));
+            let (held, done) = (Barrier::new(2), Barrier::new(2));
+            py.detach(|| {
+                std::thread::scope(|t| {
+                    // Another thread holds `b` (a long GIL-free call) until told to finish.
+                    t.spawn(|| {
+                        Python::attach(|py| {
+                            b.detached(py, |_| {
+                                held.wait();
+                                done.wait();
+                            })
+                            .unwrap()
+                        })
+                    });
+                    held.wait();
+                    Python::attach(|py| {
+                        // Inside a call on `a`, a call on the busy `b` is refused, not waited
+                        // for (the other thread might be about to wait for `a`)...
+                        let inner = a.with(py, |_| Ok(b.with(py, |_| Ok(()))));
+                        let e = inner.unwrap().unwrap_err().to_string();
+                        assert!(e.contains("this VecEnv is in use by another thread"), "{e}");
+                        let inner = a.with(py, |_| Ok(b.detached(py, |_| ())));
+                        assert!(inner.unwrap().is_err());
+                        // ...while outside any call it waits its turn.
+                        py.detach(|| done.wait());
+                        assert_eq!(b.with(py, |v| Ok(*v + 1)).unwrap(), 1);
+                    });
+                })
+            });
         });
     }
 }

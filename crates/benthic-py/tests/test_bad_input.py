@@ -277,7 +277,7 @@ def test_a_negative_count_names_its_argument(call, name):
 # module refuse Python and NumPy bools (TypeError; PyO3's note names the argument). One function or
 # method of each module of crates/benthic-py/src; test_every_numeric_argument_refuses_a_bool covers
 # all of them.
-BOOL_MESSAGE = r"expected (a number|an integer), not the bool (np\.)?(True|False)_?"
+BOOL_MESSAGE = r"expected (a number|an integer), not the bool ((np\.)?(True|False)_?|array\((True|False)\))"
 
 
 @pytest.mark.parametrize(
@@ -301,7 +301,11 @@ BOOL_MESSAGE = r"expected (a number|an integer), not the bool (np\.)?(True|False
         (lambda b: benthic.study("unused", threads=b), "threads"),  # domains
     ],
 )
-@pytest.mark.parametrize("flag", [True, False, np.True_, np.False_], ids=["True", "False", "np.True_", "np.False_"])
+@pytest.mark.parametrize(
+    "flag",
+    [True, False, np.True_, np.False_, np.array(True)],
+    ids=["True", "False", "np.True_", "np.False_", "np.array(True)"],
+)
 def test_a_bool_is_not_a_number(call, name, flag):
     with pytest.raises(TypeError) as e:
         call(flag)
@@ -310,7 +314,7 @@ def test_a_bool_is_not_a_number(call, name, flag):
 
 
 @pytest.mark.parametrize(
-    "one", [1, 1.0, np.float64(1.0), np.int64(1), np.float32(1.0), np.uint8(1)], ids=repr
+    "one", [1, 1.0, np.float64(1.0), np.int64(1), np.float32(1.0), np.uint8(1), np.array(1.0)], ids=repr
 )
 def test_numbers_of_every_kind_still_pass(one):
     assert benthic.terminal_speed(one, one) == 1.0
