@@ -287,7 +287,7 @@ pub fn elementwise<'py>(
 }
 
 /// Refuses a bool given for a float-or-array argument `name` (`StepMap.next(True)` was
-/// `next(1.0)`). Arrays of bools are still read as 0 and 1, as NumPy converts them.
+/// `next(1.0)`); arrays of bools are refused by [`real_array`].
 pub fn scalar_bool(name: &str, v: &Bound<'_, PyAny>) -> PyResult<()> {
     if is_bool(v) {
         return Err(value_err(format!(
@@ -311,14 +311,16 @@ fn is_real_scalar(py: Python<'_>, v: &Bound<'_, PyAny>) -> PyResult<bool> {
     Ok(is_real_kind(&kind))
 }
 
-/// A NumPy dtype kind of real numbers: bools, integers, unsigned integers and floats.
+/// A NumPy dtype kind of real numbers: integers, unsigned integers and floats. Bools (kind `b`)
+/// are not: NumPy would read them as 0 and 1, and a mask passed where numbers belong would go
+/// unnoticed, as a single bool would.
 fn is_real_kind(kind: &str) -> bool {
-    matches!(kind, "b" | "i" | "u" | "f")
+    matches!(kind, "i" | "u" | "f")
 }
 
 /// `numpy.asarray(v, dtype=float64)` of an array of numbers: a masked array (whose mask the
-/// conversion would drop), complex numbers (whose imaginary part it would drop), strings and
-/// other objects are refused, naming the array.
+/// conversion would drop), complex numbers (whose imaginary part it would drop), bools, strings
+/// and other objects are refused, naming the array.
 pub fn as_f64_array<'py>(
     py: Python<'py>,
     v: &Bound<'py, PyAny>,

@@ -128,6 +128,7 @@ def test_no_crash_hang_or_unbounded_allocation(expr, message):
         (lambda: benthic.kinematics.reduce(np.zeros((30, 4, 2)), np.arange(30.0), parts=None), r"invalid parts = None: expected a list of part names"),
         (lambda: benthic.kinematics.reduce("abc", np.arange(30.0), parts=PARTS), r"track: invalid points: expected real numbers, not dtype <U3"),
         (lambda: benthic.kinematics.reduce(np.zeros((30, 4, 2)) + 1j, np.arange(30.0), parts=PARTS), r"track: invalid points: expected real numbers, not dtype complex128"),
+        (lambda: benthic.kinematics.reduce(np.zeros((30, 4, 2), dtype=bool), np.arange(30.0), parts=PARTS), r"^track: invalid points: expected real numbers, not dtype bool$"),
         (lambda: benthic.kinematics.reduce(np.zeros((30, 4, 2)), np.ma.masked_array(np.arange(30.0)), parts=PARTS), r"track: invalid time: a masked array"),
         (lambda: benthic.kinematics.reduce(np.zeros((30, 4)), np.arange(30.0), parts=PARTS), r"^track: points of shape \[30, 4\]: expected \(frames, parts, 2\) \(3 dimensions\)$"),
         (lambda: benthic.kinematics.reduce(np.zeros((30, 3, 2)), np.arange(30.0), parts=PARTS), r"^invalid parts = \['pelvis', .*\]: more than the 3 part\(s\) the points have$"),
@@ -164,6 +165,10 @@ def test_no_crash_hang_or_unbounded_allocation(expr, message):
         (lambda: benthic.StepMap(2.25, 0.1).next("1.0"), r"invalid array '1.0': expected real numbers, not dtype <U3"),
         (lambda: benthic.Env().step(np.ma.masked_array([0.9, 0, 0, 1], mask=[1, 0, 0, 0])), r"a masked array, whose mask would be dropped"),
         (lambda: benthic.stance_motion(0.2, 0.3, 0.8, None), r"invalid array None: expected real numbers, not dtype object"),
+        # An array of bools (a mask in the wrong place) was read as 0 and 1.
+        (lambda: benthic.Env().step(np.array([True, False, False, True])), r"^invalid array array\(\[ True, False, False,\s+True\]\): expected real numbers, not dtype bool$"),
+        (lambda: benthic.StepMap(2.25, 0.1).next([True, False]), r"^invalid array \[True, False\]: expected real numbers, not dtype bool$"),
+        (lambda: benthic.DragBody().force(np.ones(3, dtype=bool)), r"expected real numbers, not dtype bool$"),
         # The robot's config given as a number showed a Rust debug print.
         (lambda: benthic.robot(config=3), r"^invalid config = 3: expected the path of a rig TOML file$"),
         # A path holding a line break is quoted on one line.
