@@ -70,17 +70,17 @@ pub fn smooth(x: &[f64], y: &[f64], span: f64) -> Vec<f64> {
         return y[..n].to_vec();
     }
     let h = k / 2;
-    let all: Vec<usize> = (0..n).collect();
+    let every_point = || (0..n).collect::<Vec<usize>>();
     if h < KERNEL_MIN_HALF_WIDTH || n < 2 * h + 1 {
-        return direct_fits(x, y, n, k, &all);
+        return direct_fits(x, y, n, k, &every_point());
     }
     let uniform = uniform_windows(&x[..n], h);
     // Values whose sums overflow (near `f64::MAX`) leave no usable spectrum: the direct fits.
     let Some(mut out) = convolve_centred(&y[..n], &equivalent_kernel(h)) else {
-        return direct_fits(x, y, n, k, &all);
+        return direct_fits(x, y, n, k, &every_point());
     };
     // The ends and the points around missing frames, fitted directly.
-    let others: Vec<usize> = all.into_iter().filter(|&i| !uniform[i]).collect();
+    let others: Vec<usize> = (0..n).filter(|&i| !uniform[i]).collect();
     for (i, fit) in others.iter().zip(direct_fits(x, y, n, k, &others)) {
         out[*i] = fit;
     }
