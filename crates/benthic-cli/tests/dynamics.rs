@@ -29,11 +29,28 @@ fn drag_critical_json_prints_kappa_and_cd() {
 #[test]
 fn drag_diagrams_write_fig_s2() {
     let dir = tempfile::tempdir().unwrap();
-    benthic()
-        .args(["drag", "--cd", "0,0.5", "--gamma-max", "1.0", "--out"])
+    let out = benthic()
+        .args([
+            "drag",
+            "--cd",
+            "0,0.5",
+            "--gamma-max",
+            "1.0",
+            "--json",
+            "--out",
+        ])
         .arg(dir.path())
         .assert()
         .success();
+    // `drag.json` is the `--json` summary without the file list.
+    let mut printed: serde_json::Value = serde_json::from_slice(&out.get_output().stdout).unwrap();
+    printed.as_object_mut().unwrap().remove("files");
+    let file = std::fs::read_to_string(dir.path().join("drag.json")).unwrap();
+    assert_eq!(
+        serde_json::from_str::<serde_json::Value>(&file).unwrap(),
+        printed
+    );
+    assert!(printed["body"]["mass"].as_f64().unwrap() > 0.0);
     for f in [
         "fig_s2.png",
         "fig_s2.svg",

@@ -11,7 +11,8 @@
 //! Later re-recordings, each for an intended change: the kinematics files after the LOESS moved to
 //! its equivalent kernel (every number within 7.4e-13 relative of the point-by-point fits, checked
 //! on the output), the figure names of Fig. 2A and the learned steps over Fig. 3, `index.md`'s
-//! notes, and the `[agent]` lines of TD3 and SAC in the learning settings (DDPG's numbers equal).
+//! notes, the `[agent]` lines of TD3 and SAC in the learning settings (DDPG's numbers equal), and
+//! `drag.json` holding the `body` as `benthic drag --json` does (its other keys unchanged).
 //!
 //! To record a new reference after an intended change of the numbers:
 //! `BENTHIC_BLESS=1 cargo test -p benthic-cli --test reproduce_golden`; to record it from an

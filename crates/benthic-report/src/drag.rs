@@ -126,7 +126,6 @@ struct BranchRow {
 /// Writes the Fig. S2 outputs.
 pub fn write_outputs(r: &DragResult, out: &Path) -> Result<Written> {
     let cases = &r.cases;
-    let extra = critical_json(&r.critical);
     let mut w = Written::default();
     let rows = cases.iter().flat_map(|c| {
         crate::bifurcation::orbit_points(&c.diagram).map(move |o| BranchRow {
@@ -149,17 +148,15 @@ pub fn write_outputs(r: &DragResult, out: &Path) -> Result<Written> {
     write_csv(&f, cases.iter().map(case_row))?;
     w.push(f);
     let f = out.join("drag.json");
-    write_json(
-        &f,
-        &json!({"cases": cases.iter().map(case_row).collect::<Vec<_>>(), "critical": extra}),
-    )?;
+    write_json(&f, &summary_json(r))?;
     w.push(f);
     let fig = PanelFigure::of(r);
     save_figure(&mut w, &fig, &out.join("fig_s2"), fig.pixels())?;
     Ok(w)
 }
 
-/// `benthic drag --json` (without the file list): the body, one row per drag value, the cusp.
+/// `drag.json`, and `benthic drag --json` without the file list: the body, one row per drag
+/// value, the cusp.
 pub fn summary_json(r: &DragResult) -> Value {
     let critical = critical_json(&r.critical);
     json!({

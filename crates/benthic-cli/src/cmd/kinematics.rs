@@ -81,7 +81,7 @@ pub struct Args {
     /// Per-step speeds within this fraction of the final speed count as steady.
     #[arg(long, default_value_t = KinematicsSettings::default().steady_tolerance)]
     pub steady_tolerance: f64,
-    /// Write the synthetic dataset (all formats and truth.json) to DIR and exit.
+    /// Write the synthetic dataset (plain, DeepLabCut and Kinovea CSV, and truth.json) to DIR and exit.
     #[arg(long, value_name = "DIR")]
     pub synth: Option<PathBuf>,
 }

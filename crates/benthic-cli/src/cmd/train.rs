@@ -113,6 +113,46 @@ pub fn run(a: &Args) -> Result<()> {
         return print_json(&summary);
     }
     report(&w);
-    crate::errln!("{}", serde_json::to_string_pretty(&summary)?);
+    print_summary(&summary, &a.out)
+}
+
+/// The summary's headlines for a reader (the whole of it is `DIR/summary.json`, or `--json`).
+fn print_summary(s: &serde_json::Value, out: &std::path::Path) -> Result<()> {
+    let firsts = |key: &str| {
+        s[key].as_object().map_or("-".to_string(), |m| {
+            // In the order they were first seen.
+            let mut v: Vec<_> = m.iter().collect();
+            v.sort_by_key(|(_, e)| e.as_u64());
+            let v: Vec<String> = v.iter().map(|(k, e)| format!("{k} {e}")).collect();
+            v.join(", ")
+        })
+    };
+    let num = |v: &serde_json::Value| v.as_f64().map_or("-".to_string(), |x| format!("{x:.2}"));
+    crate::outln!(
+        "first episode of each gait: {} (paper: {})",
+        firsts("first_episode"),
+        firsts("paper_first_episode")
+    );
+    crate::outln!(
+        "first greedy evaluation of each gait: {}",
+        firsts("first_evaluation")
+    );
+    let g = &s["greedy"];
+    crate::outln!(
+        "best greedy policy (evaluated at episode {}): {}, reward {}, median alpha0 {} (zero-cost speed there {})",
+        g["evaluated_at_episode"],
+        g["gait"].as_str().unwrap_or("-"),
+        num(&g["reward"]),
+        num(&g["median_alpha0_second_half"]),
+        num(&g["zero_cost_v_at_median_alpha0"])
+    );
+    let f = &s["final_policy"];
+    crate::outln!(
+        "final policy: {}, reward {}; final running average {}",
+        f["gait"].as_str().unwrap_or("-"),
+        num(&f["reward"]),
+        num(&s["final_average"])
+    );
+    crate::outln!("the whole summary: {}", out.join("summary.json").display());
     Ok(())
 }
