@@ -42,19 +42,32 @@ enum Command {
 /// The arguments, with a negative number glued to its option: clap takes `-inf` or `-1e-3` after
 /// `--gamma` for short flags (its number test knows no signed exponent or non-finite values), while
 /// `--gamma=-1e-3` reaches the settings, which judge it by name. A comma list of numbers (`--cd
-/// -1e-3,2`) is glued the same way.
+/// -1e-3,2`) is glued the same way. Options of two values (`--gamma-range LO HI`) are not glued
+/// (`--gamma-range=-1 1` would give one value): they allow negative numbers themselves.
 fn arguments() -> Vec<std::ffi::OsString> {
+    let args: Vec<std::ffi::OsString> = std::env::args_os().collect();
+    let command = <Cli as clap::CommandFactory>::command();
+    let sub = args
+        .get(1)
+        .and_then(|s| s.to_str())
+        .and_then(|s| command.find_subcommand(s));
+    let single_valued = |option: &str| {
+        let long = option.trim_start_matches("--");
+        !sub.and_then(|c| c.get_arguments().find(|a| a.get_long() == Some(long)))
+            .and_then(|a| a.get_num_args())
+            .is_some_and(|n| n.max_values() > 1)
+    };
     let mut out: Vec<std::ffi::OsString> = Vec::new();
-    for a in std::env::args_os() {
+    for a in args {
         let glue = a.to_str().is_some_and(|s| {
             s.starts_with('-') && s.split(',').all(|n| n.trim().parse::<f64>().is_ok())
         });
         match out.last_mut() {
             Some(prev)
                 if glue
-                    && prev
-                        .to_str()
-                        .is_some_and(|p| p.starts_with("--") && !p.contains('=')) =>
+                    && prev.to_str().is_some_and(|p| {
+                        p.starts_with("--") && !p.contains('=') && single_valued(p)
+                    }) =>
             {
                 prev.push("=");
                 prev.push(&a);
@@ -63,6 +76,32 @@ fn arguments() -> Vec<std::ffi::OsString> {
         }
     }
     out
+}
+
+/// The error of an integer option given something else (`--steps 1e5`, `--seed -1`), saying what
+/// is allowed: clap's own line ends with Rust's "invalid digit found in string".
+fn whole_number_error(e: &clap::Error) -> Option<String> {
+    use clap::error::{ContextKind, ContextValue, ErrorKind};
+    use std::num::IntErrorKind;
+    if e.kind() != ErrorKind::ValueValidation {
+        return None;
+    }
+    let source = std::error::Error::source(e)?.downcast_ref::<std::num::ParseIntError>()?;
+    let context = |k| match e.get(k) {
+        Some(ContextValue::String(s)) => Some(s.clone()),
+        _ => None,
+    };
+    let (option, value) = (
+        context(ContextKind::InvalidArg)?,
+        context(ContextKind::InvalidValue)?,
+    );
+    let allowed = match source.kind() {
+        IntErrorKind::PosOverflow | IntErrorKind::NegOverflow => "a smaller whole number",
+        _ => "a whole number 0 or more, in plain digits (no decimal point or exponent)",
+    };
+    Some(format!(
+        "error: invalid value '{value}' for '{option}': expected {allowed} (see --help)"
+    ))
 }
 
 fn main() -> ExitCode {
@@ -90,6 +129,10 @@ fn main() -> ExitCode {
                     return ExitCode::from(2);
                 }
                 _ => {}
+            }
+            if let Some(line) = whole_number_error(&e) {
+                say(&line);
+                return ExitCode::from(2);
             }
             // One line: clap's message (with the names it lists), without its usage and tips.
             let text = e.render().to_string();

@@ -49,6 +49,40 @@ fn every_class_of_bad_input_exits_2_with_one_line() {
         })
         .collect();
     let rows: Vec<(&str, Vec<String>, &str)> = vec![
+        // A negative first value of a two-value option was read as a flag ("1 was provided").
+        (
+            "negative low end of a range",
+            vec!["two-param".into(), "--gamma-range".into(), "-1".into(), "1".into(), "--out".into(), out("tp")],
+            "invalid gamma_range LO = -1: expected a finite number in [0, 100]",
+        ),
+        (
+            "a shard that starts with a dash",
+            vec!["study".into(), "--study".into(), "all".into(), "--shard".into(), "-1/2".into(), "--out".into(), out("sh")],
+            "invalid shard \"-1/2\": expected I/N",
+        ),
+        // An integer option said only "invalid digit found in string".
+        (
+            "an integer in exponent form",
+            vec!["iterate".into(), "--gamma".into(), "0.1".into(), "--steps".into(), "1e5".into()],
+            "invalid value '1e5' for '--steps <STEPS>': expected a whole number 0 or more, in plain digits",
+        ),
+        (
+            "an integer too large",
+            vec!["iterate".into(), "--gamma".into(), "0.1".into(), "--steps".into(), "99999999999999999999999".into()],
+            "expected a smaller whole number",
+        ),
+        // `--synth` ignored every other option and file.
+        (
+            "options beside --synth",
+            vec!["kinematics".into(), "--synth".into(), out("syn"), "--span".into(), "-5".into()],
+            "the argument '--synth <DIR>' cannot be used with one or more of the other specified arguments",
+        ),
+        // A folder that could not be written in was found only at its first file (exit 1).
+        (
+            "an output folder that cannot be written in",
+            vec!["bifurcation".into(), "--out".into(), "/proc/self".into()],
+            "cannot write in the output folder /proc/self",
+        ),
         // Figure code once hung on absurd ranges: the values are refused before any drawing.
         (
             "huge torque",

@@ -89,6 +89,17 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), IoError> {
     Ok(())
 }
 
+/// Whether files can be written in the folder `dir`: a temporary file is made there and removed.
+/// Checked before a run that writes several files, so that a folder without write permission
+/// is refused before any work, not after the first files are written.
+pub fn check_writable(dir: &Path) -> Result<(), IoError> {
+    tempfile::Builder::new()
+        .prefix(TEMP_PREFIX)
+        .tempfile_in(dir)
+        .map(drop)
+        .map_err(write_err(dir))
+}
+
 /// Removes the temporaries a killed writer left in `dir` (not recursive); returns how many.
 pub fn remove_stale_temporaries(dir: &Path) -> usize {
     let Ok(entries) = std::fs::read_dir(dir) else {

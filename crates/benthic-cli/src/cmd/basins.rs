@@ -21,13 +21,13 @@ pub struct Args {
     #[arg(long, default_value_t = BasinsSettings::default().gamma)]
     pub gamma: f64,
     /// Torque range of the picture LO HI.
-    #[arg(long, num_args = 2, value_names = ["LO", "HI"], default_values_t = BasinsSettings::default().gamma_range)]
+    #[arg(long, num_args = 2, allow_negative_numbers = true, value_names = ["LO", "HI"], default_values_t = BasinsSettings::default().gamma_range)]
     pub gamma_range: Vec<f64>,
     /// Initial-speed range of the picture LO HI.
-    #[arg(long, num_args = 2, value_names = ["LO", "HI"], default_values_t = BasinsSettings::default().v0_range)]
+    #[arg(long, num_args = 2, allow_negative_numbers = true, value_names = ["LO", "HI"], default_values_t = BasinsSettings::default().v0_range)]
     pub v0_range: Vec<f64>,
     /// Grid: gamma rows by initial-speed columns, 2 to 4000 each.
-    #[arg(long, num_args = 2, value_names = ["NG", "NV"], default_values_t = BasinsSettings::default().grid)]
+    #[arg(long, num_args = 2, allow_negative_numbers = true, value_names = ["NG", "NV"], default_values_t = BasinsSettings::default().grid)]
     pub grid: Vec<usize>,
     /// Most steps per start.
     #[arg(long, default_value_t = BasinsSettings::default().max_steps)]

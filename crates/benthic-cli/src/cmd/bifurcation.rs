@@ -26,7 +26,7 @@ pub struct Args {
     #[arg(long)]
     pub gamma: Option<f64>,
     /// Parameter range LO HI (with --param alpha0; default 1.65 3.1).
-    #[arg(long, num_args = 2, value_names = ["LO", "HI"])]
+    #[arg(long, num_args = 2, allow_negative_numbers = true, value_names = ["LO", "HI"])]
     pub range: Option<Vec<f64>>,
     /// Highest speed followed (3 keeps the walking family; raise it for pirouettes).
     #[arg(long, default_value_t = BifurcationSettings::default().v_max)]

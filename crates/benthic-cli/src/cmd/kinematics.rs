@@ -81,8 +81,9 @@ pub struct Args {
     /// Per-step speeds within this fraction of the final speed count as steady.
     #[arg(long, default_value_t = KinematicsSettings::default().steady_tolerance)]
     pub steady_tolerance: f64,
-    /// Write the synthetic dataset (plain, DeepLabCut and Kinovea CSV, and truth.json) to DIR and exit.
-    #[arg(long, value_name = "DIR")]
+    /// Write the synthetic dataset (plain, DeepLabCut and Kinovea CSV, and truth.json) to DIR and
+    /// exit; it takes no other option (they would be ignored).
+    #[arg(long, value_name = "DIR", exclusive = true)]
     pub synth: Option<PathBuf>,
 }
 

@@ -47,12 +47,24 @@ pub fn is_interrupted(e: &anyhow::Error) -> bool {
 }
 
 /// Makes the output folder `out` the user named; one that cannot be made (a file in its place, a
-/// parent that cannot hold folders such as `/proc`) is their input (exit code 2). A file that
-/// cannot be written in it afterwards (a full disk) is a failure (exit code 1).
+/// parent that cannot hold folders such as `/proc`) or written in (no permission) is their input
+/// (exit code 2), refused before any file is written. A file that cannot be written in it
+/// afterwards (a full disk) is a failure (exit code 1).
 pub fn output_folder(out: &std::path::Path) -> anyhow::Result<()> {
     std::fs::create_dir_all(out).map_err(|e| {
         input_error(format!(
             "cannot make the output folder {}: {e}: expected a folder that can be created",
+            out.display()
+        ))
+    })?;
+    benthic_io::check_writable(out).map_err(|e| {
+        let reason = match &e {
+            // The kind alone: the reason names the probe's temporary file.
+            benthic_io::IoError::Write { reason, .. } => std::io::Error::from(reason.kind()).to_string(),
+            e => e.to_string(),
+        };
+        input_error(format!(
+            "cannot write in the output folder {}: {reason}: expected a folder this user can write in",
             out.display()
         ))
     })

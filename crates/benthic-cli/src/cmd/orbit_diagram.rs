@@ -18,7 +18,7 @@ pub struct Args {
     #[command(flatten)]
     pub map: MapOptions,
     /// Torque range LO HI.
-    #[arg(long, num_args = 2, value_names = ["LO", "HI"], default_values_t = OrbitDiagramSettings::default().gamma_range)]
+    #[arg(long, num_args = 2, allow_negative_numbers = true, value_names = ["LO", "HI"], default_values_t = OrbitDiagramSettings::default().gamma_range)]
     pub gamma_range: Vec<f64>,
     /// Number of gamma columns, 2 to 100000.
     #[arg(long, default_value_t = OrbitDiagramSettings::default().columns)]

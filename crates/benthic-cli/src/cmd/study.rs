@@ -36,7 +36,7 @@ pub struct Args {
     #[arg(long)]
     pub config: Option<PathBuf>,
     /// Run only shard I of N: the runs with plan index % N == I.
-    #[arg(long)]
+    #[arg(long, allow_hyphen_values = true)]
     pub shard: Option<String>,
     /// Runs in parallel (each single-threaded; default: all cores).
     #[arg(long)]

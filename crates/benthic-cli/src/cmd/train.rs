@@ -79,7 +79,9 @@ pub fn run(a: &Args) -> Result<()> {
         }
         (TrainSettings::default(), Start::Resume(a.episodes))
     } else {
-        (config(a)?, Start::Fresh)
+        let c = config(a)?;
+        super::output_folder(&a.out)?;
+        (c, Start::Fresh)
     };
     let pb = ProgressBar::new(0);
     pb.set_style(

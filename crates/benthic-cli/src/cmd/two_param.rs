@@ -28,13 +28,13 @@ pub struct Args {
     #[arg(long, default_value_t = TwoParamSettings::default().sweep)]
     pub sweep: SweepModel,
     /// Torque range LO HI.
-    #[arg(long, num_args = 2, value_names = ["LO", "HI"], default_values_t = TwoParamSettings::default().gamma_range)]
+    #[arg(long, num_args = 2, allow_negative_numbers = true, value_names = ["LO", "HI"], default_values_t = TwoParamSettings::default().gamma_range)]
     pub gamma_range: Vec<f64>,
     /// Range of the second parameter LO HI (default 1.8 2.7 for alpha0, 0 0.4 for kappa).
-    #[arg(long, num_args = 2, value_names = ["LO", "HI"])]
+    #[arg(long, num_args = 2, allow_negative_numbers = true, value_names = ["LO", "HI"])]
     pub range: Option<Vec<f64>>,
     /// Regime-map grid: columns (gamma) and rows (second parameter), 2 to 4000 each.
-    #[arg(long, num_args = 2, value_names = ["NX", "NY"], default_values_t = TwoParamSettings::default().grid)]
+    #[arg(long, num_args = 2, allow_negative_numbers = true, value_names = ["NX", "NY"], default_values_t = TwoParamSettings::default().grid)]
     pub grid: Vec<usize>,
     /// Initial speed of the attractor run in each cell (0: from rest).
     #[arg(long, default_value_t = TwoParamSettings::default().v0)]
