@@ -42,7 +42,9 @@ pub enum KinematicsError {
     },
     /// Time (or frame number) does not increase.
     #[error(
-        "{file}: row {row}, column {column}: time {time} does not increase (previous {previous})"
+        "{file}: row {row}, column {column}: time {} does not increase (previous {})",
+        benthic_model::show(*.time),
+        benthic_model::show(*.previous)
     )]
     TimeBackwards {
         /// The file.

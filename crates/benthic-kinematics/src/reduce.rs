@@ -453,7 +453,7 @@ pub fn analyze(track: &Track, o: &AnalysisOptions) -> Result<Analysis, Kinematic
             &metrics.peak_angle,
             format!(
                 "leg-angle peaks in the steady steps (rises and falls of at least the prominence, {} rad)",
-                o.prominence
+                benthic_model::show(o.prominence)
             ),
         ),
         (

@@ -248,17 +248,19 @@ fn bad_options_and_tiny_frame_rates_are_refused() {
             })
             .collect();
         let text = format!("# units = cm\n{frames}\n{}\n", rows.join("\n"));
-        let raw = read(&text, None).unwrap();
         let o = PrepareOptions {
             fps: Some(30.0),
             min_frames: 2,
             ..PrepareOptions::default()
         };
+        // The reader refuses a bad frame of its frame column, `prepare` one of any other source.
+        let prepared =
+            read(&text, None).and_then(|raw| track::prepare(&raw, &o).map_err(|e| e.to_string()));
         if bad == "2" {
-            assert!(track::prepare(&raw, &o).is_ok(), "whole frames are a track");
+            assert!(prepared.is_ok(), "whole frames are a track");
             continue;
         }
-        let e = track::prepare(&raw, &o).unwrap_err().to_string();
+        let e = prepared.unwrap_err();
         assert!(
             e.contains(&format!("row {row}"))
                 && e.ends_with(&format!("frame {bad} is not a whole frame number from 0")),

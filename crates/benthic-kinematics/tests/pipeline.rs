@@ -264,6 +264,154 @@ fn bad_input_time_backwards() {
     );
 }
 
+/// The refusal of the synthetic plain file with `column` of data row 5 (line 15) set to `value`
+/// (and, if given, data row 6 to `next`).
+fn refusal(text: &str, column: &str, value: &str, next: Option<&str>) -> String {
+    let mut t = set_cell(text, 5, column, value);
+    if let Some(v) = next {
+        t = set_cell(&t, 6, column, v);
+    }
+    err(&t, &Default::default())
+}
+
+/// The synthetic plain file without its `time_s` column: frame numbers and the file's `# fps`.
+fn frames_only() -> String {
+    synthetic_plain()
+        .lines()
+        .map(|l| {
+            if l.starts_with('#') {
+                return format!("{l}\n");
+            }
+            let mut cells: Vec<&str> = l.split(',').collect();
+            cells.remove(1);
+            cells.join(",") + "\n"
+        })
+        .collect()
+}
+
+/// A frame column beside `time_s` was not read: "abc", 1.5, NaN or -5 passed. It is held to
+/// what a frame-numbered file is (docs/kinematics.md: frame numbers that do not increase, or are
+/// missing, not whole or negative, are errors naming the file, row and column).
+#[test]
+fn bad_input_frame_column_beside_time() {
+    let plain = synthetic_plain();
+    assert!(plain.lines().any(|l| l.starts_with("frame,time_s,")));
+    let missing = "missing frame number: expected a whole frame number from 0";
+    for (value, next, message) in [
+        ("abc", None, "\"abc\" is not a number".to_string()),
+        (
+            "1.5",
+            None,
+            "frame 1.5 is not a whole frame number from 0".into(),
+        ),
+        (
+            "-5",
+            None,
+            "frame -5 is not a whole frame number from 0".into(),
+        ),
+        (
+            "-0.5",
+            None,
+            "frame -0.5 is not a whole frame number from 0".into(),
+        ),
+        ("NaN", None, missing.into()),
+        ("", None, missing.into()),
+        ("inf", None, "inf is not a finite number".into()),
+        (
+            "-1e308",
+            None,
+            "frame -1e308 is not a whole frame number from 0".into(),
+        ),
+        ("4", None, "frame 4 does not increase (previous 4)".into()),
+        ("3", None, "frame 3 does not increase (previous 4)".into()),
+    ] {
+        assert_eq!(
+            refusal(&plain, "frame", value, next),
+            format!("test.csv: row 15, column frame: {message}"),
+            "frame {value:?}"
+        );
+    }
+    // A huge frame is whole; the next row's is then before it, and the message is short.
+    assert_eq!(
+        refusal(&plain, "frame", "1e308", None),
+        "test.csv: row 16, column frame: frame 6 does not increase (previous 1e308)"
+    );
+    // Whole, increasing frames beside the times are read (a skipped frame number too).
+    let skipped: String = plain
+        .lines()
+        .map(|l| match l.split_once(',') {
+            Some((f, rest)) if f.parse::<u32>().is_ok() => format!("{}0,{rest}\n", f),
+            _ => format!("{l}\n"),
+        })
+        .collect();
+    assert!(skipped.contains("\n50,0.181818,"));
+    assert!(analyze_text(&skipped, &Default::default(), &Default::default()).is_ok());
+}
+
+/// The same refusals when the frame column is the time base; a fraction after a larger frame is
+/// refused as a fraction (it was "time 1.5 does not increase (previous 4)").
+#[test]
+fn bad_input_frame_numbers_without_time() {
+    let frames = frames_only();
+    assert!(analyze_text(&frames, &Default::default(), &Default::default()).is_ok());
+    let missing = "missing frame number: expected a whole frame number from 0";
+    for (value, message) in [
+        ("abc", "\"abc\" is not a number"),
+        ("1.5", "frame 1.5 is not a whole frame number from 0"),
+        ("-5", "frame -5 is not a whole frame number from 0"),
+        ("NaN", missing),
+        ("", missing),
+        ("4", "frame 4 does not increase (previous 4)"),
+    ] {
+        assert_eq!(
+            refusal(&frames, "frame", value, None),
+            format!("test.csv: row 15, column frame: {message}"),
+            "frame {value:?}"
+        );
+    }
+    assert_eq!(
+        refusal(&frames, "frame", "1e308", None),
+        "test.csv: row 16, column frame: frame 6 does not increase (previous 1e308)"
+    );
+}
+
+/// Huge and tiny numbers in messages are written short (`1e308`, not 309 digits; `3e-6`, not
+/// `0.000003`).
+#[test]
+fn bad_input_huge_and_tiny_numbers_are_written_short() {
+    let plain = synthetic_plain();
+    assert_eq!(
+        refusal(&plain, "time_s", "1e308", None),
+        "test.csv: row 16, column time_s: time 0.218182 does not increase (previous 1e308)"
+    );
+    assert_eq!(
+        refusal(&plain, "time_s", "-1e300", None),
+        "test.csv: row 15, column time_s: time -1e300 does not increase (previous 0.145455)"
+    );
+    // Two microseconds a frame (5 10^5 fps; at most 10^6 are allowed), one of 1.5 frames.
+    let mut text = String::from(
+        "# units = cm\nframe,time_s,pelvis_x,pelvis_y,mouth_x,mouth_y,left_foot_x,left_foot_y,right_foot_x,right_foot_y\n",
+    );
+    for (k, t) in [0.0, 1.0, 2.0, 3.0, 4.5, 5.5].iter().enumerate() {
+        text.push_str(&format!("{k},{},1,2,1,4,0,1,2,1\n", t * 2e-6));
+    }
+    let raw = read_str("test.csv", &text, None, &ReadOptions::default()).unwrap();
+    let o = PrepareOptions {
+        min_frames: 2,
+        ..Default::default()
+    };
+    assert_eq!(
+        prepare(&raw, &o).unwrap_err().to_string(),
+        "test.csv: row 7, column time_s: irregular frame interval 3e-6 s (the usual one is 2e-6 s)"
+    );
+    // Moderate intervals keep six significant digits.
+    let t = set_cell(&plain, 5, "time_s", "0.2");
+    assert_eq!(
+        err(&t, &Default::default()),
+        "test.csv: row 15, column time_s: irregular frame interval 0.054545 s (the usual one is 0.036364 s)"
+    );
+}
+
 #[test]
 fn bad_input_too_few_points() {
     let t: String = synthetic_plain()

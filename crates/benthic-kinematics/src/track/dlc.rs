@@ -231,7 +231,7 @@ fn read_dlc(file: &str, text: &str, opts: &ReadOptions) -> Result<RawTrack, Kine
                             file,
                             *row,
                             &column,
-                            format!("likelihood {p} is negative"),
+                            format!("likelihood {} is negative", benthic_model::show(p)),
                         ));
                     }
                     p

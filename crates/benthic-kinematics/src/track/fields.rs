@@ -315,6 +315,6 @@ pub(super) fn unit_name(u: Units) -> String {
         Units::Length(0.1) => "mm".into(),
         Units::Length(1.0) => "cm".into(),
         Units::Length(100.0) => "m".into(),
-        Units::Length(c) => format!("{c} cm"),
+        Units::Length(c) => format!("{} cm", benthic_model::show(c)),
     }
 }

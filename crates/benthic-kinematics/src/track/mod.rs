@@ -388,7 +388,7 @@ impl RawTrack {
                     source,
                     k + 1,
                     column,
-                    format!("{t} is not a finite time"),
+                    format!("{} is not a finite time", benthic_model::show(*t)),
                 ));
             }
         }
@@ -481,14 +481,7 @@ pub fn confident(likelihood: f64, pcutoff: f64) -> bool {
 /// assert!(detect_time_unit(&[0.0, 0.06, 0.1216667, 0.1816667]).is_err());
 /// ```
 pub fn detect_time_unit(times: &[f64]) -> Result<TimeUnit, String> {
-    // Four significant digits, for the message.
-    let show = |x: f64| {
-        if !(x.is_finite() && x > 0.0) {
-            return benthic_model::show(x);
-        }
-        let p = 10f64.powi(3 - x.log10().floor() as i32);
-        benthic_model::show((x * p).round() / p)
-    };
+    let show = |x: f64| show_digits(x, 4);
     let mut d: Vec<f64> = times
         .windows(2)
         .map(|w| w[1] - w[0])
@@ -553,6 +546,44 @@ pub fn detect_time_unit(times: &[f64]) -> Result<TimeUnit, String> {
         )),
     }
 }
+
+/// A measured number for a message: rounded to `digits` significant digits, then written as
+/// [`benthic_model::show`] writes it (exponent form for huge or tiny magnitudes), so that neither
+/// `0.036363636363636` nor 300 digits of `1e308` end up in a message.
+fn show_digits(x: f64, digits: usize) -> String {
+    // Through the decimal form: the nearest float to the rounded decimal, which `show` writes
+    // back without the noise a scaling by powers of ten leaves (or its overflow past 1e308).
+    // Rounding up past `f64::MAX` (to infinity) keeps the number as it is.
+    let rounded = format!("{:.*e}", digits.saturating_sub(1), x)
+        .parse::<f64>()
+        .ok()
+        .filter(|r| r.is_finite() || !x.is_finite())
+        .unwrap_or(x);
+    benthic_model::show(rounded)
+}
+
+/// Why a frame number (of a frame column, or a time column of frames) is refused, if it is: a
+/// frame counts whole frames from 0, and each row's is after the one before (`previous`).
+pub(crate) fn frame_problem(frame: f64, previous: Option<f64>) -> Option<String> {
+    let show = benthic_model::show;
+    if !(frame >= 0.0 && frame.fract() == 0.0) {
+        Some(format!(
+            "frame {} is not a whole frame number from 0",
+            show(frame)
+        ))
+    } else {
+        previous.filter(|&p| frame <= p).map(|p| {
+            format!(
+                "frame {} does not increase (previous {})",
+                show(frame),
+                show(p)
+            )
+        })
+    }
+}
+
+/// The refusal of an empty (or `NaN`) frame cell.
+pub(crate) const MISSING_FRAME: &str = "missing frame number: expected a whole frame number from 0";
 
 /// Reads a file of the given format (`None`: detect it).
 pub fn read_file(
@@ -868,6 +899,22 @@ pub fn prepare(raw: &RawTrack, o: &PrepareOptions) -> Result<Track, KinematicsEr
             needed: min_frames,
         });
     }
+    // Frame numbers count frames: a fraction (2.5) or a negative frame is no tracker's, and the
+    // gaps below are whole frames. Asked row by row with the order, so that a fraction after a
+    // larger frame is refused as a fraction (the plain and Kinovea readers ask the same).
+    if raw.time_is_frames {
+        for k in 0..n {
+            let previous = k.checked_sub(1).map(|j| raw.time[j]);
+            if let Some(m) = frame_problem(raw.time[k], previous) {
+                return Err(KinematicsError::cell(
+                    file,
+                    raw.rows[k],
+                    &raw.time_column,
+                    m,
+                ));
+            }
+        }
+    }
     for k in 1..n {
         if raw.time[k] <= raw.time[k - 1] {
             return Err(KinematicsError::TimeBackwards {
@@ -877,18 +924,6 @@ pub fn prepare(raw: &RawTrack, o: &PrepareOptions) -> Result<Track, KinematicsEr
                 time: raw.time[k],
                 previous: raw.time[k - 1],
             });
-        }
-    }
-    // Frame numbers count frames: a fraction (2.5) or a negative frame is no tracker's, and the
-    // gaps below are whole frames.
-    if raw.time_is_frames {
-        if let Some(k) = (0..n).find(|&k| raw.time[k] < 0.0 || raw.time[k].fract() != 0.0) {
-            return Err(KinematicsError::cell(
-                file,
-                raw.rows[k],
-                &raw.time_column,
-                format!("frame {} is not a whole frame number from 0", raw.time[k]),
-            ));
         }
     }
     let fps_file = raw.meta.fps;
@@ -916,7 +951,7 @@ pub fn prepare(raw: &RawTrack, o: &PrepareOptions) -> Result<Track, KinematicsEr
                 &raw.time_column,
                 format!(
                     "time {} s is not a finite time after the previous frame's",
-                    time_s[k]
+                    benthic_model::show(time_s[k])
                 ),
             ));
         }
@@ -958,8 +993,9 @@ pub fn prepare(raw: &RawTrack, o: &PrepareOptions) -> Result<Track, KinematicsEr
                     raw.rows[k],
                     &raw.time_column,
                     format!(
-                        "irregular frame interval {:.6} s (the usual one is {dt:.6} s)",
-                        time_s[k] - time_s[k - 1]
+                        "irregular frame interval {} s (the usual one is {} s)",
+                        show_digits(time_s[k] - time_s[k - 1], 6),
+                        show_digits(dt, 6)
                     ),
                 ));
             }
@@ -991,7 +1027,10 @@ pub fn prepare(raw: &RawTrack, o: &PrepareOptions) -> Result<Track, KinematicsEr
     if !(dt.is_finite() && dt > 0.0 && (1.0 / dt).is_finite()) {
         return Err(KinematicsError::format(
             file,
-            format!("frame interval {dt} s: expected a finite time > 0"),
+            format!(
+                "frame interval {} s: expected a finite time > 0",
+                benthic_model::show(dt)
+            ),
         ));
     }
     let scale = match raw.units {
@@ -1138,6 +1177,45 @@ pub fn prepare(raw: &RawTrack, o: &PrepareOptions) -> Result<Track, KinematicsEr
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Measured numbers in messages: a few significant digits, short at any magnitude.
+    #[test]
+    fn measured_numbers_are_written_short() {
+        for (x, digits, shown) in [
+            (0.036363636363636, 6, "0.0363636"),
+            (0.054545, 6, "0.054545"),
+            (1.5, 6, "1.5"),
+            (1e308, 6, "1e308"),
+            (f64::MAX, 4, "1.7976931348623157e308"),
+            (-1.23456789e-300, 4, "-1.235e-300"),
+            (3e-6, 6, "3e-6"),
+            (f64::MIN_POSITIVE / 8.0, 4, "2.781e-309"),
+            (0.0, 4, "0"),
+            (f64::INFINITY, 6, "inf"),
+            (f64::NAN, 6, "NaN"),
+        ] {
+            assert_eq!(show_digits(x, digits), shown, "{x:e}");
+        }
+        assert_eq!(frame_problem(3.0, Some(2.0)), None);
+        assert_eq!(frame_problem(0.0, None), None);
+        assert_eq!(
+            frame_problem(1e300, Some(2.0)),
+            None,
+            "huge frames are whole (the time checks bound them)"
+        );
+        assert_eq!(
+            frame_problem(-1e308, None).as_deref(),
+            Some("frame -1e308 is not a whole frame number from 0")
+        );
+        assert_eq!(
+            frame_problem(f64::NAN, None).as_deref(),
+            Some("frame NaN is not a whole frame number from 0")
+        );
+        assert_eq!(
+            frame_problem(2.0, Some(1e308)).as_deref(),
+            Some("frame 2 does not increase (previous 1e308)")
+        );
+    }
 
     /// Each calibration is found by its settings name and by its CLI spelling: a name not found
     /// would have no range at all.

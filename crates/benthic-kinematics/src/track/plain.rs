@@ -11,7 +11,8 @@
 //! ```
 //!
 //! Comma-separated; a `time_s` (seconds) or a `frame` column, and `<part>_x`, `<part>_y` for every
-//! body part. `# key = value` lines anywhere before the header give calibration (`px_per_cm`, `fps`,
+//! body part; a `frame` column, beside `time_s` too, holds whole frame numbers from 0 that
+//! increase. `# key = value` lines anywhere before the header give calibration (`px_per_cm`, `fps`,
 //! `units`, `y_axis`, `leg_length_cm`, `frequency_hz`). Empty cells, `NaN` or `-` are missing points.
 
 use super::table::{self, Coordinate, Layout};

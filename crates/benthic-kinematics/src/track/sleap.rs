@@ -146,7 +146,11 @@ fn read_sleap(file: &str, text: &str, opts: &ReadOptions) -> Result<RawTrack, Ki
                     file,
                     *row,
                     "frame_idx",
-                    format!("frame {f} of track {:?} appears twice", short(pick)),
+                    format!(
+                        "frame {} of track {:?} appears twice",
+                        benthic_model::show(f),
+                        short(pick)
+                    ),
                 ));
             }
         }

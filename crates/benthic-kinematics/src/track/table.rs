@@ -4,7 +4,10 @@
 use super::fields::{
     check_width, list, number, parse_meta, resolve_units, short, split_rows, unit_of,
 };
-use super::{detect_time_unit, Format, RawPart, RawTrack, ReadOptions, TimeUnit, Units};
+use super::{
+    detect_time_unit, frame_problem, Format, RawPart, RawTrack, ReadOptions, TimeUnit, Units,
+    MISSING_FRAME,
+};
 use crate::KinematicsError;
 use std::collections::{HashMap, HashSet};
 
@@ -169,12 +172,25 @@ pub(super) fn read(
         opts.units,
         t.units_default,
     )?;
+    // A frame column is read beside a time column too: whole frames from 0, increasing (it was
+    // skipped, and a frame of "abc", 1.5 or -5 passed).
+    let frame_col = header.iter().position(|h| h.eq_ignore_ascii_case("frame"));
+    let mut previous_frame = None;
     let mut time = Vec::new();
     let mut line_rows = Vec::new();
     let mut points: Vec<Vec<Option<[f64; 2]>>> = vec![Vec::new(); parts.len()];
     for (row, cells) in &rows[header_idx + 1..] {
         check_width(file, *row, cells, &header)?;
         let cell = |j: usize| cells.get(j).map(String::as_str).unwrap_or("");
+        if let Some(j) = frame_col {
+            let column = &header[j];
+            let f = number(file, *row, column, cell(j), decimal_comma)?
+                .ok_or_else(|| KinematicsError::cell(file, *row, column, MISSING_FRAME))?;
+            if let Some(m) = frame_problem(f, previous_frame) {
+                return Err(KinematicsError::cell(file, *row, column, m));
+            }
+            previous_frame = Some(f);
+        }
         let t = number(file, *row, &time_header, cell(time_col), decimal_comma)?
             .ok_or_else(|| KinematicsError::cell(file, *row, &time_header, "missing time"))?;
         time.push(t);
