@@ -53,9 +53,9 @@ fn arguments() -> Vec<std::ffi::OsString> {
         .and_then(|s| command.find_subcommand(s));
     let single_valued = |option: &str| {
         let long = option.trim_start_matches("--");
-        !sub.and_then(|c| c.get_arguments().find(|a| a.get_long() == Some(long)))
+        sub.and_then(|c| c.get_arguments().find(|a| a.get_long() == Some(long)))
             .and_then(|a| a.get_num_args())
-            .is_some_and(|n| n.max_values() > 1)
+            .is_none_or(|n| n.max_values() <= 1)
     };
     let mut out: Vec<std::ffi::OsString> = Vec::new();
     for a in args {
