@@ -57,30 +57,68 @@ pub fn summarize(values: &[f64]) -> Summary {
 /// lowest value on each side before a higher peak (endpoints excluded).
 pub fn peaks(time: &[f64], signal: &[f64], prominence: f64) -> Vec<(f64, f64)> {
     let n = signal.len().min(time.len());
-    let mut out = Vec::new();
+    // Local maxima, a plateau counting once, at its first sample.
+    let mut candidates = Vec::new();
     let mut i = 1;
     while i + 1 < n {
-        // A plateau counts once, at its first sample.
         let mut j = i;
         while j + 1 < n && signal[j + 1] == signal[i] {
             j += 1;
         }
         if signal[i] > signal[i - 1] && j + 1 < n && signal[i] > signal[j + 1] {
-            let v = signal[i];
-            let left_min = signal[..i]
-                .iter()
-                .rev()
-                .take_while(|&&s| s <= v)
-                .fold(v, |m, &s| m.min(s));
-            let right_min = signal[j + 1..]
-                .iter()
-                .take_while(|&&s| s <= v)
-                .fold(v, |m, &s| m.min(s));
-            if v - left_min.max(right_min) >= prominence {
-                out.push((time[i], v));
-            }
+            candidates.push(i);
         }
         i = j + 1;
+    }
+    if candidates.is_empty() {
+        return Vec::new();
+    }
+    // Each side's lowest value before a higher sample (or a NaN, or the end of the signal, even
+    // past the last time), found for every candidate in one pass per side (a walk out from each
+    // peak crossed every lower or equal peak: quadratic in the length of a steady gait, whose
+    // peaks are all alike).
+    let left_min = mins_before_higher(signal.iter().copied(), candidates.iter().copied());
+    let last = signal.len() - 1;
+    let mut right_min = mins_before_higher(
+        signal.iter().rev().copied(),
+        candidates.iter().rev().map(|&i| last - i),
+    );
+    right_min.reverse();
+    candidates
+        .iter()
+        .zip(left_min.iter().zip(&right_min))
+        .filter(|&(&i, (&l, &r))| signal[i] - l.max(r) >= prominence)
+        .map(|(&i, _)| (time[i], signal[i]))
+        .collect()
+}
+
+/// For each position `q` of `queries` (increasing, each less than the number of `values`), the
+/// least of `values[q]` and the values just before it back to (not including) the nearest earlier
+/// one that is not `<= values[q]` (higher, or NaN) or to the start: in all `O(values.len())`.
+fn mins_before_higher(
+    mut values: impl Iterator<Item = f64>,
+    queries: impl Iterator<Item = usize>,
+) -> Vec<f64> {
+    // A stack of values each higher than every later one (or NaN), each with the least value from
+    // just after the one below it up to itself.
+    let mut stack: Vec<(f64, f64)> = Vec::new();
+    let mut out = Vec::new();
+    let mut next = 0;
+    for q in queries {
+        for v in values.by_ref().take(q + 1 - next) {
+            let mut low = v;
+            while let Some(&(top, top_low)) = stack.last() {
+                if top <= v {
+                    low = low.min(top_low);
+                    stack.pop();
+                } else {
+                    break;
+                }
+            }
+            stack.push((v, low));
+        }
+        next = q + 1;
+        out.push(stack.last().map_or(f64::NAN, |e| e.1));
     }
     out
 }
@@ -94,10 +132,23 @@ pub fn peaks(time: &[f64], signal: &[f64], prominence: f64) -> Vec<(f64, f64)> {
 /// assert_eq!(phi, vec![180.0, 180.0, 180.0]);
 /// ```
 pub fn phase_differences(left_peak_times: &[f64], right_peak_times: &[f64]) -> Vec<f64> {
+    // Right peak times in order (as `peaks` gives them): the first after `t0` by bisection (a scan
+    // from the first right peak for each left one was quadratic in the number of steps); in any
+    // other order, that scan.
+    let sorted = right_peak_times.windows(2).all(|w| w[0] <= w[1]);
+    let first_after = |t0: f64, t1: f64| {
+        let inside = |t: f64| t > t0 && t <= t1;
+        if sorted {
+            let k = right_peak_times.partition_point(|&t| t <= t0);
+            right_peak_times.get(k).copied().filter(|&t| inside(t))
+        } else {
+            right_peak_times.iter().copied().find(|&t| inside(t))
+        }
+    };
     let mut out = Vec::new();
     for w in left_peak_times.windows(2) {
         let (t0, t1) = (w[0], w[1]);
-        if let Some(&tr) = right_peak_times.iter().find(|&&t| t > t0 && t <= t1) {
+        if let Some(tr) = first_after(t0, t1) {
             out.push(360.0 * (tr - t0) / (t1 - t0));
         }
     }
@@ -212,6 +263,99 @@ pub fn gait_metrics(s: &GaitSeries, prominence: f64) -> GaitMetrics {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// `peaks` as first written, walking out from each peak (quadratic for a steady gait).
+    fn peaks_by_walking(time: &[f64], signal: &[f64], prominence: f64) -> Vec<(f64, f64)> {
+        let n = signal.len().min(time.len());
+        let mut out = Vec::new();
+        let mut i = 1;
+        while i + 1 < n {
+            let mut j = i;
+            while j + 1 < n && signal[j + 1] == signal[i] {
+                j += 1;
+            }
+            if signal[i] > signal[i - 1] && j + 1 < n && signal[i] > signal[j + 1] {
+                let v = signal[i];
+                let left_min = signal[..i]
+                    .iter()
+                    .rev()
+                    .take_while(|&&s| s <= v)
+                    .fold(v, |m, &s| m.min(s));
+                let right_min = signal[j + 1..]
+                    .iter()
+                    .take_while(|&&s| s <= v)
+                    .fold(v, |m, &s| m.min(s));
+                if v - left_min.max(right_min) >= prominence {
+                    out.push((time[i], v));
+                }
+            }
+            i = j + 1;
+        }
+        out
+    }
+
+    proptest::proptest! {
+        #[test]
+        fn peaks_match_the_walk_from_each_peak(
+            // Few levels, so that plateaus and equal peaks are common; 9 stands for NaN.
+            levels in proptest::collection::vec(0u8..10, 0..60),
+            // Times one or two fewer or more than samples (the shorter decides).
+            time_offset in -2i64..3,
+            prominence in 0.0f64..4.0,
+        ) {
+            let signal: Vec<f64> = levels
+                .iter()
+                .map(|&l| if l == 9 { f64::NAN } else { f64::from(l) * 0.5 })
+                .collect();
+            let times = (signal.len() as i64 + time_offset).max(0);
+            let time: Vec<f64> = (0..times).map(|i| i as f64).collect();
+            proptest::prop_assert_eq!(
+                peaks(&time, &signal, prominence),
+                peaks_by_walking(&time, &signal, prominence)
+            );
+        }
+
+        #[test]
+        fn phase_differences_match_a_scan(
+            left in proptest::collection::vec(0u8..20, 0..12),
+            right in proptest::collection::vec(0u8..20, 0..12),
+            sort in proptest::bool::ANY,
+        ) {
+            let left: Vec<f64> = left.iter().map(|&t| f64::from(t)).collect();
+            let mut right: Vec<f64> = right.iter().map(|&t| f64::from(t)).collect();
+            if sort {
+                right.sort_by(f64::total_cmp);
+            }
+            let mut scan = Vec::new();
+            for w in left.windows(2) {
+                if let Some(&tr) = right.iter().find(|&&t| t > w[0] && t <= w[1]) {
+                    scan.push(360.0 * (tr - w[0]) / (w[1] - w[0]));
+                }
+            }
+            proptest::prop_assert_eq!(phase_differences(&left, &right), scan);
+        }
+    }
+
+    #[test]
+    fn peaks_of_a_long_steady_gait() {
+        // 100 000 stances of 20 samples with every peak alike: a walk out from each peak crossed
+        // all the peaks before it, and a scan for each left peak all the right ones.
+        let t: Vec<f64> = (0..2_000_000).map(|i| i as f64).collect();
+        let a: Vec<f64> = (0..2_000_000)
+            .map(|i| 2.2 - 1.2 * f64::from(i % 20) / 20.0)
+            .collect();
+        let p = peaks(&t, &a, 0.5);
+        assert_eq!(p.len(), 99_999);
+        assert!(p
+            .iter()
+            .enumerate()
+            .all(|(k, &(tp, v))| tp == (20 * (k + 1)) as f64 && v == 2.2));
+        let left: Vec<f64> = p.iter().map(|p| p.0).collect();
+        let right: Vec<f64> = left.iter().map(|t| t + 10.0).collect();
+        let phi = phase_differences(&left, &right);
+        assert_eq!(phi.len(), 99_998);
+        assert!(phi.iter().all(|&phi| phi == 180.0));
+    }
 
     #[test]
     fn peaks_of_a_sawtooth() {
