@@ -12,7 +12,8 @@
 //! its equivalent kernel (every number within 7.4e-13 relative of the point-by-point fits, checked
 //! on the output), the figure names of Fig. 2A and the learned steps over Fig. 3, `index.md`'s
 //! notes, the `[agent]` lines of TD3 and SAC in the learning settings (DDPG's numbers equal), and
-//! `drag.json` holding the `body` as `benthic drag --json` does (its other keys unchanged).
+//! `drag.json` holding the `body` as `benthic drag --json` does (its other keys unchanged), and
+//! `learning_curve.csv` leaving `critic_loss` empty, not `NaN`, before the first update.
 //!
 //! To record a new reference after an intended change of the numbers:
 //! `BENTHIC_BLESS=1 cargo test -p benthic-cli --test reproduce_golden`; to record it from an

@@ -279,3 +279,28 @@ fn bad_input_exits_with_code_2() {
         .assert()
         .code(2);
 }
+
+/// A seed above 2^63 - 1 (TOML's largest integer; half of a study's run seeds are above it) was
+/// written into `config.toml` as a number no TOML reader takes back: it is written as digits in
+/// a string, and the run it gives again from that file is the same run.
+#[test]
+fn a_seed_above_tomls_integers_reads_back_from_config_toml() {
+    let dir = tempfile::tempdir().unwrap();
+    train(dir.path(), &["--seed", "18446744073709551615"]);
+    let run = dir.path().join("run");
+    let cfg = std::fs::read_to_string(run.join("config.toml")).unwrap();
+    assert!(
+        cfg.starts_with("seed = \"18446744073709551615\"\n"),
+        "{cfg}"
+    );
+    let again = dir.path().join("again");
+    benthic()
+        .args(["train", "--config"])
+        .arg(run.join("config.toml"))
+        .arg("--out")
+        .arg(&again)
+        .assert()
+        .success();
+    let curve = |d: &Path| std::fs::read_to_string(d.join("learning_curve.csv")).unwrap();
+    assert_eq!(curve(&run), curve(&again));
+}

@@ -15,7 +15,9 @@
 
 #![forbid(unsafe_code)]
 
+pub mod seed;
 pub mod settings;
+pub mod undefined;
 
 use serde::Serialize;
 use std::io::Write;

@@ -42,6 +42,7 @@ pub const MAX_CHECKPOINT_BYTES: u64 = 4 << 30;
 #[serde(default, deny_unknown_fields)]
 pub struct TrainConfig {
     /// Seed of the run.
+    #[serde(with = "benthic_io::seed")]
     pub seed: u64,
     /// Episodes (paper: 5000).
     pub episodes: usize,
@@ -146,7 +147,9 @@ pub struct EpisodeRecord {
     pub final_x: f64,
     /// Its gait.
     pub gait: GaitKind,
-    /// Mean critic loss over the episode's updates (NaN before learning starts).
+    /// Mean critic loss over the episode's updates (NaN before learning starts; an empty cell
+    /// in the CSV, `null` in JSON).
+    #[serde(with = "benthic_io::undefined")]
     pub critic_loss: f64,
 }
 

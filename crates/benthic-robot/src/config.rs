@@ -213,6 +213,7 @@ pub struct Protocol {
     /// Leg transitions per trial. Paper: 20.
     pub steps: usize,
     /// Master seed.
+    #[serde(with = "benthic_io::seed")]
     pub seed: u64,
     /// Run flying starts (at every `gamma`; the paper ran them in the bistable region).
     pub flying: bool,
