@@ -304,3 +304,25 @@ fn a_seed_above_tomls_integers_reads_back_from_config_toml() {
     let curve = |d: &Path| std::fs::read_to_string(d.join("learning_curve.csv")).unwrap();
     assert_eq!(curve(&run), curve(&again));
 }
+
+/// Adam with `beta2 = 1e-10` makes the weights overflow within a few episodes: the run ends
+/// with exit code 2 and the settings to change, not the environment's refusal of a NaN action.
+#[test]
+fn a_diverging_run_names_the_settings_to_change() {
+    let dir = tempfile::tempdir().unwrap();
+    let cfg = dir.path().join("diverge.toml");
+    std::fs::write(&cfg, format!("{SMALL}beta2 = 1e-10\n")).unwrap();
+    let out = benthic()
+        .args(["train", "--config", cfg.to_str().unwrap(), "--out"])
+        .arg(dir.path().join("run"))
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{err}");
+    assert_eq!(err.trim().lines().count(), 1, "{err}");
+    assert!(
+        err.contains("training diverged in episode 8: the policy's action is [NaN, NaN, NaN, NaN]")
+            && err.contains("take beta2 nearer 1"),
+        "{err}"
+    );
+}

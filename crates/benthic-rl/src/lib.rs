@@ -54,6 +54,16 @@ pub enum RlError {
     /// A checkpoint could not be read or written.
     #[error("checkpoint: {0}")]
     Checkpoint(String),
+    /// The networks diverged: the policy's action is not a number. A setting's doing (learning
+    /// rates too high for the Adam moments, `beta2` or `adam_eps` too small), so it is reported
+    /// with the settings to change rather than as the environment's refusal of a NaN action.
+    #[error("training diverged in episode {episode}: the policy's action is {action} (the networks' weights overflowed): lower actor_lr or critic_lr, or raise adam_eps, or take beta2 nearer 1")]
+    Diverged {
+        /// The episode it happened in.
+        episode: usize,
+        /// The action, as printed.
+        action: String,
+    },
     /// A stop was requested ([`interrupt`]): the run wrote its checkpoint after this episode.
     #[error("stopped at episode {episode} on request; the checkpoint is written, resume to go on")]
     Interrupted {

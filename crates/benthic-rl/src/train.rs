@@ -554,6 +554,12 @@ impl Trainer {
         let mut action = [0.0f64; ACT_DIM];
         let last = loop {
             self.agent.explore(&obs, &mut self.rng, &mut action);
+            if !action.iter().all(|a| a.is_finite()) {
+                return Err(RlError::Diverged {
+                    episode: self.episode + 1,
+                    action: format!("{action:?}"),
+                });
+            }
             let r = self.env.step(&action)?;
             self.agent
                 .remember(&obs, &action, r.reward, &r.obs, r.terminated);
