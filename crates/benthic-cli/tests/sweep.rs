@@ -369,3 +369,56 @@ fn bad_input_exits_2_with_one_line() {
     assert_eq!(r.status.code(), Some(2));
     assert_eq!(String::from_utf8_lossy(&r.stderr).trim().lines().count(), 1);
 }
+
+/// A result file with an impossible reward (1e308: finite, so it passed) stopped a merge at the
+/// figure with exit code 1 and a half-written folder; it is refused by name, and a resumed study
+/// says which files it runs again instead of replacing them without a word.
+#[test]
+fn a_damaged_result_is_named_by_merge_and_by_a_resumed_study() {
+    let d = tempfile::tempdir().unwrap();
+    let cfg = config(d.path(), TINY);
+    let out = d.path().join("st");
+    sweep(&[
+        "--study",
+        "reward-weights",
+        "--runs-per-weighting",
+        "1",
+        "--episodes",
+        "2",
+        "--config",
+        s(&cfg),
+        "--out",
+        s(&out),
+    ]);
+    let damaged = out.join("runs").join("reward-weights-000.json");
+    let mut run: Value = serde_json::from_str(&std::fs::read_to_string(&damaged).unwrap()).unwrap();
+    run["averages"][0] = serde_json::json!(1e308);
+    std::fs::write(&damaged, run.to_string()).unwrap();
+    let merged = d.path().join("merged");
+    let r = benthic()
+        .args(["sweep", "merge", s(&out), "--out", s(&merged)])
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&r.stderr);
+    assert_eq!(r.status.code(), Some(2), "{err}");
+    assert_eq!(err.trim().lines().count(), 1, "{err}");
+    assert!(
+        err.contains(&format!(
+            "invalid {}: a reward of 1e308, beyond the +-1e12 any episode can earn",
+            damaged.display()
+        )),
+        "{err}"
+    );
+    assert!(!merged.join("sweep.json").exists() && !merged.join("report.json").exists());
+    let r = sweep(&["--out", s(&out)]);
+    let err = String::from_utf8_lossy(&r.stderr);
+    assert!(
+        err.contains(&format!(
+            "warning: invalid {}: a reward of 1e308, beyond the +-1e12 any episode can earn: running the run again",
+            damaged.display()
+        )),
+        "{err}"
+    );
+    let again: Value = serde_json::from_str(&std::fs::read_to_string(&damaged).unwrap()).unwrap();
+    assert!(again["averages"][0].as_f64().unwrap().abs() < 1e3);
+}

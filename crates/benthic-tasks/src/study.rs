@@ -78,7 +78,7 @@ pub enum StudyStart {
 }
 
 /// What is left of a shard when it starts.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Eq, Serialize)]
 pub struct ShardState {
     /// Runs of the shard already finished.
     pub finished: usize,
@@ -88,6 +88,8 @@ pub struct ShardState {
     pub todo: usize,
     /// Episodes left over all unfinished runs.
     pub episodes_left: u64,
+    /// Why each result file that does not count does not (its run is among those to do).
+    pub damaged: Vec<String>,
 }
 
 /// The state of a shard of a study directory.
@@ -110,6 +112,7 @@ pub fn shard_state(sweep: &Sweep, shard: Shard) -> ShardState {
             .iter()
             .map(|s| (episodes - sweep.done_episodes(s).min(episodes)) as u64)
             .sum(),
+        damaged: todo.iter().filter_map(|s| sweep.damaged_result(s)).collect(),
     }
 }
 

@@ -183,6 +183,9 @@ pub fn run(a: &Args) -> Result<()> {
         );
     }
     let state = task::shard_state(&sweep, shard);
+    for why in &state.damaged {
+        crate::errln!("warning: {why}: running the run again");
+    }
     if state.finished > 0 || state.resumed > 0 {
         crate::errln!(
             "{} runs already finished, {} resume from checkpoints, {} to start",

@@ -271,6 +271,18 @@ impl Sweep {
         matches!(self.read_result(spec), Ok(Some(_)))
     }
 
+    /// Why a run's result file, present, does not count (so that the run is run again), or
+    /// `None` when it counts or there is none: a resumed study says so rather than rerun it
+    /// without a word.
+    pub fn damaged_result(&self, spec: &RunSpec) -> Option<String> {
+        let why = self.read_result(spec).err()?.to_string();
+        // The advice to delete it is for a report; a resumed study replaces the file itself.
+        let why = why
+            .strip_suffix(&format!("; {DELETE_TO_RERUN}"))
+            .unwrap_or(&why);
+        Some(why.to_string())
+    }
+
     /// The unfinished runs of a shard, in plan order.
     pub fn todo(&self, shard: Shard) -> Vec<&RunSpec> {
         self.plan
@@ -382,7 +394,7 @@ impl Sweep {
             Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Ok(None),
             Err(e) => return Err(read_err(&p)(e)),
         };
-        let again = "delete it to run the run again";
+        let again = DELETE_TO_RERUN;
         let mut r: RunResult = benthic_io::settings::from_json(&text)
             .map_err(|e| SweepError::Input(format!("invalid {}: {}; {again}", p.display(), e)))?;
         if let Err(what) = check_result(&r, self.plan.episodes) {
@@ -461,6 +473,9 @@ impl Sweep {
 
 /// Checks that a result read from a file is whole: `episodes` episodes, one reward and one
 /// running average per episode, finite numbers, the greedy episode's commands.
+/// The advice at the end of a damaged result's message.
+const DELETE_TO_RERUN: &str = "delete it to run the run again";
+
 fn check_result(r: &RunResult, episodes: usize) -> Result<(), String> {
     if r.episodes != episodes || r.rewards.len() != episodes || r.averages.len() != episodes {
         return Err(format!(
@@ -488,6 +503,27 @@ fn check_result(r: &RunResult, episodes: usize) -> Result<(), String> {
         .all(|x| x.is_finite())
     {
         return Err("a number is not finite".into());
+    }
+    // Weights of at most 1e3 on speeds of order 1 over at most 1e5 stances: no episode earns
+    // this much (and the curves could not be drawn).
+    const MOST_REWARD: f64 = 1e12;
+    let rewards = [
+        r.final_reward,
+        r.final_average,
+        r.best_average,
+        r.best_reward,
+        g.reward,
+    ];
+    if let Some(x) = rewards
+        .iter()
+        .chain(&r.rewards)
+        .chain(&r.averages)
+        .find(|x| x.abs() > MOST_REWARD)
+    {
+        return Err(format!(
+            "a reward of {}, beyond the +-1e12 any episode can earn",
+            benthic_model::show(*x)
+        ));
     }
     if g.steps != g.commands.len() || g.leg_switches >= g.steps.max(1) {
         return Err(format!(
@@ -520,7 +556,9 @@ pub fn merge(dirs: &[PathBuf], out: &Path) -> Result<Sweep, SweepError> {
         }
         sweeps.push(s);
     }
-    let target = Sweep::create(out, base.plan.clone())?;
+    // Every result is read and checked before anything is written: a damaged one stops the
+    // merge with its name and no half-made folder.
+    let mut holders: Vec<Option<&Sweep>> = Vec::with_capacity(base.plan.runs.len());
     for spec in &base.plan.runs {
         let mut found: Option<(RunResult, &Sweep)> = None;
         for s in &sweeps {
@@ -543,8 +581,12 @@ pub fn merge(dirs: &[PathBuf], out: &Path) -> Result<Sweep, SweepError> {
                 }
             }
         }
+        holders.push(found.map(|(_, s)| s));
+    }
+    let target = Sweep::create(out, base.plan.clone())?;
+    for (spec, found) in base.plan.runs.iter().zip(holders) {
         match found {
-            Some((_, s)) if s.dir != target.dir => {
+            Some(s) if s.dir != target.dir => {
                 let src = s.result_path(spec);
                 let bytes = benthic_io::read_limited(&src, benthic_io::MAX_TEXT_INPUT)
                     .map_err(read_err(&src))?;
