@@ -112,7 +112,10 @@ pub fn shard_state(sweep: &Sweep, shard: Shard) -> ShardState {
             .iter()
             .map(|s| (episodes - sweep.done_episodes(s).min(episodes)) as u64)
             .sum(),
-        damaged: todo.iter().filter_map(|s| sweep.damaged_result(s)).collect(),
+        damaged: todo
+            .iter()
+            .filter_map(|s| sweep.damaged_result(s))
+            .collect(),
     }
 }
 
