@@ -77,6 +77,12 @@ fn every_class_of_bad_input_exits_2_with_one_line() {
             vec!["kinematics".into(), "--synth".into(), out("syn"), "--span".into(), "-5".into()],
             "the argument '--synth <DIR>' cannot be used with one or more of the other specified arguments",
         ),
+        // `--list` makes nothing: an output folder or `--quick` beside it was ignored.
+        (
+            "options beside reproduce --list",
+            vec!["reproduce".into(), "--list".into(), "--quick".into()],
+            "the argument '--list' cannot be used with",
+        ),
         // A folder that could not be written in was found only at its first file (exit 1).
         (
             "an output folder that cannot be written in",

@@ -23,8 +23,9 @@ pub struct Args {
     /// Only these items (comma-separated ids; see --list).
     #[arg(long, value_delimiter = ',')]
     pub only: Option<Vec<String>>,
-    /// List the items (id, what, the paper's numbers) and exit.
-    #[arg(long)]
+    /// List the items (id, what, the paper's numbers) and exit (it makes nothing, so it takes
+    /// neither --out, --quick nor --only).
+    #[arg(long, conflicts_with_all = ["out", "quick", "only"])]
     pub list: bool,
     /// Print JSON on stdout: with --list the items, otherwise the entries made (title, the
     /// paper's caption, images, body, data) and the index files.
