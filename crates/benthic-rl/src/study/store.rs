@@ -275,12 +275,11 @@ impl Sweep {
     /// `None` when it counts or there is none: a resumed study says so rather than rerun it
     /// without a word.
     pub fn damaged_result(&self, spec: &RunSpec) -> Option<String> {
-        let why = self.read_result(spec).err()?.to_string();
-        // The advice to delete it is for a report; a resumed study replaces the file itself.
-        let why = why
-            .strip_suffix(&format!("; {DELETE_TO_RERUN}"))
-            .unwrap_or(&why);
-        Some(why.to_string())
+        match self.result_file(spec) {
+            Ok(ResultFile::Damaged(why)) => Some(why),
+            Err(e) => Some(e.to_string()),
+            Ok(_) => None,
+        }
     }
 
     /// The unfinished runs of a shard, in plan order.
@@ -387,21 +386,35 @@ impl Sweep {
         Ok(out)
     }
 
+    /// A run's result, refusing a damaged file with its reason and the advice to delete it.
     fn read_result(&self, spec: &RunSpec) -> Result<Option<RunResult>, SweepError> {
+        match self.result_file(spec)? {
+            ResultFile::Missing => Ok(None),
+            ResultFile::Whole(r) => Ok(Some(*r)),
+            ResultFile::Damaged(why) => Err(SweepError::Input(format!("{why}; {DELETE_TO_RERUN}"))),
+        }
+    }
+
+    /// What a run's result file holds; an error only when it cannot be read.
+    fn result_file(&self, spec: &RunSpec) -> Result<ResultFile, SweepError> {
         let p = self.result_path(spec);
         let text = match benthic_io::read_text(&p) {
             Ok(t) => t,
-            Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Ok(None),
+            Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Ok(ResultFile::Missing),
             Err(e) => return Err(read_err(&p)(e)),
         };
-        let again = DELETE_TO_RERUN;
-        let mut r: RunResult = benthic_io::settings::from_json(&text)
-            .map_err(|e| SweepError::Input(format!("invalid {}: {}; {again}", p.display(), e)))?;
-        if let Err(what) = check_result(&r, self.plan.episodes) {
-            return Err(SweepError::Input(format!(
-                "invalid {}: {what}; {again}",
+        let damaged = |what: String| {
+            Ok(ResultFile::Damaged(format!(
+                "invalid {}: {what}",
                 p.display()
-            )));
+            )))
+        };
+        let mut r: RunResult = match benthic_io::settings::from_json(&text) {
+            Ok(r) => r,
+            Err(e) => return damaged(e),
+        };
+        if let Err(what) = check_result(&r, self.plan.episodes) {
+            return damaged(what);
         }
         // The report applies the plan's rule to the stored curve and gait, so it never depends
         // on which version of the rule wrote the file.
@@ -410,13 +423,13 @@ impl Sweep {
                 .rule
                 .converged(r.greedy.gait, &r.averages, self.plan.base.average_window);
         if &r.spec != spec {
-            return Err(SweepError::Input(format!(
-                "{} is not the result of run {} of this plan; {again}",
+            return Ok(ResultFile::Damaged(format!(
+                "{} is not the result of run {} of this plan",
                 p.display(),
                 spec.id
             )));
         }
-        Ok(Some(r))
+        Ok(ResultFile::Whole(Box::new(r)))
     }
 
     /// Takes the finished runs of other study directories that are runs of this plan too: a run
@@ -475,6 +488,16 @@ impl Sweep {
 /// running average per episode, finite numbers, the greedy episode's commands.
 /// The advice at the end of a damaged result's message.
 const DELETE_TO_RERUN: &str = "delete it to run the run again";
+
+/// What a run's result file holds.
+enum ResultFile {
+    /// No file: the run is not finished.
+    Missing,
+    /// A whole result of the run.
+    Whole(Box<RunResult>),
+    /// A file that does not hold a whole result of the run, and why.
+    Damaged(String),
+}
 
 fn check_result(r: &RunResult, episodes: usize) -> Result<(), String> {
     if r.episodes != episodes || r.rewards.len() != episodes || r.averages.len() != episodes {
