@@ -17,6 +17,26 @@ pub fn show(x: f64) -> String {
     }
 }
 
+/// A measured number for a message: rounded to `digits` significant digits, then written as
+/// [`show`] writes it, so that neither `0.036363636363636` nor 300 digits of `1e308` end up in a
+/// message.
+///
+/// ```
+/// assert_eq!(benthic_model::show_significant(0.036363636363636, 6), "0.0363636");
+/// assert_eq!(benthic_model::show_significant(1e308, 6), "1e308");
+/// ```
+pub fn show_significant(x: f64, digits: usize) -> String {
+    // Through the decimal form: the nearest float to the rounded decimal, which `show` writes
+    // back without the noise a scaling by powers of ten leaves (or its overflow past 1e308).
+    // Rounding up past `f64::MAX` (to infinity) keeps the number as it is.
+    let rounded = format!("{:.*e}", digits.saturating_sub(1), x)
+        .parse::<f64>()
+        .ok()
+        .filter(|r| r.is_finite() || !x.is_finite())
+        .unwrap_or(x);
+    show(rounded)
+}
+
 fn show_ref(x: &f64) -> String {
     show(*x)
 }

@@ -37,7 +37,7 @@ pub mod params;
 pub mod stance;
 pub mod vec2;
 
-pub use error::{show, ModelError};
+pub use error::{show, show_significant, ModelError};
 pub use names::ParseNameError;
 
 /// A real number the closed forms can be evaluated on: `f64`, or a dual number for exact derivatives.

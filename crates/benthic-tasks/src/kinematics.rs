@@ -276,7 +276,7 @@ fn collect(
                     track.file,
                     benthic_model::show(given),
                     // The times are printed rounded: six significant digits say the rate.
-                    benthic_model::show(significant(track.fps, 6))
+                    benthic_model::show_significant(track.fps, 6)
                 ));
             } else if let Some(file) = track.meta.fps.filter(|&f| differs(given, f)) {
                 warnings.push(format!(
@@ -309,13 +309,4 @@ fn collect(
         individuals,
         warnings,
     })
-}
-
-/// `x` rounded to `digits` significant digits.
-fn significant(x: f64, digits: i32) -> f64 {
-    if x == 0.0 || !x.is_finite() {
-        return x;
-    }
-    let scale = 10f64.powi(digits - 1 - x.abs().log10().floor() as i32);
-    (x * scale).round() / scale
 }

@@ -21,6 +21,7 @@
 //! filled by linear interpolation and reported; longer runs are an error naming the rows.
 
 use crate::KinematicsError;
+use benthic_model::show_significant;
 use serde::{Deserialize, Serialize};
 
 pub mod dlc;
@@ -481,7 +482,7 @@ pub fn confident(likelihood: f64, pcutoff: f64) -> bool {
 /// assert!(detect_time_unit(&[0.0, 0.06, 0.1216667, 0.1816667]).is_err());
 /// ```
 pub fn detect_time_unit(times: &[f64]) -> Result<TimeUnit, String> {
-    let show = |x: f64| show_digits(x, 4);
+    let show = |x: f64| show_significant(x, 4);
     let mut d: Vec<f64> = times
         .windows(2)
         .map(|w| w[1] - w[0])
@@ -545,21 +546,6 @@ pub fn detect_time_unit(times: &[f64]) -> Result<TimeUnit, String> {
             show(d)
         )),
     }
-}
-
-/// A measured number for a message: rounded to `digits` significant digits, then written as
-/// [`benthic_model::show`] writes it (exponent form for huge or tiny magnitudes), so that neither
-/// `0.036363636363636` nor 300 digits of `1e308` end up in a message.
-fn show_digits(x: f64, digits: usize) -> String {
-    // Through the decimal form: the nearest float to the rounded decimal, which `show` writes
-    // back without the noise a scaling by powers of ten leaves (or its overflow past 1e308).
-    // Rounding up past `f64::MAX` (to infinity) keeps the number as it is.
-    let rounded = format!("{:.*e}", digits.saturating_sub(1), x)
-        .parse::<f64>()
-        .ok()
-        .filter(|r| r.is_finite() || !x.is_finite())
-        .unwrap_or(x);
-    benthic_model::show(rounded)
 }
 
 /// Why a frame number (of a frame column, or a time column of frames) is refused, if it is: a
@@ -994,8 +980,8 @@ pub fn prepare(raw: &RawTrack, o: &PrepareOptions) -> Result<Track, KinematicsEr
                     &raw.time_column,
                     format!(
                         "irregular frame interval {} s (the usual one is {} s)",
-                        show_digits(time_s[k] - time_s[k - 1], 6),
-                        show_digits(dt, 6)
+                        show_significant(time_s[k] - time_s[k - 1], 6),
+                        show_significant(dt, 6)
                     ),
                 ));
             }
@@ -1194,7 +1180,7 @@ mod tests {
             (f64::INFINITY, 6, "inf"),
             (f64::NAN, 6, "NaN"),
         ] {
-            assert_eq!(show_digits(x, digits), shown, "{x:e}");
+            assert_eq!(show_significant(x, digits), shown, "{x:e}");
         }
         assert_eq!(frame_problem(3.0, Some(2.0)), None);
         assert_eq!(frame_problem(0.0, None), None);
