@@ -98,7 +98,9 @@ pub fn robot(
                     "robot: give config (a TOML file) or the sections as keywords, not both",
                 ));
             }
-            t::robot::RobotSettings::from_toml(&read_text("config", Path::new(&p))?)
+            // Validated as run, with the shortcuts below applied (as `benthic robot --config
+            // rig.toml --trials 1`): a file may be refused only as it is run.
+            t::robot::RobotSettings::parse_toml(&read_text("config", Path::new(&p))?)
                 .map_err(value_err)?
         }
         None | Some(Val::None) => crate::settings::from_val("robot", Val::Map(m))?,
@@ -489,12 +491,14 @@ pub fn rollout(
                     crate::settings::from_val("rollout env", crate::settings::to_val("env", &e)?)?
                 }
                 (None, Some(p)) => {
-                    t::from_toml::<t::train::TrainSettings>(
+                    // The whole train config is checked, as `benthic rollout --config` checks it.
+                    let train: t::train::TrainSettings = t::from_toml(
                         &format!("invalid config {}", p.display()),
                         &read_text("config", &p)?,
                     )
-                    .map_err(task_err)?
-                    .env
+                    .map_err(task_err)?;
+                    train.validate().map_err(value_err)?;
+                    train.env
                 }
                 (None, None) => benthic_rl::env::EnvConfig::default(),
             };
@@ -536,7 +540,10 @@ pub fn rollout(
 /// info)` is called with the GIL held for every run started (`"started"`, info `from_episode`),
 /// episode (`"episode"`, info `episode`) and finished run (`"finished"`, info the run's result).
 /// Summary: the study's report (`benthic study --json`). Series: `runs` (one row per finished
-/// run, a dict of arrays) and `files`.
+/// run, a dict of arrays), `files` and `shard_state`: the shard when it started, as `benthic
+/// study` reports it before running (`finished`, `resumed` from checkpoints, `todo`,
+/// `episodes_left`, and `damaged`: why each result file that does not count does not, the CLI's
+/// `warning:` lines; `None` after a merge).
 #[pyfunction]
 #[pyo3(signature = (out, *, config = None, shard = None, threads = None, merge = None, reuse = None, progress = None, **settings))]
 #[allow(clippy::too_many_arguments)]
@@ -556,6 +563,7 @@ pub fn study(
         unreachable!("keywords are a map")
     };
     let progress = PyProgress::new(progress)?;
+    let mut shard_state = None;
     let (r, settings) = if let Some(dirs) = merge {
         if !m.is_empty() || config.is_some() || shard.is_some() || reuse.is_some() {
             return Err(value_err(
@@ -601,6 +609,8 @@ pub fn study(
         let sources = t::study::reuse_sources(&reuse).map_err(task_err)?;
         let sweep = t::study::open(&out, start).map_err(task_err)?;
         let reused = t::study::reuse(&sweep, &sources).map_err(task_err)?;
+        // What `benthic study` reports before it runs (its `warning:` lines are `damaged`).
+        shard_state = Some(t::study::shard_state(&sweep, shard));
         let settings = json!({"plan": sweep.plan, "shard": shard.to_string(), "threads": threads, "reuse": reuse, "reused": reused});
         let on_event = |e: Event| {
             progress.call_with(|py| {
@@ -635,6 +645,7 @@ pub fn study(
     data.set_item("files", written.0)?;
     data.set_item("out", r.sweep.dir.clone())?;
     data.set_item("runs_done", r.runs_done)?;
+    data.set_item("shard_state", to_py(py, &shard_state)?)?;
     data.set_item("seconds", r.seconds)?;
     PyTaskResult::new("study", &settings, summary, data, Arc::new(r))
 }

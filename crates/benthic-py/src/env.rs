@@ -4,7 +4,7 @@
 use crate::convert::{extract_f64, extract_leg, is_bool, number, repr, value_err};
 use crate::shared::Shared;
 use crate::walker::{
-    check_size, footfalls, frame_array, frame_pixels, sample, samples_dict, stance_dict,
+    check_size, footfalls, frame_array, frame_pixels, render_shared, sample_dict, stance_dict,
     stances_dict,
 };
 use benthic_model::engine::StepCommand;
@@ -215,6 +215,33 @@ fn action_of(py: Python<'_>, action: &Bound<'_, PyAny>) -> PyResult<[f64; 4]> {
     Ok([a[0], a[1], a[2], a[3]])
 }
 
+/// The physical command `(torque, omega, alpha0, leg)` of an action in `[-1, 1]^4` (`Env.command`,
+/// `VecEnv.command`).
+fn command_of_action(
+    config: &EnvConfig,
+    py: Python<'_>,
+    action: &Bound<'_, PyAny>,
+) -> PyResult<(f64, f64, f64, i64)> {
+    let c = config.command(&finite_action_of(py, action)?);
+    Ok((c.torque, c.frequency, c.alpha0, c.leg.sign() as i64))
+}
+
+/// The command of `Env.step_command` and `Env.action` (checked against the ranges by the
+/// environment).
+fn physical_command(
+    torque: f64,
+    omega: f64,
+    alpha0: f64,
+    leg: &Bound<'_, PyAny>,
+) -> PyResult<StepCommand> {
+    Ok(StepCommand {
+        leg: extract_leg(leg)?,
+        torque,
+        frequency: omega,
+        alpha0,
+    })
+}
+
 /// The Gymnasium `info` of a step: the physical command, the stance and the unscaled state.
 fn info_dict<'py>(py: Python<'py>, r: &StepResult, steps: usize) -> PyResult<Bound<'py, PyDict>> {
     let c = r.stance.command;
@@ -316,12 +343,7 @@ impl PyEnv {
         #[pyo3(from_py_with = number)] alpha0: f64,
         leg: &Bound<'py, PyAny>,
     ) -> PyResult<StepTuple<'py>> {
-        let c = StepCommand {
-            leg: extract_leg(leg)?,
-            torque,
-            frequency: omega,
-            alpha0,
-        };
+        let c = physical_command(torque, omega, alpha0, leg)?;
         let (r, steps) = self.env.with(py, |e| {
             let r = e.step_command(&c).map_err(value_err)?;
             Ok((r, e.steps()))
@@ -331,8 +353,7 @@ impl PyEnv {
 
     /// The physical command `(torque, omega, alpha0, leg)` of an action in `[-1, 1]^4`.
     fn command(&self, py: Python<'_>, action: &Bound<'_, PyAny>) -> PyResult<(f64, f64, f64, i64)> {
-        let c = self.config.command(&finite_action_of(py, action)?);
-        Ok((c.torque, c.frequency, c.alpha0, c.leg.sign() as i64))
+        command_of_action(&self.config, py, action)
     }
 
     /// The action in `[-1, 1]^4` of a physical command (inverse of `command`).
@@ -344,12 +365,7 @@ impl PyEnv {
         #[pyo3(from_py_with = number)] alpha0: f64,
         leg: &Bound<'py, PyAny>,
     ) -> PyResult<Bound<'py, PyArray1<f64>>> {
-        let c = StepCommand {
-            leg: extract_leg(leg)?,
-            torque,
-            frequency: omega,
-            alpha0,
-        };
+        let c = physical_command(torque, omega, alpha0, leg)?;
         self.config.check_command(&c).map_err(value_err)?;
         Ok(obs_array(py, self.config.action(&c)))
     }
@@ -392,7 +408,7 @@ impl PyEnv {
         #[pyo3(from_py_with = number)] per_stance: usize,
     ) -> PyResult<Bound<'py, PyDict>> {
         self.env
-            .with(py, |e| samples_dict(py, &sample(&e.walker, per_stance)?))
+            .with(py, |e| sample_dict(py, &e.walker, per_stance))
     }
 
     /// The last stance as a dict (`None` right after reset).
@@ -415,12 +431,8 @@ impl PyEnv {
         #[pyo3(from_py_with = number)] width: u32,
         #[pyo3(from_py_with = number)] height: u32,
     ) -> PyResult<Bound<'py, PyArray3<u8>>> {
-        check_size(width, height)?;
-        let bound = self.config.lateral_bound;
-        let rgb = self
-            .env
-            .detached(py, |e| frame_pixels(&e.walker, Some(bound), width, height))??;
-        frame_array(py, rgb, width, height)
+        let bound = Some(self.config.lateral_bound);
+        render_shared(py, &self.env, |e| &e.walker, bound, width, height)
     }
 }
 
@@ -636,7 +648,6 @@ impl PyVecEnv {
 
     /// The physical command of an action (see `Env.command`).
     fn command(&self, py: Python<'_>, action: &Bound<'_, PyAny>) -> PyResult<(f64, f64, f64, i64)> {
-        let c = self.config.command(&finite_action_of(py, action)?);
-        Ok((c.torque, c.frequency, c.alpha0, c.leg.sign() as i64))
+        command_of_action(&self.config, py, action)
     }
 }

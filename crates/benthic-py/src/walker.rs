@@ -188,6 +188,33 @@ pub fn frame_array(
     Ok(a.into_pyarray(py))
 }
 
+/// The motion sampled at `per_stance` points per stance as a dict of arrays (`Walker.sample`,
+/// `Env.sample`).
+pub fn sample_dict<'py>(
+    py: Python<'py>,
+    walker: &Walker,
+    per_stance: usize,
+) -> PyResult<Bound<'py, PyDict>> {
+    samples_dict(py, &sample(walker, per_stance)?)
+}
+
+/// The picture of the walker that `walker` finds in a shared state (`Walker.render`,
+/// `Env.render`), drawn with the GIL released: [`frame_pixels`] as an array.
+pub fn render_shared<'py, T: Send>(
+    py: Python<'py>,
+    state: &Shared<T>,
+    walker: fn(&T) -> &Walker,
+    lateral_bound: Option<f64>,
+    width: u32,
+    height: u32,
+) -> PyResult<Bound<'py, PyArray3<u8>>> {
+    check_size(width, height)?;
+    let rgb = state.detached(py, |s| {
+        frame_pixels(walker(s), lateral_bound, width, height)
+    })??;
+    frame_array(py, rgb, width, height)
+}
+
 /// The planar walker of docs/model.md sections 2-3: a point mass with moment of inertia on massless
 /// legs, stepped one stance per command (inelastic impact at touchdown, then the torque for
 /// `1/frequency`, drag included). Units are those of `mass`, `leg_length` and time; with
@@ -223,6 +250,36 @@ fn command(torque: f64, frequency: f64, alpha0: f64, leg: Leg) -> PyResult<StepC
     Ok(c)
 }
 
+/// A keyword given by its old name (`Walker.alternating(first=...)`, now `first_leg`): its value,
+/// with a `DeprecationWarning`; `TypeError` if the new name is given too (`new_is_default`: the
+/// new one, which has a default, was left at it).
+fn renamed<T>(
+    py: Python<'_>,
+    (old, old_value): (&str, Option<T>),
+    (new, new_value): (&str, Option<T>),
+    new_is_default: bool,
+) -> PyResult<Option<T>> {
+    let Some(v) = old_value else {
+        return Ok(new_value);
+    };
+    if new_value.is_some() && !new_is_default {
+        return Err(pyo3::exceptions::PyTypeError::new_err(format!(
+            "Walker.alternating() got both {old} and {new}: {old} is the old name of {new}"
+        )));
+    }
+    let msg = std::ffi::CString::new(format!(
+        "Walker.alternating({old}=...) is deprecated: use {new}=..., the name of the setting of benthic.simulate"
+    ))
+    .map_err(value_err)?;
+    PyErr::warn(
+        py,
+        &py.get_type::<pyo3::exceptions::PyDeprecationWarning>(),
+        &msg,
+        1,
+    )?;
+    Ok(Some(v))
+}
+
 #[pymethods]
 impl PyWalker {
     /// `Walker(mass=1, inertia=1, leg_length=1, kappa=0, sweep="consistent", position=(0, 0),
@@ -254,42 +311,53 @@ impl PyWalker {
         Ok(PyWalker::of(Walker::new(body, state)))
     }
 
-    /// The open-loop bipedal gait of the paper: `steps` stances alternating legs from `first`
-    /// with constant `torque`, `frequency`, `alpha0`, entered at post-impact speed `speed`
-    /// (in `frequency * leg_length`); `decoupled` starts the heading rate so that rotation
-    /// decouples from translation (docs/model.md section 3). Returns the walker after the run.
+    /// The open-loop bipedal gait of the paper, as `benthic.simulate` runs it: `steps` stances
+    /// alternating legs from `first_leg` with constant `torque`, `frequency`, `alpha0`, entered at
+    /// post-impact speed `v0` (in `frequency * leg_length`); `decouple` starts the heading rate so
+    /// that rotation decouples from translation (docs/model.md section 3). `alpha0`, `steps`,
+    /// `v0`, `first_leg`, `decouple`, `kappa`, `mass`, `leg_length` and `frequency` are the
+    /// settings of `benthic.simulate` (`benthic_tasks::simulate`) by name and default; `torque`
+    /// and `inertia` are in the units of `mass`, `leg_length` and `frequency` (nondimensional
+    /// with the default 1s). `first` and `speed` are the old names of `first_leg` and `v0`
+    /// (deprecated). Returns the walker after the run.
     #[staticmethod]
-    #[pyo3(signature = (alpha0, torque, steps, *, frequency = 1.0, speed = 0.0, first = None, decoupled = true, mass = 1.0, inertia = 1.0, leg_length = 1.0, kappa = 0.0, sweep = "consistent"))]
+    #[pyo3(signature = (alpha0, torque, steps, *, frequency = 1.0, v0 = 0.0, first_leg = None, decouple = true, mass = 1.0, inertia = 1.0, leg_length = 1.0, kappa = 0.0, sweep = "consistent", first = None, speed = None))]
     #[allow(clippy::too_many_arguments)]
     fn alternating(
+        py: Python<'_>,
         #[pyo3(from_py_with = number)] alpha0: f64,
         #[pyo3(from_py_with = number)] torque: f64,
         #[pyo3(from_py_with = number)] steps: usize,
         #[pyo3(from_py_with = number)] frequency: f64,
-        #[pyo3(from_py_with = number)] speed: f64,
-        first: Option<&Bound<'_, PyAny>>,
-        decoupled: bool,
+        #[pyo3(from_py_with = number)] v0: f64,
+        first_leg: Option<&Bound<'_, PyAny>>,
+        decouple: bool,
         #[pyo3(from_py_with = number)] mass: f64,
         #[pyo3(from_py_with = number)] inertia: f64,
         #[pyo3(from_py_with = number)] leg_length: f64,
         #[pyo3(from_py_with = number)] kappa: f64,
         sweep: &str,
+        first: Option<&Bound<'_, PyAny>>,
+        #[pyo3(from_py_with = number)] speed: Option<f64>,
     ) -> PyResult<Self> {
+        let first_leg = renamed(py, ("first", first), ("first_leg", first_leg), false)?;
+        let v0 = renamed(py, ("speed", speed), ("v0", Some(v0)), v0 == 0.0)?.unwrap_or(v0);
         if steps > MAX_STEPS {
             return Err(value_err(format!(
                 "invalid steps = {steps}: expected 0 to {MAX_STEPS}"
             )));
         }
-        let first = match first {
+        let first = match first_leg {
             Some(v) => extract_leg(v)?,
             None => Leg::Right,
         };
         let mut body = Body::new(mass, inertia, leg_length, kappa).map_err(value_err)?;
         body.sweep = parse_sweep(sweep).map_err(value_err)?;
         let c0 = command(torque, frequency, alpha0, first)?;
-        finite("speed", speed)?;
+        finite("v0", v0)?;
         let cmds = alternating_commands(first, torque, frequency, alpha0, steps);
-        let state = state_entering_gait(&body, &c0, speed * frequency * leg_length, decoupled);
+        // In the speed unit omega L of `benthic simulate` (`PhysicalParams::speed_unit`).
+        let state = state_entering_gait(&body, &c0, v0 * (frequency * leg_length), decouple);
         let mut w = Walker::new(body, state);
         w.run(&cmds).map_err(value_err)?;
         Ok(PyWalker::of(w))
@@ -351,8 +419,7 @@ impl PyWalker {
         py: Python<'py>,
         #[pyo3(from_py_with = number)] per_stance: usize,
     ) -> PyResult<Bound<'py, PyDict>> {
-        self.walker
-            .with(py, |w| samples_dict(py, &sample(w, per_stance)?))
+        self.walker.with(py, |w| sample_dict(py, w, per_stance))
     }
 
     /// Every stance so far as a dict of arrays.
@@ -399,11 +466,7 @@ impl PyWalker {
         #[pyo3(from_py_with = number)] width: u32,
         #[pyo3(from_py_with = number)] height: u32,
     ) -> PyResult<Bound<'py, PyArray3<u8>>> {
-        check_size(width, height)?;
-        let rgb = self
-            .walker
-            .detached(py, |w| frame_pixels(w, None, width, height))??;
-        frame_array(py, rgb, width, height)
+        render_shared(py, &self.walker, |w| w, None, width, height)
     }
 
     fn __repr__(&self, py: Python<'_>) -> PyResult<String> {

@@ -12,7 +12,7 @@ def test_alternating_walker_follows_the_signed_step_map():
     # docs/model.md section 2: under alternating legs and constant controls the engine's post-impact
     # speeds are the step map's (signed impact rule), step by step.
     for alpha0, gamma, v0 in [(2.25, 0.3, 0.0), (2.15, 0.05, 2.4), (1.9, 0.8, 1.3)]:
-        w = benthic.Walker.alternating(alpha0, gamma, 25, speed=v0, inertia=0.5)
+        w = benthic.Walker.alternating(alpha0, gamma, 25, v0=v0, inertia=0.5)
         st = w.stances()
         m = benthic.StepMap(alpha0, gamma, impact="signed")
         assert st["w_start"][0] == pytest.approx(v0, abs=1e-12)

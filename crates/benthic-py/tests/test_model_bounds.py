@@ -88,7 +88,7 @@ def test_the_corner_is_the_stance_it_should_be():
 @pytest.mark.parametrize("gamma,kappa", CORNERS)
 def test_walker_is_finite_everywhere_in_range(gamma, kappa):
     # m = L = omega = 1, so the torque is gamma.
-    w = benthic.Walker.alternating(2.25, gamma, 30, speed=1.0, inertia=0.5, kappa=kappa)
+    w = benthic.Walker.alternating(2.25, gamma, 30, v0=1.0, inertia=0.5, kappa=kappa)
     st = w.stances()
     assert len(w) == 30
     for k in ("w_start", "w_end", "swept_angle", "impact_loss", "torque_work", "x_end", "y_end"):

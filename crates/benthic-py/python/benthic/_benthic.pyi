@@ -224,15 +224,20 @@ class Walker:
         steps: int,
         *,
         frequency: float = 1.0,
-        speed: float = 0.0,
-        first: Optional[LegLike] = None,
-        decoupled: bool = True,
+        v0: float = 0.0,
+        first_leg: Optional[LegLike] = None,
+        decouple: bool = True,
         mass: float = 1.0,
         inertia: float = 1.0,
         leg_length: float = 1.0,
         kappa: float = 0.0,
         sweep: Sweep = "consistent",
-    ) -> "Walker": ...
+        first: Optional[LegLike] = None,
+        speed: Optional[float] = None,
+    ) -> "Walker":
+        """The open-loop gait of ``benthic.simulate`` (same setting names and defaults:
+        ``v0``, ``first_leg``, ``decouple``, ...); ``first`` and ``speed`` are deprecated
+        names of ``first_leg`` and ``v0``."""
     def step(self, torque: float, frequency: float, alpha0: float, leg: LegLike) -> StanceDict: ...
     def run(self, commands: npt.NDArray[np.float64]) -> None: ...
     def sample(self, per_stance: int = 20) -> Dict[str, FloatArray]: ...
