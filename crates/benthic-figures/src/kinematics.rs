@@ -91,12 +91,11 @@ impl Figure for PathFigure {
             .label_style(plot::text_font())
             .draw()
             .map_err(perr)?;
-        chart
-            .draw_series(LineSeries::new(
-                self.path.iter().copied(),
-                plot::line(STABLE, plot::LINE),
-            ))
-            .map_err(perr)?;
+        plot::polyline(
+            &mut chart,
+            self.path.iter().copied(),
+            plot::line(STABLE, plot::LINE),
+        )?;
         chart
             .draw_series(
                 self.left
@@ -207,18 +206,16 @@ impl Figure for AngleFigure {
         for wx in [w0, w1] {
             plot::dashed(&mut chart, &[(wx, a0), (wx, a1)], MUTED, plot::THIN)?;
         }
-        chart
-            .draw_series(LineSeries::new(
-                self.left.iter().copied(),
-                plot::line(plot::LEFT, plot::LINE),
-            ))
-            .map_err(perr)?;
-        chart
-            .draw_series(LineSeries::new(
-                self.right.iter().copied(),
-                plot::line(plot::RIGHT, plot::LINE),
-            ))
-            .map_err(perr)?;
+        plot::polyline(
+            &mut chart,
+            self.left.iter().copied(),
+            plot::line(plot::LEFT, plot::LINE),
+        )?;
+        plot::polyline(
+            &mut chart,
+            self.right.iter().copied(),
+            plot::line(plot::RIGHT, plot::LINE),
+        )?;
         plot::dashed(
             &mut chart,
             &[(t0, self.alpha0), (t1, self.alpha0)],
@@ -252,11 +249,11 @@ impl Figure for AngleFigure {
             .label_style(plot::small_font())
             .draw()
             .map_err(perr)?;
-        ic.draw_series(LineSeries::new(
+        plot::polyline(
+            &mut ic,
             self.speed.iter().copied(),
             plot::line(STABLE, plot::THIN),
-        ))
-        .map_err(perr)?;
+        )?;
         plot::dashed(
             &mut ic,
             &[(t0, self.v_star), (t1, self.v_star)],

@@ -73,18 +73,16 @@ impl Figure for CurveFigure {
             &plot::tick,
             false,
         )?;
-        chart
-            .draw_series(LineSeries::new(
-                self.points.iter().map(|p| (p.0, p.1)),
-                plot::line(MUTED, plot::THIN),
-            ))
-            .map_err(perr)?;
-        chart
-            .draw_series(LineSeries::new(
-                self.points.iter().map(|p| (p.0, p.2)),
-                plot::line(STABLE, plot::LINE),
-            ))
-            .map_err(perr)?;
+        plot::polyline(
+            &mut chart,
+            self.points.iter().map(|p| (p.0, p.1)),
+            plot::line(MUTED, plot::THIN),
+        )?;
+        plot::polyline(
+            &mut chart,
+            self.points.iter().map(|p| (p.0, p.2)),
+            plot::line(STABLE, plot::LINE),
+        )?;
         if !self.greedy.is_empty() {
             chart
                 .draw_series(
@@ -159,12 +157,11 @@ impl Figure for PathsFigure {
                 .build_cartesian_2d(plot::axis(xr)?, plot::axis(yr)?)
                 .map_err(perr)?;
             plot::axes_with(&mut chart, "x / L", "y / L", &plot::tick, &plot::tick, true)?;
-            chart
-                .draw_series(LineSeries::new(
-                    path.iter().copied(),
-                    plot::line(STABLE, plot::LINE),
-                ))
-                .map_err(perr)?;
+            plot::polyline(
+                &mut chart,
+                path.iter().copied(),
+                plot::line(STABLE, plot::LINE),
+            )?;
             chart
                 .draw_series(feet.iter().map(|&(x, y, leg)| {
                     Circle::new(
@@ -245,12 +242,11 @@ impl Figure for ControlsFigure {
                 .enumerate()
                 .map(|(i, &v)| (i as f64 + 1.0, v))
                 .collect();
-            chart
-                .draw_series(LineSeries::new(
-                    pts.iter().copied(),
-                    plot::line(MUTED, plot::THIN),
-                ))
-                .map_err(perr)?;
+            plot::polyline(
+                &mut chart,
+                pts.iter().copied(),
+                plot::line(MUTED, plot::THIN),
+            )?;
             chart
                 .draw_series(
                     pts.iter()

@@ -304,11 +304,11 @@ impl Fig6c {
                 &plot::tick,
                 true,
             )?;
-            ch.draw_series(LineSeries::new(
+            plot::polyline(
+                &mut ch,
                 t.path.iter().copied(),
                 plot::line(STABLE, plot::LINE),
-            ))
-            .map_err(perr)?;
+            )?;
             ch.draw_series(t.feet.iter().map(|&(x, y, leg)| {
                 Circle::new(
                     (x, y),
@@ -426,11 +426,11 @@ impl Figure for Fig6b {
                 )))
                 .map_err(perr)?;
             }
-            ch.draw_series(LineSeries::new(
+            plot::polyline(
+                &mut ch,
                 path.iter().copied(),
                 plot::line(STABLE, plot::LINE),
-            ))
-            .map_err(perr)?;
+            )?;
             for &k in &snaps {
                 let st = &t.walker.stances[k];
                 let rec = &t.stances[k];

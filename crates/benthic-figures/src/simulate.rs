@@ -151,14 +151,22 @@ impl Figure for TrajectoryFigure {
                 .build_cartesian_2d(plot::axis(xr)?, plot::axis(yr)?)
                 .map_err(perr)?;
             plot::axes(&mut chart, "forward position y / L", "lateral x / L")?;
+            plot::polyline(
+                &mut chart,
+                pts.iter().map(|q| (q.1, q.0)),
+                STABLE.stroke_width(plot::LINE),
+            )?;
+            // Of the rings on one pixel in one colour only the last shows: a long walk's
+            // footfalls fall on a few pixels each, 200 000 rings for 100 000 stances.
+            let mut seen = std::collections::HashSet::new();
+            let mut rings: Vec<&(f64, f64, Leg)> = feet
+                .iter()
+                .rev()
+                .filter(|f| seen.insert((chart.backend_coord(&(f.1, f.0)), f.2 == Leg::Left)))
+                .collect();
+            rings.reverse();
             chart
-                .draw_series(LineSeries::new(
-                    pts.iter().map(|q| (q.1, q.0)),
-                    STABLE.stroke_width(plot::LINE),
-                ))
-                .map_err(perr)?;
-            chart
-                .draw_series(feet.iter().map(|&(x, y, leg)| {
+                .draw_series(rings.into_iter().map(|&(x, y, leg)| {
                     Circle::new(
                         (y, x),
                         plot::MARKER,
@@ -246,12 +254,11 @@ impl Figure for LegAngleFigure {
             .map_err(perr)?;
         plot::axes(&mut chart, "time ω t", "leg angle α (rad)")?;
         for (data, colour) in [(&self.left, plot::LEFT), (&self.right, plot::RIGHT)] {
-            chart
-                .draw_series(LineSeries::new(
-                    self.t.iter().copied().zip(data.iter().copied()),
-                    colour.stroke_width(plot::LINE),
-                ))
-                .map_err(perr)?;
+            plot::polyline(
+                &mut chart,
+                self.t.iter().copied().zip(data.iter().copied()),
+                colour.stroke_width(plot::LINE),
+            )?;
         }
         plot::dashed(
             &mut chart,
@@ -267,12 +274,11 @@ impl Figure for LegAngleFigure {
             .build_cartesian_2d(plot::axis(0.0..t1)?, plot::axis(vr)?)
             .map_err(perr)?;
         plot::axes(&mut chart, "time ω t", "speed v / (ω L)")?;
-        chart
-            .draw_series(LineSeries::new(
-                self.t.iter().copied().zip(self.speed.iter().copied()),
-                STABLE.stroke_width(plot::LINE),
-            ))
-            .map_err(perr)?;
+        plot::polyline(
+            &mut chart,
+            self.t.iter().copied().zip(self.speed.iter().copied()),
+            STABLE.stroke_width(plot::LINE),
+        )?;
         plot::dashed(
             &mut chart,
             &[(0.0, self.v_star), (t1, self.v_star)],
@@ -361,12 +367,11 @@ impl Figure for EnergyFigure {
             (&self.work, plot::OI_VERMILLION),
             (&self.lost, plot::OI_BLUE),
         ] {
-            chart
-                .draw_series(LineSeries::new(
-                    self.t.iter().copied().zip(data.iter().copied()),
-                    color.stroke_width(plot::LINE),
-                ))
-                .map_err(perr)?;
+            plot::polyline(
+                &mut chart,
+                self.t.iter().copied().zip(data.iter().copied()),
+                color.stroke_width(plot::LINE),
+            )?;
         }
         Ok(())
     }

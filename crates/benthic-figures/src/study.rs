@@ -138,12 +138,11 @@ impl Figure for CurvesFigure {
                 .label_style(plot::small_font())
                 .draw()
                 .map_err(perr)?;
-            chart
-                .draw_series(LineSeries::new(
-                    pts.iter().copied(),
-                    plot::line(colour, if *conv { plot::LINE } else { plot::THIN }),
-                ))
-                .map_err(perr)?;
+            plot::polyline(
+                &mut chart,
+                pts.iter().copied(),
+                plot::line(colour, if *conv { plot::LINE } else { plot::THIN }),
+            )?;
         }
         Ok(())
     }

@@ -468,6 +468,71 @@ where
     Ok(())
 }
 
+/// Draws a solid polyline through `pts`, as [`LineSeries`] does, with each run of consecutive
+/// points in one pixel column reduced to its first, lowest, highest and last point, in their order
+/// (M4 decimation, Jugel et al. 2014). The path passes through every height between its lowest
+/// and highest in a column, so the same pixels are drawn, and the figure file no longer grows
+/// with the samples: a 100 000-stance simulation's energy plot was 48 MB of SVG. Lines of at most
+/// four points a pixel column are drawn as they are.
+pub fn polyline<'a, DB, X, Y>(
+    chart: &mut ChartContext<'a, DB, Cartesian2d<X, Y>>,
+    pts: impl IntoIterator<Item = (f64, f64)>,
+    style: ShapeStyle,
+) -> Result<()>
+where
+    DB: DrawingBackend + 'a,
+    DB::ErrorType: 'static,
+    X: plotters::coord::ranged1d::Ranged<ValueType = f64>,
+    Y: plotters::coord::ranged1d::Ranged<ValueType = f64>,
+{
+    let pts: Vec<(f64, f64)> = pts.into_iter().collect();
+    let columns = chart.plotting_area().dim_in_pixel().0.max(1) as usize;
+    let pts = if pts.len() <= 4 * columns {
+        pts
+    } else {
+        let pixels: Vec<(i32, i32)> = pts.iter().map(|p| chart.backend_coord(p)).collect();
+        thin_to_columns(&pixels)
+            .into_iter()
+            .map(|i| pts[i])
+            .collect()
+    };
+    chart
+        .draw_series(LineSeries::new(pts, style))
+        .map_err(perr)?;
+    Ok(())
+}
+
+/// The indices [`polyline`] keeps of a polyline at the pixel positions `pixels`: of each run of
+/// consecutive points with one horizontal pixel, the first, the lowest, the highest and the last,
+/// each once, in order.
+fn thin_to_columns(pixels: &[(i32, i32)]) -> Vec<usize> {
+    let mut kept = Vec::new();
+    let mut start = 0;
+    while start < pixels.len() {
+        let column = pixels[start].0;
+        let mut end = start;
+        let (mut low, mut high) = (start, start);
+        while end + 1 < pixels.len() && pixels[end + 1].0 == column {
+            end += 1;
+            if pixels[end].1 < pixels[low].1 {
+                low = end;
+            }
+            if pixels[end].1 > pixels[high].1 {
+                high = end;
+            }
+        }
+        let mut run = [start, low, high, end];
+        run.sort_unstable();
+        for (k, &i) in run.iter().enumerate() {
+            if k == 0 || i != run[k - 1] {
+                kept.push(i);
+            }
+        }
+        start = end + 1;
+    }
+    kept
+}
+
 /// Draws a dashed polyline.
 pub fn dashed<'a, DB, X, Y>(
     chart: &mut ChartContext<'a, DB, Cartesian2d<X, Y>>,
@@ -662,5 +727,91 @@ mod tests {
         let a = ramp(0.0);
         let b = ramp(1.0);
         assert!(a.0 > b.0 && a.1 > b.1 && a.2 > b.2);
+    }
+
+    #[test]
+    fn thinning_keeps_each_columns_ends_and_extremes_in_order() {
+        // A zigzag in column 3 between two columns: its first, lowest, highest and last stay.
+        let px = [(2, 5), (3, 4), (3, 9), (3, 1), (3, 7), (3, 6), (4, 0)];
+        assert_eq!(thin_to_columns(&px), vec![0, 1, 2, 3, 5, 6]);
+        // A run of one point, and a column revisited later, are runs of their own.
+        let px = [(1, 1), (2, 2), (1, 3), (1, 0)];
+        assert_eq!(thin_to_columns(&px), vec![0, 1, 2, 3]);
+        assert!(thin_to_columns(&[]).is_empty());
+    }
+
+    /// A figure of one long, noisy line drawn by [`polyline`] or straight through [`LineSeries`].
+    struct Noisy {
+        pts: Vec<(f64, f64)>,
+        thin: bool,
+    }
+
+    impl crate::Figure for Noisy {
+        fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<()>
+        where
+            DB::ErrorType: 'static,
+        {
+            let mut chart = ChartBuilder::on(root)
+                .margin(MARGIN)
+                .x_label_area_size(X_AREA)
+                .y_label_area_size(Y_AREA)
+                .build_cartesian_2d(axis(0.0..1.0)?, axis(-1.5..1.5)?)
+                .map_err(perr)?;
+            let style = STABLE.stroke_width(LINE);
+            if self.thin {
+                polyline(&mut chart, self.pts.iter().copied(), style)
+            } else {
+                chart
+                    .draw_series(LineSeries::new(self.pts.iter().copied(), style))
+                    .map_err(perr)
+                    .map(|_| ())
+            }
+        }
+    }
+
+    #[test]
+    fn a_thinned_line_draws_the_same_pixels_in_a_fraction_of_the_file() {
+        // 200 000 samples: an oscillation of about 13 pixels a period with a growing amplitude,
+        // and a jitter of a few pixels within each column, as a long simulation's.
+        let n = 200_000;
+        let pts: Vec<(f64, f64)> = (0..n)
+            .map(|i| {
+                let t = i as f64 / n as f64;
+                (
+                    t,
+                    (t * 377.0).sin() * (0.3 + t) + 0.05 * (t * 97_000.0).sin(),
+                )
+            })
+            .collect();
+        let whole = Noisy {
+            pts: pts.clone(),
+            thin: false,
+        };
+        let thinned = Noisy { pts, thin: true };
+        let (svg_whole, svg_thin) = (
+            crate::to_svg(&whole).unwrap(),
+            crate::to_svg(&thinned).unwrap(),
+        );
+        assert!(
+            svg_thin.len() * 20 < svg_whole.len(),
+            "{} bytes thinned, {} whole",
+            svg_thin.len(),
+            svg_whole.len()
+        );
+        let (a, size) = crate::to_rgb_scaled(&whole, PNG_SCALE).unwrap();
+        let (b, _) = crate::to_rgb_scaled(&thinned, PNG_SCALE).unwrap();
+        // Anti-aliased joins may differ by a shade; no pixel goes from ink to paper.
+        let far = a
+            .iter()
+            .zip(&b)
+            .filter(|(x, y)| (**x as i32 - **y as i32).abs() > 96)
+            .count();
+        let ink = a.iter().filter(|&&x| x < 128).count();
+        assert!(ink > 10_000, "the line is drawn: {ink} dark channels");
+        assert!(
+            far * 1000 < ink,
+            "{far} of {} channels differ by more than 96 ({ink} dark)",
+            size.0 * size.1 * 3
+        );
     }
 }
