@@ -271,7 +271,8 @@ pub fn synthetic_tracks(folder: PathBuf) -> PyResult<Vec<PathBuf>> {
 /// `progress(episode, total, stats)` is called after every episode with the GIL held (`stats`:
 /// `reward`, `average`, `gait`, `steps_per_second`); the training itself runs without the GIL.
 /// Summary: the one `benthic train` prints. Series: `curve`, `evaluations` and `greedy` (the
-/// learned policy's episode) as dicts of arrays, `files`. Figures: `"learning_curve"`, `"paths"`,
+/// learned policy's episode) as dicts of arrays, `files`, and `env_steps` and `seconds` (the
+/// environment steps and wall time of this call, a resumed run's own part). Figures: `"learning_curve"`, `"paths"`,
 /// `"controls"` and, if the policy walks, `"learned_on_diagram"`.
 #[pyfunction]
 #[pyo3(signature = (out, *, resume = false, config = None, progress = None, **settings))]
@@ -359,6 +360,9 @@ pub fn train(
     data.set_item("greedy", columns(py, &r.analysis.greedy)?)?;
     data.set_item("files", written.0.clone())?;
     data.set_item("out", out.clone())?;
+    // What `benthic train` says when it ends: "N episodes, M env steps in S s".
+    data.set_item("env_steps", r.env_steps)?;
+    data.set_item("seconds", r.seconds)?;
     let settings = r.trainer.config.clone();
     let rs = r.clone();
     let (rc, rp, rk) = (r.clone(), r.clone(), r.clone());

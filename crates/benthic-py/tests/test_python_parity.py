@@ -131,3 +131,18 @@ def test_study_reports_the_shard_it_starts_from(tmp_path):
     same(again.to_dict(), json.loads(p.stdout))
     merged = benthic.study(tmp_path / "merged", merge=[tmp_path / "py"])
     assert merged.shard_state is None
+
+
+@needs_cli
+def test_train_reports_its_env_steps_as_the_cli(tmp_path):
+    p = subprocess.run([CLI, "train", "--episodes", "2", "--seed", "4", "--out",
+                        str(tmp_path / "cli")], check=True, capture_output=True, text=True)
+    said = [l for l in p.stderr.splitlines() if " env steps in " in l]
+    assert said and said[0].startswith("2 episodes, ")
+    steps = int(said[0].split(", ")[1].split(" env steps")[0])
+    r = benthic.train(tmp_path / "py", episodes=2, seed=4)
+    assert r.env_steps == steps == int(r.curve["steps"].sum())
+    assert r.seconds > 0
+    # A resumed run counts only its own part.
+    more = benthic.train(tmp_path / "py", resume=True, episodes=3)
+    assert more.env_steps == int(more.curve["steps"][2:].sum())
