@@ -124,7 +124,12 @@ pub struct AngleFigure {
     alpha0: f64,
     v_star: f64,
     window: (f64, f64),
+    /// Whether the speed inset is drawn (the tests draw the figure without it too).
+    inset: bool,
 }
+
+/// Gap (px) between the inset and the plot's frame, and between the inset and the data below.
+const INSET_GAP: i32 = 8;
 
 impl AngleFigure {
     /// The figure of one individual's reduction.
@@ -145,6 +150,7 @@ impl AngleFigure {
             alpha0: a.table.alpha_p.mean,
             v_star: a.v_star,
             window: a.window,
+            inset: true,
         }
     }
 }
@@ -180,17 +186,33 @@ impl Figure for AngleFigure {
         );
         legend.push(plot::Mark::Dashed(MUTED), "window of the table");
         let root = plot::legend_strip(&root, &legend)?;
-        // Head room above the curves for the inset.
-        let top = a1 + 0.9 * (a1 - a0);
-        let mut chart = ChartBuilder::on(&root)
-            .margin(plot::MARGIN)
-            .x_label_area_size(plot::X_AREA)
-            .y_label_area_size(plot::Y_AREA)
-            .build_cartesian_2d(
-                plot::axis(t0..t1)?,
-                plot::axis((a0 - 0.05 * (a1 - a0))..top)?,
-            )
-            .map_err(perr)?;
+        let chart_on = |area: &DrawingArea<DB, Shift>, y: std::ops::Range<f64>| {
+            ChartBuilder::on(area)
+                .margin(plot::MARGIN)
+                .x_label_area_size(plot::X_AREA)
+                .y_label_area_size(plot::Y_AREA)
+                .build_cartesian_2d(plot::axis(t0..t1)?, plot::axis(y)?)
+                .map_err(perr)
+        };
+        // The inset sits in the upper part of the plot (as the paper's), and the y range reaches
+        // above the data far enough that the highest curve (the peaks, or the dashed α₀) passes
+        // below the inset's lower edge: the inset covers no data.
+        let (px, py) = chart_on(&root, 0.0..1.0)?.plotting_area().get_pixel_range();
+        let (bx, by) = root.get_base_pixel();
+        let (pw, ph) = (px.end - px.start, py.end - py.start);
+        let inset_at = (px.start - bx + pw * 2 / 5, py.start - by + INSET_GAP);
+        let inset_size = (
+            (px.end - bx - INSET_GAP - inset_at.0).max(1) as u32,
+            (ph * 2 / 5).max(1) as u32,
+        );
+        let lo = a0 - 0.05 * (a1 - a0);
+        let high = a1.max(self.alpha0);
+        // The fraction of the plot's height above the highest curve: the inset, a gap, and half
+        // a line's width.
+        let f = f64::from(inset_size.1 as i32 + 2 * INSET_GAP + plot::LINE as i32)
+            / f64::from(ph.max(1));
+        let top = (high - f * lo) / (1.0 - f).max(0.05);
+        let mut chart = chart_on(&root, lo..top)?;
         chart
             .configure_mesh()
             .disable_mesh()
@@ -222,11 +244,13 @@ impl Figure for AngleFigure {
             STABLE,
             plot::LINE,
         )?;
+        if !self.inset {
+            return Ok(());
+        }
         // Inset: speed with v*.
-        let (w, h) = root.dim_in_pixel();
         let inset = root.clone().shrink(
-            ((w as f64 * 0.48) as u32, (h as f64 * 0.09) as u32),
-            ((w as f64 * 0.48) as u32, (h as f64 * 0.36) as u32),
+            (inset_at.0.max(0) as u32, inset_at.1.max(0) as u32),
+            inset_size,
         );
         inset.fill(&plot::PAPER).map_err(perr)?;
         let (_, _, s0, s1) = range_of(&self.speed);
@@ -282,5 +306,65 @@ impl Figure for AngleFigure {
             ))
             .map_err(perr)?;
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A figure as the synthetic skates give it: legs swinging between 0.55 and 2.25 rad in
+    /// antiphase, peaks at α₀, the speed rising to a steady oscillation.
+    fn skate(inset: bool) -> AngleFigure {
+        let ts: Vec<f64> = (0..720).map(|k| k as f64 * 26.0 / 719.0).collect();
+        let leg = |phase: f64| {
+            ts.iter()
+                .map(|&t| (t, 1.4 + 0.85 * (std::f64::consts::PI * t + phase).cos()))
+                .collect()
+        };
+        AngleFigure {
+            title: "Fig. 1D (test): leg angles".into(),
+            left: leg(0.0),
+            right: leg(std::f64::consts::PI),
+            speed: ts
+                .iter()
+                .map(|&t| (t, 1.0 + 0.5 * (t / 8.0).min(1.0) + 0.1 * (6.0 * t).sin()))
+                .collect(),
+            alpha0: 2.25,
+            v_star: 1.46,
+            window: (8.8, 18.8),
+            inset,
+        }
+    }
+
+    #[test]
+    fn the_speed_inset_covers_no_data() {
+        let (bare, size) = crate::to_rgb(&skate(false)).unwrap();
+        let (full, _) = crate::to_rgb(&skate(true)).unwrap();
+        let px = |buf: &[u8], i: usize| [buf[3 * i], buf[3 * i + 1], buf[3 * i + 2]];
+        let n = (size.0 * size.1) as usize;
+        // Every pixel the figure without the inset inks (the curves, the dashed α₀, the window,
+        // the axes) is the same with it.
+        let inked = (0..n).filter(|&i| px(&bare, i).iter().any(|&c| c < 245));
+        let covered: Vec<usize> = inked.filter(|&i| px(&bare, i) != px(&full, i)).collect();
+        assert!(
+            covered.is_empty(),
+            "the inset covers {} inked pixels, the first at {:?}",
+            covered.len(),
+            covered
+                .first()
+                .map(|&i| (i as u32 % size.0, i as u32 / size.0))
+        );
+        // The inset is there, and in the upper half of the figure.
+        let changed: Vec<u32> = (0..n)
+            .filter(|&i| px(&bare, i) != px(&full, i))
+            .map(|i| i as u32 / size.0)
+            .collect();
+        assert!(
+            changed.len() > 1000,
+            "the inset draws {} pixels",
+            changed.len()
+        );
+        assert!(changed.iter().all(|&row| row < size.1 / 2));
     }
 }
