@@ -53,6 +53,17 @@ impl DiagramSettings {
         if !(c.p_max.is_finite() && c.p_max > c.p_min) {
             return invalid("p_max", c.p_max, "a finite number above p_min");
         }
+        // -1e308 to 1e308: each end finite, the width not (the seeds came out as NaN parameters).
+        if !(c.p_max - c.p_min).is_finite() {
+            return Err(AnalysisError::invalid(
+                "p_max",
+                c.p_max,
+                &format!(
+                    "a number above p_min = {} by a finite width",
+                    benthic_model::show(c.p_min)
+                ),
+            ));
+        }
         if !(c.v_min.is_finite() && c.v_min >= 0.0) {
             return invalid("v_min", c.v_min, "a finite speed >= 0");
         }
@@ -266,9 +277,13 @@ mod tests {
     #[test]
     fn settings_out_of_range_are_refused_by_name() {
         type Case = (&'static str, fn(&mut DiagramSettings));
-        let cases: [Case; 9] = [
+        let cases: [Case; 10] = [
             ("p_min", |s| s.continuation.p_min = f64::NAN),
             ("p_max", |s| s.continuation.p_max = s.continuation.p_min),
+            ("p_max", |s| {
+                s.continuation.p_min = -1e308;
+                s.continuation.p_max = 1e308;
+            }),
             ("v_min", |s| s.continuation.v_min = -1.0),
             ("v_max", |s| s.continuation.v_max = 1e300),
             ("max_period", |s| s.max_period = 3),

@@ -326,8 +326,13 @@ impl Walker {
                 - (kinetic(body.mass, end.velocity) - kinetic(body.mass, v_post)),
         };
         // A command far outside the body's scales (a vanishing frequency, a huge torque or entry
-        // speed) overflows: refuse it rather than carry NaN into the state.
+        // speed) overflows: refuse it rather than carry NaN into the state. The rotational
+        // energy, largest at an end of the stance (the heading rate changes linearly), is what
+        // `sample` reports: a tiny inertia under a large torque overflowed there alone.
+        let rotational = |w: f64| 0.5 * body.inertia * w * w;
         let values = [
+            rotational(before.heading_rate),
+            rotational(end.heading_rate),
             end.time,
             end.position.x,
             end.position.y,
@@ -671,6 +676,24 @@ mod tests {
             .unwrap_err()
             .to_string()
             .starts_with("invalid position.y"));
+    }
+
+    #[test]
+    fn a_stance_whose_rotational_energy_overflows_is_refused() {
+        // Inertia 1e-300 under torque 1e6: every state value is finite, but the rotational
+        // energy 0.5 I w^2 that `sample` reports was infinite.
+        let body = Body::new(1e300, 1e-300, 1e-100, 0.0).unwrap();
+        let mut w = Walker::new(body, BodyState::at_rest());
+        let c = alternating_commands(Leg::Right, 1e6, 1.0, 2.25, 5);
+        let e = w.run(&c).unwrap_err().to_string();
+        assert!(e.contains("expected a stance that stays finite"), "{e}");
+        assert!(w.stances.is_empty());
+        // The same body under a moderate torque walks, and every sample is finite.
+        w.run(&alternating_commands(Leg::Right, 1e-200, 1.0, 2.25, 5))
+            .unwrap();
+        for s in w.sample(10) {
+            assert!(s.rotational_energy.is_finite() && s.kinetic_energy.is_finite());
+        }
     }
 
     #[test]

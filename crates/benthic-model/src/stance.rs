@@ -216,13 +216,29 @@ pub fn terminal_speed(gamma: f64, kappa: f64) -> f64 {
     if kappa == 0.0 {
         f64::INFINITY
     } else {
-        (gamma / kappa).sqrt()
+        let v = (gamma / kappa).sqrt();
+        // A subnormal kappa overflowed the ratio to infinity; the roots apart stay finite.
+        if v.is_finite() {
+            v
+        } else {
+            gamma.sqrt() / kappa.sqrt()
+        }
     }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn terminal_speed_of_a_subnormal_drag_is_finite() {
+        // gamma / kappa overflowed to infinity; sqrt(0.1 / 5e-324) is about 1.4e161.
+        let v = terminal_speed(0.1, 5e-324);
+        assert!(v.is_finite(), "{v}");
+        assert!((v / (0.1f64.sqrt() / 5e-324f64.sqrt()) - 1.0).abs() < 1e-15);
+        assert_eq!(terminal_speed(0.3, 0.2), (0.3f64 / 0.2).sqrt());
+        assert_eq!(terminal_speed(0.3, 0.0), f64::INFINITY);
+    }
 
     /// Classical RK4 on `dw/dtau = gamma - kappa w|w|`, `ds/dtau = w`.
     fn rk4(w0: f64, gamma: f64, kappa: f64, tau: f64, n: usize) -> (f64, f64) {

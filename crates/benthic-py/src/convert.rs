@@ -61,7 +61,8 @@ pub fn leg_of_number(x: f64) -> Result<Leg, String> {
         Ok(Leg::Right)
     } else {
         Err(format!(
-            "invalid leg = {x}: expected -1 (left) or 1 (right)"
+            "invalid leg = {}: expected -1 (left) or 1 (right)",
+            benthic_model::show(x)
         ))
     }
 }
@@ -343,6 +344,11 @@ pub fn real_array<'py>(
         ));
     }
     let raw = np.call_method1("asarray", (v,)).map_err(|e| bad(&e))?;
+    // NumPy 2 allows 64 dimensions, rust-numpy 32 (past them it panicked).
+    let ndim: usize = raw.getattr("ndim")?.extract()?;
+    if ndim > 32 {
+        return Err(bad(&format!("{ndim} dimensions: expected at most 32")));
+    }
     let dtype = raw.getattr("dtype")?;
     let kind: String = dtype.getattr("kind")?.extract()?;
     if !is_real_kind(&kind) {

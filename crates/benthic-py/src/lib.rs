@@ -26,6 +26,9 @@ use pyo3::prelude::*;
 /// The compiled module `benthic._benthic`.
 #[pymodule]
 fn _benthic(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    // rust-numpy reads NumPy's C API on first use, running Python code; a Ctrl-C pending then
+    // (after a long task released the GIL) made that read fail, and rust-numpy panicked.
+    let _ = numpy::PyArray1::<f64>::zeros(m.py(), 0usize, false);
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     m.add_class::<analysis::PyStepMap>()?;
     m.add_function(wrap_pyfunction!(tasks::fixed_points, m)?)?;

@@ -89,7 +89,7 @@ pub fn fixed_points<'py>(
     if let Some(g) = gamma {
         given.push(("gamma", Val::Float(g)));
     }
-    given.push(("samples", Val::Int(samples as i64)));
+    given.push(("samples", Val::UInt(samples as u64)));
     let s: t::fixed_points::FixedPointSettings = settings_with("fixed_points", given, settings)?;
     let fps = py
         .detach(|| t::fixed_points::run(&s))

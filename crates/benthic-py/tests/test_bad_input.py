@@ -88,6 +88,11 @@ def isolated(expr, timeout=60):
         ("(lambda d: (d.__setitem__('x', d), benthic.robot(protocol=d)))({})", r"invalid protocol(\.x)+: nested deeper than 32 levels"),
         ("benthic.iterate(steps=__import__('functools').reduce(lambda x, _: [x], range(2000), 1))", r"nested deeper than 32 levels"),
         ("benthic.iterate(gamma=type('T', (), {'tolist': lambda self: type(self)()})())", r"invalid gamma: nested deeper than 32 levels"),
+        # NumPy 2 allows 64 dimensions, rust-numpy 32: past them it panicked (PanicException).
+        ("benthic.StepMap(2.25, 0.1).next(np.zeros((1,) * 40))", r"^invalid array array\(.*\): 40 dimensions: expected at most 32$"),
+        ("benthic.Env().step(np.zeros((1,) * 33))", r": 33 dimensions: expected at most 32$"),
+        ("benthic.rollout(actions=np.zeros((1,) * 40))", r": 40 dimensions: expected at most 32$"),
+        ("benthic.kinematics.reduce(np.zeros((1,) * 40), np.arange(1.0), parts=['pelvis', 'mouth', 'left_foot', 'right_foot'])", r"^track: invalid points: 40 dimensions: expected at most 32$"),
     ],
 )
 def test_no_crash_hang_or_unbounded_allocation(expr, message):
@@ -187,6 +192,16 @@ def test_no_crash_hang_or_unbounded_allocation(expr, message):
         (lambda: benthic.iterate(gamma=True), r"^iterate: gamma: invalid type: boolean `true`, expected f64$"),
         (lambda: benthic.robot(trials=np.True_), r"^robot trials: invalid type: boolean `true`, expected usize$"),
         (lambda: benthic.fixed_points(2.25, 0.1, v_max=False), r"^fixed_points: v_max: invalid type: boolean `false`, expected f64$"),
+        # 2**63 samples were passed on as -2**63 (and named so in the message).
+        (lambda: benthic.fixed_points(2.25, 0.1, samples=2**63), r"^invalid samples = 9223372036854775808: expected an integer in \[16, 10000000\]$"),
+        # A leg of 1e308 was written out in 309 digits.
+        (lambda: benthic.rollout(actions=np.full((3, 4), 1e308)), r"^invalid leg = 1e308: expected -1 \(left\) or 1 \(right\)$"),
+        (lambda: benthic.Walker().run([[0.3, 1.0, 2.25, -1e300]]), r"^invalid leg = -1e300: expected -1 \(left\) or 1 \(right\)$"),
+        # Each end finite, the width not: the seeds came out as NaN and the message named gamma = NaN.
+        (lambda: benthic.bifurcation_diagram(p_min=-1e308, p_max=1e308), r"^invalid p_max = 1e308: expected a number above p_min = -1e308 by a finite width$"),
+        # A tiny inertia under a large torque: every state finite, the rotational energy of the
+        # samples infinite.
+        (lambda: benthic.Walker.alternating(2.25, 1e6, 5, mass=1e300, inertia=1e-300, leg_length=1e-100), r"^invalid gamma = [0-9.e-]+: expected a stance that stays finite \(torque 1e6, frequency 1, entry speed 0"),
     ],
 )
 def test_bad_values_raise_one_line(call, message):
@@ -445,3 +460,30 @@ def test_the_stub_declares_the_runtime_signatures():
             assert (r.default is r.empty) == (default is None), (where, r.name)
             if default not in (None, "...") and r.default is not Ellipsis:
                 assert ast.literal_eval(default) == r.default, (where, r.name)
+
+
+def test_a_subnormal_drag_has_a_finite_terminal_speed():
+    # gamma / kappa overflowed to inf; the terminal speed sqrt(0.1 / 5e-324) is about 1.4e161.
+    v = benthic.terminal_speed(0.1, 5e-324)
+    assert np.isfinite(v) and v == pytest.approx(np.sqrt(0.1) / np.sqrt(5e-324), rel=1e-15)
+    assert benthic.terminal_speed(0.1, 0.0) == np.inf  # no drag: documented infinite
+
+
+def test_ctrl_c_during_a_long_task_is_a_keyboard_interrupt():
+    # A Ctrl-C pending when a task returned reached rust-numpy's first read of NumPy's C API,
+    # which panicked ("Failed to access NumPy array API capsule"): a PanicException, not a
+    # KeyboardInterrupt. The module now reads it on import. The task (seconds in a debug build)
+    # is still running when the timer sends the signal.
+    code = textwrap.dedent(
+        """
+        import os, signal, threading, benthic
+        threading.Timer(0.5, lambda: os.kill(os.getpid(), signal.SIGINT)).start()
+        try:
+            benthic.basins(grid=[400, 400], max_steps=10000)
+        except KeyboardInterrupt:
+            print("KeyboardInterrupt")
+        """
+    )
+    p = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=300)
+    assert "PanicException" not in p.stderr and "panicked" not in p.stderr, p.stderr[-500:]
+    assert (p.returncode, p.stdout.strip()) == (0, "KeyboardInterrupt"), (p.returncode, p.stdout, p.stderr[-500:])

@@ -102,7 +102,8 @@ pub fn parse_actions(name: &str, text: &str) -> Result<Vec<StepCommand>> {
         ] {
             if !v.is_finite() {
                 return Err(input(format!(
-                    "invalid {field} = {v} in {name} row {}: expected a finite number",
+                    "invalid {field} = {} in {name} row {}: expected a finite number",
+                    crate::show(v),
                     i + 1
                 )));
             }
@@ -110,7 +111,7 @@ pub fn parse_actions(name: &str, text: &str) -> Result<Vec<StepCommand>> {
         if row.leg != -1.0 && row.leg != 1.0 {
             return Err(input(format!(
                 "invalid leg = {} in {name} row {}: expected -1 (left) or 1 (right)",
-                row.leg,
+                crate::show(row.leg),
                 i + 1
             )));
         }

@@ -313,3 +313,15 @@ fn a_quoted_line_break_stays_on_one_line() {
     assert_one_line(&e);
     assert!(e.contains("unknown variant `\\n`"), "{e}");
 }
+
+/// A leg of 1e308 was written out in full (309 digits) in the refusal.
+#[test]
+fn a_huge_number_in_actions_is_shown_short() {
+    let e = parse_actions("a.csv", "torque,omega,alpha0,leg\n0.3,1,2.25,1e308\n")
+        .unwrap_err()
+        .to_string();
+    assert_eq!(
+        e,
+        "invalid leg = 1e308 in a.csv row 1: expected -1 (left) or 1 (right)"
+    );
+}
