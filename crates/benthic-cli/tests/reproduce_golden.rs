@@ -13,7 +13,9 @@
 //! on the output), the figure names of Fig. 2A and the learned steps over Fig. 3, `index.md`'s
 //! notes, the `[agent]` lines of TD3 and SAC in the learning settings (DDPG's numbers equal), and
 //! `drag.json` holding the `body` as `benthic drag --json` does (its other keys unchanged), and
-//! `learning_curve.csv` leaving `critic_loss` empty, not `NaN`, before the first update.
+//! `learning_curve.csv` leaving `critic_loss` empty, not `NaN`, before the first update, and
+//! `index.md` linking each skate's series and steps, showing the back-EMF rig's Fig. 6B, saying
+//! more of the Fig. 3 circles and listing the items not reproduced.
 //!
 //! To record a new reference after an intended change of the numbers:
 //! `BENTHIC_BLESS=1 cargo test -p benthic-cli --test reproduce_golden`; to record it from an

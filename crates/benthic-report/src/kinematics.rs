@@ -173,7 +173,7 @@ pub fn write_outputs(inds: &[Individual], dir: &Path) -> Result<Written> {
 
 /// The committed synthetic dataset (or, if it is not there, a fresh copy written under `out`).
 fn synthetic_dir(out: &Path) -> Result<(PathBuf, bool)> {
-    let committed = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../data/synthetic");
+    let committed = crate::repository_data("synthetic");
     if committed.join("truth.json").exists() {
         return Ok((committed, true));
     }
@@ -292,16 +292,11 @@ pub fn entries(out: &Path, quick: bool) -> Result<Vec<Entry>> {
         .filter(|p| p.extension().is_some_and(|e| e == "png"))
         .map(|p| rel(p))
         .collect();
-    let data: Vec<PathBuf> = written
-        .0
-        .iter()
-        .filter(|p| {
-            p.extension()
-                .is_some_and(|e| e == "csv" || e == "md" || e == "json")
-                && p.parent() == Some(dir.as_path())
-        })
-        .map(|p| rel(p))
-        .collect();
+    // The tables first, then each skate's time series and steps (the data of Fig. 1C-D).
+    let (tables, series): (Vec<PathBuf>, Vec<PathBuf>) = crate::paper::data_files(out, &written)
+        .into_iter()
+        .partition(|p| p.parent() == Some(Path::new("kinematics")));
+    let data = [tables, series].concat();
     Ok(vec![Entry {
         title: "Fig. 1C-D and Table 1: kinematics pipeline on synthetic skates".into(),
         paper: crate::paper::caption("fig1cd-table1").into(),

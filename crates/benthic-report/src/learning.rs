@@ -240,7 +240,7 @@ pub fn entries(out: &Path, quick: bool) -> Result<Vec<Entry>> {
             title: "Fig. 3 circles: the learned policy on the bifurcation diagram".into(),
             paper: crate::paper::caption("fig3-circles").into(),
             images: vec![img("best_on_fig3.png"), img("best_on_bifurcation.png")],
-            body: "Each step of the learned policy's noise-free episode at (gamma = T/(omega^2 L^2 m), v = post-impact speed/(omega L)), on the diagram at the episode's median placement angle (second half).".into(),
+            body: "Each step of the learned policy's noise-free episode at (gamma = T/(omega^2 L^2 m), v = post-impact speed/(omega L)), as green circles (the paper's are black; here black is the stable branches). First over Fig. 3's alpha0 = 2.25 diagram, as the paper draws them; then over the diagram at the policy's own placement angle (the episode's median alpha0 over its second half, in the title). The learned alpha0 is larger than 2.25, so over Fig. 3's diagram the steps stand above its branches; over their own they gather just below the zero-cost fold SN0 (docs/learning.md).".into(),
             data,
         },
     ])

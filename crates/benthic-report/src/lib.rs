@@ -108,3 +108,15 @@ pub fn serde_name<T: serde::Serialize>(value: T) -> String {
         .and_then(|v| v.as_str().map(str::to_string))
         .unwrap_or_default()
 }
+
+/// `data/<name>` of the repository this crate was built from (the stored studies, the synthetic
+/// tracker files), written without `..` so that the paths put in output files read plainly.
+pub fn repository_data(name: &str) -> std::path::PathBuf {
+    let crate_dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
+    // crates/benthic-report -> the repository.
+    let root = crate_dir
+        .parent()
+        .and_then(|p| p.parent())
+        .unwrap_or(crate_dir);
+    root.join("data").join(name)
+}

@@ -245,6 +245,23 @@ pub const ITEMS: &[PaperItem] = &[
     },
 ];
 
+/// The paper's items `benthic reproduce` does not make, each with why: (item, why). The index
+/// lists them, so that a reader can tell a missing figure from a forgotten one.
+pub const NOT_MADE: &[(&str, &str)] = &[
+    (
+        "Fig. 1A-B",
+        "photographs of a little skate (a ventral view, and a walking sequence from the videos of Jung et al. 2018): images, not data. Fig. 1C-D are made from tracker files above.",
+    ),
+    (
+        "Fig. S1",
+        "the leg angles and speed of skates A and B, from the same videos, which are not distributed. The pipeline draws the same figure (fig1d) for each synthetic skate above, and for a user's own tracker files (`benthic kinematics`).",
+    ),
+    (
+        "Fig. 6A and the supplement's set-up sketch",
+        "a photograph of the robot and a drawing of the rig (glass plate, camera below, supporting beam on a sliding rod). The simulated rig of Fig. 6B-C models that set-up (docs/robot.md).",
+    ),
+];
+
 /// The caption of an entry id (empty for an unknown id, which a test rules out).
 pub fn caption(id: &str) -> &'static str {
     all_captions()

@@ -167,7 +167,18 @@ pub fn write_index(out: &Path, entries: &[Entry]) -> Result<Vec<PathBuf>> {
             html += &format!("<p>Data: {}</p>\n", list.join(", "));
         }
     }
-    html += "</body></html>\n";
+    md += "## Not reproduced\n\n";
+    html += "<h2>Not reproduced</h2><ul>\n";
+    for (item, why) in crate::paper::NOT_MADE {
+        md += &format!("- **{item}**: {why}\n");
+        html += &format!(
+            "<li><b>{}</b>: {}</li>\n",
+            html_escape(item),
+            html_escape(why)
+        );
+    }
+    md += "\n";
+    html += "</ul>\n</body></html>\n";
     let (a, b) = (out.join("index.md"), out.join("index.html"));
     write_text(&a, &md)?;
     write_text(&b, &html)?;

@@ -225,8 +225,8 @@ pub fn entries(out: &Path, quick: bool) -> Result<Vec<Entry>> {
             entries.push(Entry {
                 title: "Fig. 6C with voltage-driven motors (back-EMF on)".into(),
                 paper: crate::paper::caption("fig6c-back-emf").into(),
-                images: vec![img("fig6c.png")],
-                body: format!("The same rig with the assumed 50:1 MP gearmotor driven by voltage (torque falls along its line with the leg speed): the leg becomes a speed source and the bistability is gone.\n\n{}", table(e)),
+                images: vec![img("fig6c.png"), img("fig6b.png")],
+                body: format!("The same rig with the assumed 50:1 MP gearmotor driven by voltage (torque falls along its line with the leg speed): the leg becomes a speed source and the bistability is gone. Below it, the two trials from rest drawn as Fig. 6B is.\n\n{}", table(e)),
                 data,
             });
         }

@@ -532,9 +532,7 @@ pub fn stored_dir() -> PathBuf {
 
 /// A study folder kept with the repository, `data/<name>`.
 pub fn stored_study_dir(name: &str) -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("../../data")
-        .join(name)
+    crate::repository_data(name)
 }
 
 /// The plan the stored study must have: `all`, [`STORED_RUNS_PER_WEIGHTING`] runs per weighting,
