@@ -7,7 +7,8 @@ use benthic_model::engine::Leg;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
-/// Fig. 1C: the smoothed pelvis path with the footfalls, nondimensional, travel to the right.
+/// Fig. 1C: the smoothed pelvis path with the footfalls, nondimensional, travel to the right and
+/// the animal's right side up (the model's convention: right footfalls at positive lateral).
 pub struct PathFigure {
     title: String,
     path: Vec<(f64, f64)>,
@@ -23,10 +24,13 @@ impl PathFigure {
         let (x0, y0) = (s.x[0], s.y[0]);
         let ang = (s.y[n - 1] - y0).atan2(s.x[n - 1] - x0);
         let (sn, cs) = ang.sin_cos();
-        // Rotate so the net travel runs along +x.
+        // Rotate so the net travel runs along +x, and draw the lateral offset positive to the
+        // right of the travel, as the model's `+x` (docs/model.md) in every other path figure.
+        // The tracks are in a right-handed frame seen from above (a ventral view mirrored back),
+        // where the left of the travel is the positive side: the lateral axis is that side negated.
         let rot = |x: f64, y: f64| {
             let (dx, dy) = (x - x0, y - y0);
-            (cs * dx + sn * dy, -sn * dx + cs * dy)
+            (cs * dx + sn * dy, sn * dx - cs * dy)
         };
         let path = (0..n).map(|k| rot(s.x[k], s.y[k])).collect();
         let pick = |leg: Leg| {
@@ -86,7 +90,7 @@ impl Figure for PathFigure {
             .x_label_formatter(&plot::tick)
             .y_label_formatter(&plot::tick)
             .x_desc("distance along the path / L")
-            .y_desc("lateral / L")
+            .y_desc("lateral (right +) / L")
             .axis_desc_style(plot::axis_font())
             .label_style(plot::text_font())
             .draw()
@@ -335,6 +339,26 @@ mod tests {
             window: (8.8, 18.8),
             inset,
         }
+    }
+
+    #[test]
+    fn the_path_has_the_right_footfalls_on_the_positive_side() {
+        // A synthetic skate of the engine, through the reader and the pipeline as a tracked file.
+        use benthic_kinematics::{synth, AnalysisOptions, PrepareOptions, ReadOptions};
+        let rig = synth::Rig::default();
+        let ind = &synth::default_individuals()[0];
+        let text = synth::write_plain(&synth::simulate(ind, &rig, true), &rig);
+        let raw = benthic_kinematics::read_str("skate.csv", &text, None, &ReadOptions::default())
+            .unwrap();
+        let track = benthic_kinematics::prepare(&raw, &PrepareOptions::default()).unwrap();
+        let a = benthic_kinematics::analyze(&track, &AnalysisOptions::default()).unwrap();
+        let fig = PathFigure::new("skate", &a);
+        let mean = |v: &[(f64, f64)]| v.iter().map(|p| p.1).sum::<f64>() / v.len() as f64;
+        assert!(fig.left.len() > 5 && fig.right.len() > 5);
+        assert!(mean(&fig.right) > 0.3, "right {}", mean(&fig.right));
+        assert!(mean(&fig.left) < -0.3, "left {}", mean(&fig.left));
+        // Travel to the right.
+        assert!(fig.path.last().unwrap().0 > fig.path[0].0 + 10.0);
     }
 
     #[test]
