@@ -15,6 +15,7 @@
 
 #![forbid(unsafe_code)]
 
+pub mod auto;
 pub mod seed;
 pub mod settings;
 pub mod undefined;

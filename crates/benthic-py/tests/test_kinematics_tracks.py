@@ -33,6 +33,17 @@ def test_the_module_is_callable_as_the_subcommand():
     assert bk.files([SKATE1_PLAIN]).individuals == r.individuals
 
 
+def test_auto_is_the_clis_word_for_detect():
+    # `--format auto` and `--y-axis auto` are the CLI's defaults; the same word works here.
+    r = benthic.kinematics([SKATE1_DLC], px_per_cm=40, fps=27.5)
+    auto = benthic.kinematics([SKATE1_DLC], px_per_cm=40, fps=27.5, format="auto",
+                              y_axis="auto")
+    assert auto.individuals[0]["format"] == "dlc"
+    close(numbers(auto.individuals[0]), numbers(r.individuals[0]), rel=0)
+    with pytest.raises(ValueError, match=r"sideways.*`up` or `down` \(or `auto`\)"):
+        benthic.kinematics([SKATE1_DLC], y_axis="sideways")
+
+
 def test_movement_dlc_file_gives_the_cli_numbers(tmp_path):
     load_poses = pytest.importorskip("movement.io.load_poses")
     ds = load_poses.from_dlc_file(SKATE1_DLC, fps=27.5)

@@ -30,6 +30,7 @@ pub struct KinematicsSettings {
     /// Tracked files, one individual each.
     pub files: Vec<PathBuf>,
     /// File format (none: detect from the header).
+    #[serde(deserialize_with = "benthic_io::auto::deserialize")]
     pub format: Option<Format>,
     /// Pixels per centimetre (files in pixels that do not carry it).
     pub px_per_cm: Option<f64>,
@@ -57,6 +58,7 @@ pub struct KinematicsSettings {
     /// Coordinate units of files whose header does not say (Kinovea's exports).
     pub units: Option<LengthUnit>,
     /// Direction of the y axis in the file (none: the format's convention).
+    #[serde(deserialize_with = "benthic_io::auto::deserialize")]
     pub y_axis: Option<YAxis>,
     /// Camera view (a ventral view is mirrored).
     pub view: View,
