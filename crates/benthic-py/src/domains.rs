@@ -687,11 +687,12 @@ pub fn reproduce<'py>(
     if let Some(o) = out {
         s.out = o;
     }
-    let items = s.items().map_err(report_err)?;
     if list {
+        let items = s.listed().map_err(report_err)?;
         let rows = benthic_report::paper::items_json(&items);
         return json_to_py(py, &Value::Array(rows));
     }
+    s.items().map_err(report_err)?;
     let progress = PyProgress::new(progress)?;
     let r = py.detach(|| benthic_report::reproduce::run(&s, &progress));
     progress.finish()?;

@@ -283,7 +283,8 @@ pub fn walk_gif<'py>(
 }
 
 /// Fluid drag (`benthic drag`, Fig. S2): one bifurcation diagram per drag value and the critical
-/// drag; with `critical=True` only the critical drag (`benthic drag --critical`). Keywords: the
+/// drag; with `critical=True` only the critical drag (`benthic drag --critical`; the diagrams'
+/// `cd`, `kappa`, `gamma_max` and `v_max` are then refused, as there). Keywords: the
 /// settings of `benthic_tasks::drag` (`cd`, `kappa`, `rho`, `area`, `mass`, `leg_length`,
 /// `alpha0`, `sweep`, `gamma_max`, `v_max`). `progress(done, total, message)` is called per
 /// diagram. Series: `cases` (per drag value: `cd`, `kappa`, `branches`, `special_points`).

@@ -146,3 +146,19 @@ def test_train_reports_its_env_steps_as_the_cli(tmp_path):
     # A resumed run counts only its own part.
     more = benthic.train(tmp_path / "py", resume=True, episodes=3)
     assert more.env_steps == int(more.curve["steps"][2:].sum())
+
+
+def test_settings_a_task_would_ignore_are_refused_as_the_cli_refuses_them(tmp_path):
+    # The critical drag is located, not swept: the diagrams' drags and ranges do not apply.
+    for key, value in [("cd", [0.3]), ("kappa", [0.1]), ("gamma_max", 1.0), ("v_max", 4.0)]:
+        with pytest.raises(ValueError, match=f"^{key} is not a setting of the critical drag"):
+            benthic.drag(critical=True, **{key: value})
+    c = benthic.drag(critical=True, alpha0=2.25)
+    assert c.summary["kappa_critical"] == pytest.approx(0.2137, abs=1e-3)
+    # The list makes nothing, so it takes no folder, quick or selection.
+    for kw in [{"quick": True}, {"only": "fig3"}, {"out": tmp_path}]:
+        (name,) = kw
+        with pytest.raises(ValueError, match=f"takes no {name}"):
+            benthic.reproduce(list=True, **kw)
+    listed = benthic.reproduce(list=True)
+    assert [i["id"] for i in listed][:3] == ["table1", "fig2", "fig3"]

@@ -486,6 +486,25 @@ impl ReproduceSettings {
             .filter(|i| only.iter().any(|o| o == i.id))
             .collect())
     }
+
+    /// Every item, for `reproduce --list`, which makes nothing: settings other than the defaults
+    /// (a folder, `quick`, `only`) would be ignored, so they are refused by name.
+    pub fn listed(&self) -> Result<Vec<&'static crate::paper::PaperItem>> {
+        let d = ReproduceSettings::default();
+        for (name, given) in [
+            ("out", self.out != d.out),
+            ("quick", self.quick != d.quick),
+            ("only", self.only.is_some()),
+        ] {
+            if given {
+                return Err(benthic_tasks::input(format!(
+                    "the list makes nothing, so it takes no {name}: leave {name} out, or make the items without the list"
+                ))
+                .into());
+            }
+        }
+        self.items()
+    }
 }
 
 /// The index entries made, and the index files.

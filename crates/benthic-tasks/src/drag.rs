@@ -240,6 +240,26 @@ pub struct DragResult {
 
 /// Locates the cusp (Newton on F = F_v = F_vv = 0) for both swept-angle models.
 pub fn critical(s: &DragSettings) -> Result<CriticalDrag> {
+    // The cusp is found, not swept: the diagrams' drags and ranges do not apply, and a value
+    // given for one would be silently ignored.
+    let d = DragSettings::default();
+    for (name, given) in [
+        ("cd", s.cd != d.cd),
+        ("kappa", s.kappa.is_some()),
+        ("gamma_max", s.gamma_max != d.gamma_max),
+        ("v_max", s.v_max != d.v_max),
+    ] {
+        if given {
+            return Err(input(format!(
+                "{name} is not a setting of the critical drag: it applies to the diagrams only (the cusp is located, not swept); leave it out"
+            )));
+        }
+    }
+    cusps(s)
+}
+
+/// [`critical`] beside the diagrams of [`run`], which take every setting.
+fn cusps(s: &DragSettings) -> Result<CriticalDrag> {
     let body = s.body()?;
     check_range("alpha0", s.alpha0, 1e-6, std::f64::consts::PI - 1e-6)?;
     let mut by_sweep = Vec::new();
@@ -274,7 +294,7 @@ pub fn run(s: &DragSettings) -> Result<DragResult> {
 /// Fig. S2, reporting one unit of progress per diagram.
 pub fn run_with(s: &DragSettings, progress: &dyn Progress) -> Result<DragResult> {
     let pairs = s.validate()?;
-    let critical = critical(s)?;
+    let critical = cusps(s)?;
     let mut cases = Vec::new();
     let n = pairs.len() as u64;
     for (i, (cd, kappa)) in pairs.into_iter().enumerate() {

@@ -46,8 +46,8 @@ impl From<&Args> for ReproduceSettings {
 /// Runs the subcommand.
 pub fn run(a: &Args) -> Result<()> {
     let s = ReproduceSettings::from(a);
-    let items = s.items()?;
     if a.list {
+        let items = s.listed()?;
         if a.json {
             return print_json(&items_json(&items));
         }
@@ -66,6 +66,7 @@ pub fn run(a: &Args) -> Result<()> {
         }
         return Ok(());
     }
+    s.items()?;
     super::output_folder(&a.out)?;
     let r = task::run(&s, &Bar::new("reproduce"))?;
     for i in &r.index {
