@@ -61,6 +61,7 @@ impl Figure for CurveFigure {
         let area = plot::legend_strip(root, &legend)?;
         let mut chart = ChartBuilder::on(&area)
             .margin(plot::MARGIN)
+            .margin_right(plot::MARGIN_RIGHT)
             .x_label_area_size(plot::X_AREA)
             .y_label_area_size(plot::Y_AREA)
             .build_cartesian_2d(plot::axis(0.0..n)?, plot::axis(plot::padded(lo, hi, 0.05))?)
@@ -92,15 +93,15 @@ impl Figure for CurveFigure {
                 )
                 .map_err(perr)?;
         }
-        let yr = plot::padded(lo, hi, 0.05);
-        for (i, (_, e)) in self.firsts.iter().enumerate() {
-            plot::dashed(
-                &mut chart,
-                &[(*e, yr.start), (*e, yr.end)],
-                milestone[i % milestone.len()],
-                plot::LINE,
-            )?;
-        }
+        // Milestones a few episodes apart (the first one-legged and two-legged episodes of a
+        // 5000-episode run) stand on one pixel column: they share the dashes, every colour shown.
+        let markers: Vec<(f64, RGBColor)> = self
+            .firsts
+            .iter()
+            .enumerate()
+            .map(|(i, (_, e))| (*e, milestone[i % milestone.len()]))
+            .collect();
+        plot::vertical_markers(&mut chart, &markers, plot::padded(lo, hi, 0.05), plot::LINE)?;
         Ok(())
     }
 }
@@ -354,4 +355,78 @@ pub fn learned_on_paper_diagram(
     );
     fig.overlay = Some(learned_steps(a));
     fig
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A 5000-episode learning curve with its first gaits at episodes 1, 12, 9 and 1071.
+    fn curve() -> CurveFigure {
+        CurveFigure {
+            points: (1..=5000)
+                .map(|e| {
+                    let e = e as f64;
+                    (
+                        e,
+                        -30.0 + 0.008 * e + 10.0 * (e * 0.7).sin(),
+                        -30.0 + 0.008 * e,
+                    )
+                })
+                .collect(),
+            greedy: (1..=50).map(|k| (100.0 * k as f64, 40.0)).collect(),
+            firsts: [
+                ("no-locomotion", 1.0),
+                ("one-legged", 12.0),
+                ("two-legged-irregular", 9.0),
+                ("alternating-periodic", 1071.0),
+            ]
+            .iter()
+            .map(|&(k, e)| (k.to_string(), e))
+            .collect(),
+            window: 50,
+        }
+    }
+
+    #[test]
+    fn the_last_tick_label_is_not_cut_at_the_right_edge() {
+        let (rgb, (w, h)) = crate::to_rgb(&curve()).unwrap();
+        // Nothing is drawn in the last four pixel columns (a cut "5000" inks them).
+        for x in w - 4..w {
+            for y in 0..h {
+                let i = 3 * (y * w + x) as usize;
+                assert!(
+                    rgb[i..i + 3].iter().all(|&c| c > 240),
+                    "ink at ({x}, {y}) of {w} x {h}"
+                );
+            }
+        }
+        let svg = crate::to_svg(&curve()).unwrap();
+        let last = svg.lines().position(|l| l.trim() == "5000");
+        assert!(last.is_some(), "the label is written");
+    }
+
+    #[test]
+    fn coincident_milestones_all_show_their_colour() {
+        let (rgb, (w, h)) = crate::to_rgb(&curve()).unwrap();
+        // Episodes 1, 9 and 12 of 5000 lie within three pixels; each colour is seen there.
+        let near = |c: RGBColor| {
+            (0..h)
+                .flat_map(|y| (0..w / 4).map(move |x| 3 * (y * w + x) as usize))
+                .filter(|&i| {
+                    (rgb[i] as i32 - c.0 as i32).abs() < 12
+                        && (rgb[i + 1] as i32 - c.1 as i32).abs() < 12
+                        && (rgb[i + 2] as i32 - c.2 as i32).abs() < 12
+                })
+                .count()
+        };
+        for (name, c) in [
+            ("vermillion", plot::OI_VERMILLION),
+            ("green", plot::OI_GREEN),
+            ("purple", plot::OI_PURPLE),
+        ] {
+            // The legend's mark is about 20 pixels; the line some hundreds.
+            assert!(near(c) > 150, "{name}: {} pixels", near(c));
+        }
+    }
 }

@@ -119,6 +119,9 @@ pub const MARKER_LARGE: i32 = 9;
 pub const DASH: (u32, u32) = (7, 5);
 /// Margin around a chart.
 pub const MARGIN: u32 = 14;
+/// Right margin of a chart whose last x tick label sits at the right end of the axis: room for
+/// half of a five-character label ("5000", "−1.25") beyond the plot.
+pub const MARGIN_RIGHT: u32 = MARGIN + 22;
 /// Margin around an inset or a small multiple.
 pub const MARGIN_INSET: u32 = 6;
 /// Height of a legend strip with one row.
@@ -554,6 +557,64 @@ where
             color.stroke_width(width),
         ))
         .map_err(perr)?;
+    Ok(())
+}
+
+/// Vertical markers at `x`, each dashed in its colour over `y`. Markers within a few pixels of
+/// one another would hide all but the last drawn: those share the dash pattern, each drawing
+/// every k-th dash of the k markers of its cluster, so that all their colours show along the line
+/// and none is moved off its place. A lone marker is dashed as [`dashed`] draws.
+pub fn vertical_markers<'a, DB, X, Y>(
+    chart: &mut ChartContext<'a, DB, Cartesian2d<X, Y>>,
+    markers: &[(f64, RGBColor)],
+    y: std::ops::Range<f64>,
+    width: u32,
+) -> Result<()>
+where
+    DB: DrawingBackend + 'a,
+    DB::ErrorType: 'static,
+    X: plotters::coord::ranged1d::Ranged<ValueType = f64>,
+    Y: plotters::coord::ranged1d::Ranged<ValueType = f64>,
+{
+    let mut order: Vec<usize> = (0..markers.len())
+        .filter(|&i| markers[i].0.is_finite())
+        .collect();
+    let px = |i: usize| chart.backend_coord(&(markers[i].0, y.start)).0;
+    order.sort_by_key(|&i| px(i));
+    // Clusters: markers closer than two line widths and a pixel to the previous one.
+    let near = 2 * width as i32 + 1;
+    let mut clusters: Vec<Vec<usize>> = Vec::new();
+    for &i in &order {
+        match clusters.last_mut() {
+            Some(c) if px(i) - px(*c.last().unwrap()) <= near => c.push(i),
+            _ => clusters.push(vec![i]),
+        }
+    }
+    let top = chart.backend_coord(&(0.0, y.end)).1;
+    let bottom = chart.backend_coord(&(0.0, y.start)).1;
+    let height = f64::from((bottom - top).abs().max(1));
+    for cluster in clusters {
+        if let [i] = cluster[..] {
+            let (x, colour) = markers[i];
+            dashed(chart, &[(x, y.start), (x, y.end)], colour, width)?;
+            continue;
+        }
+        // Dashes of DASH.0 pixels, one marker after the other, no gaps between them.
+        let k = cluster.len();
+        let dash = (y.end - y.start) * f64::from(DASH.0) / height;
+        let segments = ((y.end - y.start) / dash).ceil() as usize;
+        for (slot, &i) in cluster.iter().enumerate() {
+            let (x, colour) = markers[i];
+            let dashes = (slot..segments).step_by(k).map(|s| {
+                let y0 = y.start + s as f64 * dash;
+                PathElement::new(
+                    vec![(x, y0), (x, (y0 + dash).min(y.end))],
+                    colour.stroke_width(width),
+                )
+            });
+            chart.draw_series(dashes).map_err(perr)?;
+        }
+    }
     Ok(())
 }
 
