@@ -487,3 +487,17 @@ def test_ctrl_c_during_a_long_task_is_a_keyboard_interrupt():
     p = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=300)
     assert "PanicException" not in p.stderr and "panicked" not in p.stderr, p.stderr[-500:]
     assert (p.returncode, p.stdout.strip()) == (0, "KeyboardInterrupt"), (p.returncode, p.stdout, p.stderr[-500:])
+
+
+def test_a_malformed_movement_dataset_is_refused_by_name():
+    # xarray's KeyError (an individual the dataset lacks, no y coordinate) and TypeError
+    # ("iteration over a 0-d array", a dimension selected away) named nothing of ours.
+    load_poses = pytest.importorskip("movement.io.load_poses")
+    dlc = pathlib.Path(__file__).resolve().parents[3] / "data" / "synthetic" / "skate1_dlc.csv"
+    ds = load_poses.from_dlc_file(dlc, fps=27.5)
+    with pytest.raises(ValueError, match=r"^invalid individual = 'nobody': expected one of the dataset's individuals \(.+\)$"):
+        benthic.kinematics.from_movement(ds, px_per_cm=40, individual="nobody")
+    with pytest.raises(ValueError, match=r"^invalid ds: position has dims \('time', 'space', 'individuals'\): expected time, space, keypoints and individuals"):
+        benthic.kinematics.from_movement(ds.isel(keypoints=0), px_per_cm=40)
+    with pytest.raises(ValueError, match=r"^invalid ds: space = \['x'\]: expected the coordinates x and y$"):
+        benthic.kinematics.from_movement(ds.sel(space=["x"]), px_per_cm=40)

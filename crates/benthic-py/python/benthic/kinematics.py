@@ -63,8 +63,23 @@ def from_movement(ds, *, individual=None, units="px", name=None, **settings):
     if name is None:
         src = ds.attrs.get("source_file")
         name = pathlib.Path(str(src)).stem if src else "track"
+    # The layout movement writes; without it xarray raised KeyError or "iteration over a 0-d array".
+    dims = tuple(str(d) for d in ds["position"].dims)
+    if not {"time", "space", "keypoints", "individuals"} <= set(dims):
+        raise ValueError(
+            f"invalid ds: position has dims {dims}: expected time, space, keypoints and "
+            "individuals (a movement pose dataset)"
+        )
+    space = [str(c) for c in ds["space"].values]
+    if not {"x", "y"} <= set(space):
+        raise ValueError(f"invalid ds: space = {space}: expected the coordinates x and y")
     individuals = [str(i) for i in ds["individuals"].values]
     if individual is not None:
+        if str(individual) not in individuals:
+            raise ValueError(
+                f"invalid individual = {individual!r}: expected one of the dataset's "
+                f"individuals ({', '.join(individuals)})"
+            )
         individuals = [str(individual)]
     seconds = ds.attrs.get("time_unit") == "seconds"
     time = np.asarray(ds["time"].values, dtype=np.float64) if seconds else None
