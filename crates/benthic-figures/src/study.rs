@@ -39,7 +39,8 @@ pub struct CurvesFigure {
 }
 
 impl CurvesFigure {
-    /// One panel per run of `study`, `cols` a row.
+    /// One panel per run of `study`, in groups of `cols` (a row, or rows of at most
+    /// [`MAX_COLUMNS`] that keep panel `j` of each group in one column).
     pub fn new(study: Study, runs: &[&RunResult], cols: usize, episodes: usize) -> Self {
         let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
         let panels = runs
@@ -85,16 +86,43 @@ impl CurvesFigure {
             y: (lo, hi),
         }
     }
-    fn rows(&self) -> usize {
-        self.panels.len().div_ceil(self.cols)
+    /// The grid: panels a row, rows, and each panel's (row, column).
+    fn grid(&self) -> (usize, usize, Vec<(usize, usize)>) {
+        grid(self.cols, self.panels.len())
     }
-    /// Its size in pixels.
+    /// Its size in pixels: at most [`MAX_COLUMNS`] panels of [`PANEL`] pixels a row.
     pub fn pixels(&self) -> (u32, u32) {
-        (
-            (self.cols as u32 * 300).max(900),
-            self.rows() as u32 * 170 + 60,
-        )
+        let (cols, rows, _) = self.grid();
+        ((cols as u32 * PANEL.0).max(900), rows as u32 * PANEL.1 + 60)
     }
+}
+
+/// A panel's size (px at 1x).
+const PANEL: (u32, u32) = (300, 170);
+
+/// The most panels a row: 1800 px at 1x, so that a page or the report's index (1100 px wide)
+/// shows the panel text at more than half its size.
+const MAX_COLUMNS: usize = 6;
+
+/// Lays `n` panels out in groups of `group` (the caller's row: one seed a column, or one setting
+/// a row). A group wider than [`MAX_COLUMNS`] wraps into rows of its own of equal width (a
+/// divisor of the group, at least 3, where there is one), so that panel `j` of every group stands
+/// in the same column. Returns the panels a row, the rows and each panel's (row, column).
+fn grid(group: usize, n: usize) -> (usize, usize, Vec<(usize, usize)>) {
+    let group = group.clamp(1, n.max(1));
+    let least = group.div_ceil(MAX_COLUMNS);
+    let wraps = (least..=group)
+        .find(|&k| group.is_multiple_of(k) && group / k >= 3.min(group))
+        .unwrap_or(least);
+    let cols = group.div_ceil(wraps);
+    let cells: Vec<(usize, usize)> = (0..n)
+        .map(|i| {
+            let (g, j) = (i / group, i % group);
+            (g * wraps + j / cols, j % cols)
+        })
+        .collect();
+    let rows = cells.last().map_or(1, |c| c.0 + 1);
+    (cols, rows, cells)
 }
 
 impl Figure for CurvesFigure {
@@ -107,13 +135,15 @@ impl Figure for CurvesFigure {
             .map_err(perr)?;
         top.draw(&Text::new(self.key.clone(), (15, 32), plot::small_font()))
             .map_err(perr)?;
-        let areas = rest.split_evenly((self.rows(), self.cols));
+        let (cols, rows, cells) = self.grid();
+        let areas = rest.split_evenly((rows, cols));
         let yr = plot::padded(self.y.0, self.y.1, 0.05);
-        for (area, (label, pts, conv, gait)) in areas.iter().zip(&self.panels) {
+        for (&(row, col), (label, pts, conv, gait)) in cells.iter().zip(&self.panels) {
+            let area = &areas[row * cols + col];
             let colour = if *conv { CONVERGED } else { MUTED };
             let mut chart = ChartBuilder::on(area)
                 .margin(plot::MARGIN_INSET)
-                .margin_right(plot::MARGIN)
+                .margin_right(plot::MARGIN_RIGHT)
                 .caption(
                     format!("{}: {}", run_label(label), gait_short(*gait)),
                     plot::small_font().color(if *conv { &CONVERGED } else { &STABLE }),
@@ -296,4 +326,57 @@ impl Figure for TableFigure<'_> {
 /// Two decimals, or "-" when not finite.
 fn num(x: f64) -> String {
     plot::num(x, 2)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn wide_groups_wrap_into_rows_that_keep_their_columns() {
+        // The hyperparameter study: 27 runs, 9 a setting of the noise; 3 a row.
+        let (cols, rows, cells) = grid(9, 27);
+        assert_eq!((cols, rows), (3, 9));
+        assert_eq!(cells[9], (3, 0));
+        // Ten seeds a weighting: two rows of five, seed r in column r mod 5.
+        let (cols, rows, cells) = grid(10, 30);
+        assert_eq!((cols, rows), (5, 6));
+        assert!(cells.iter().enumerate().all(|(i, c)| c.1 == (i % 10) % 5));
+        assert_eq!(cells[10], (2, 0));
+        // Seven seeds: rows of four and three; each group starts a row.
+        let (cols, rows, cells) = grid(7, 21);
+        assert_eq!((cols, rows), (4, 6));
+        assert_eq!(cells[6], (1, 2));
+        assert_eq!(cells[7], (2, 0));
+        // A short study keeps its one row; a narrow group is left as it is.
+        assert_eq!(grid(10, 3).0, 3);
+        assert_eq!(grid(5, 12).0, 5);
+        assert_eq!(grid(1, 1), (1, 1, vec![(0, 0)]));
+    }
+
+    #[test]
+    fn a_curve_grid_is_at_most_1800_pixels_wide() {
+        for (group, n) in [(9, 27), (10, 30), (7, 21), (20, 60), (13, 13), (6, 6)] {
+            let fig = CurvesFigure {
+                title: "t".into(),
+                key: "k".into(),
+                panels: (0..n)
+                    .map(|i| {
+                        let pts = (1..=50).map(|e| (e as f64, (e + i) as f64)).collect();
+                        (format!("run {i}"), pts, i % 2 == 0, GaitKind::OneLegged)
+                    })
+                    .collect(),
+                cols: group,
+                episodes: 50,
+                y: (0.0, 100.0),
+            };
+            let (w, h) = fig.pixels();
+            assert!(w <= 1800, "{group} a group: {w} px wide");
+            // Panels keep their size (text at style::SMALL stays in them).
+            let (cols, rows, _) = fig.grid();
+            assert!(w / cols as u32 >= PANEL.0 && (h - 60) / rows as u32 >= PANEL.1);
+            let svg = crate::to_svg(&crate::Sized(&fig, (w, h))).unwrap();
+            assert!(svg.contains(&format!("run {}", n - 1)));
+        }
+    }
 }
