@@ -250,36 +250,6 @@ fn command(torque: f64, frequency: f64, alpha0: f64, leg: Leg) -> PyResult<StepC
     Ok(c)
 }
 
-/// A keyword given by its old name (`Walker.alternating(first=...)`, now `first_leg`): its value,
-/// with a `DeprecationWarning`; `TypeError` if the new name is given too (`new_is_default`: the
-/// new one, which has a default, was left at it).
-fn renamed<T>(
-    py: Python<'_>,
-    (old, old_value): (&str, Option<T>),
-    (new, new_value): (&str, Option<T>),
-    new_is_default: bool,
-) -> PyResult<Option<T>> {
-    let Some(v) = old_value else {
-        return Ok(new_value);
-    };
-    if new_value.is_some() && !new_is_default {
-        return Err(pyo3::exceptions::PyTypeError::new_err(format!(
-            "Walker.alternating() got both {old} and {new}: {old} is the old name of {new}"
-        )));
-    }
-    let msg = std::ffi::CString::new(format!(
-        "Walker.alternating({old}=...) is deprecated: use {new}=..., the name of the setting of benthic.simulate"
-    ))
-    .map_err(value_err)?;
-    PyErr::warn(
-        py,
-        &py.get_type::<pyo3::exceptions::PyDeprecationWarning>(),
-        &msg,
-        1,
-    )?;
-    Ok(Some(v))
-}
-
 #[pymethods]
 impl PyWalker {
     /// `Walker(mass=1, inertia=1, leg_length=1, kappa=0, sweep="consistent", position=(0, 0),
@@ -318,13 +288,11 @@ impl PyWalker {
     /// `v0`, `first_leg`, `decouple`, `kappa`, `mass`, `leg_length` and `frequency` are the
     /// settings of `benthic.simulate` (`benthic_tasks::simulate`) by name and default; `torque`
     /// and `inertia` are in the units of `mass`, `leg_length` and `frequency` (nondimensional
-    /// with the default 1s). `first` and `speed` are the old names of `first_leg` and `v0`
-    /// (deprecated). Returns the walker after the run.
+    /// with the default 1s). Returns the walker after the run.
     #[staticmethod]
-    #[pyo3(signature = (alpha0, torque, steps, *, frequency = 1.0, v0 = 0.0, first_leg = None, decouple = true, mass = 1.0, inertia = 1.0, leg_length = 1.0, kappa = 0.0, sweep = "consistent", first = None, speed = None))]
+    #[pyo3(signature = (alpha0, torque, steps, *, frequency = 1.0, v0 = 0.0, first_leg = None, decouple = true, mass = 1.0, inertia = 1.0, leg_length = 1.0, kappa = 0.0, sweep = "consistent"))]
     #[allow(clippy::too_many_arguments)]
     fn alternating(
-        py: Python<'_>,
         #[pyo3(from_py_with = number)] alpha0: f64,
         #[pyo3(from_py_with = number)] torque: f64,
         #[pyo3(from_py_with = number)] steps: usize,
@@ -337,11 +305,7 @@ impl PyWalker {
         #[pyo3(from_py_with = number)] leg_length: f64,
         #[pyo3(from_py_with = number)] kappa: f64,
         sweep: &str,
-        first: Option<&Bound<'_, PyAny>>,
-        #[pyo3(from_py_with = number)] speed: Option<f64>,
     ) -> PyResult<Self> {
-        let first_leg = renamed(py, ("first", first), ("first_leg", first_leg), false)?;
-        let v0 = renamed(py, ("speed", speed), ("v0", Some(v0)), v0 == 0.0)?.unwrap_or(v0);
         if steps > MAX_STEPS {
             return Err(value_err(format!(
                 "invalid steps = {steps}: expected 0 to {MAX_STEPS}"

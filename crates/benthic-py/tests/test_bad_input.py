@@ -123,7 +123,7 @@ def test_no_crash_hang_or_unbounded_allocation(expr, message):
         (lambda: benthic.Env().action(0.5, 1e-300, 2.0, 1), r"command torque = 0.5, omega = 1e-300, alpha0 = 2: expected within"),
         # The engine overflowed to NaN positions and returned them.
         (lambda: benthic.Walker().step(0.3, 1e-300, 2.25, 1), r"invalid gamma = inf: expected a stance that stays finite \(torque 0.3, frequency 1e-300"),
-        (lambda: benthic.Walker.alternating(2.25, 0.3, 5, speed=1e300), r"expected a stance that stays finite"),
+        (lambda: benthic.Walker.alternating(2.25, 0.3, 5, v0=1e300), r"expected a stance that stays finite"),
         (lambda: benthic.Walker.alternating(2.25, 0.3, 5, kappa=1e300), r"invalid kappa = 1e300: expected a finite number >= 0 and at most 100"),
         # A NumPy array's repr spans lines; the message stays on one.
         (lambda: benthic.Env(obs_scale=np.ones((2, 2))), r"invalid obs_scale = array\(\[\[1., 1.\], \[1., 1.\]\]\): expected four"),
@@ -180,7 +180,7 @@ def test_no_crash_hang_or_unbounded_allocation(expr, message):
         (lambda: benthic.kinematics("/tmp/no\nsuch.csv"), r"/tmp/no\\nsuch\.csv: cannot read"),
         # A bool read by hand where a number is expected was taken as 1 or 0 (True: the right leg).
         (lambda: benthic.Env().step_command(0.3, 1.0, 2.25, True), r"^invalid leg = True: expected -1, 1, \"left\" or \"right\"$"),
-        (lambda: benthic.Walker.alternating(2.25, 0.3, 5, first=np.False_), r"^invalid leg = (np\.)?False_?: expected -1, 1"),
+        (lambda: benthic.Walker.alternating(2.25, 0.3, 5, first_leg=np.False_), r"^invalid leg = (np\.)?False_?: expected -1, 1"),
         (lambda: benthic.StepMap(2.25, 0.1).next(True), r"^invalid v = True: expected a number or an array of numbers, not a bool$"),
         (lambda: benthic.DragBody().force(np.True_), r"^invalid speed = (np\.)?True_?: expected a number or an array of numbers, not a bool$"),
         (lambda: benthic.stance_motion(0.2, 0.3, 0.8, True), r"^invalid tau = True: expected a number or an array of numbers, not a bool$"),

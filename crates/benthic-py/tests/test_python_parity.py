@@ -7,7 +7,6 @@ import json
 import pathlib
 import shutil
 import subprocess
-import warnings
 
 import numpy as np
 import pytest
@@ -53,23 +52,9 @@ def test_alternating_walker_defaults_are_simulates():
     assert drift.state["heading"] != sim.walker.state["heading"]
 
 
-def test_alternating_walker_old_names():
+def test_alternating_walker_old_name_is_refused():
     with pytest.raises(TypeError, match="decoupled"):
         benthic.Walker.alternating(2.25, 0.1, 4, decoupled=False)
-    new = benthic.Walker.alternating(2.25, 0.1, 4, v0=0.7, first_leg="left")
-    with pytest.warns(DeprecationWarning) as said:
-        old = benthic.Walker.alternating(2.25, 0.1, 4, speed=0.7, first="left")
-    assert sorted(str(w.message) for w in said) == [
-        f"Walker.alternating({a}=...) is deprecated: use {b}=..., the name of the setting of "
-        "benthic.simulate" for a, b in [("first", "first_leg"), ("speed", "v0")]]
-    same_stances(old.stances(), new.stances())
-    with pytest.raises(TypeError, match="got both first and first_leg"):
-        benthic.Walker.alternating(2.25, 0.1, 4, first="left", first_leg="left")
-    with pytest.raises(TypeError, match="got both speed and v0"):
-        benthic.Walker.alternating(2.25, 0.1, 4, speed=0.7, v0=0.7)
-    with warnings.catch_warnings():
-        warnings.simplefilter("error")
-        benthic.Walker.alternating(2.25, 0.1, 4, v0=0.7, first_leg=1)
 
 
 # --- robot, rollout and study as the CLI runs them ---------------------------------------------

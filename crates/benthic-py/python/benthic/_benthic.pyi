@@ -232,12 +232,9 @@ class Walker:
         leg_length: float = 1.0,
         kappa: float = 0.0,
         sweep: Sweep = "consistent",
-        first: Optional[LegLike] = None,
-        speed: Optional[float] = None,
     ) -> "Walker":
         """The open-loop gait of ``benthic.simulate`` (same setting names and defaults:
-        ``v0``, ``first_leg``, ``decouple``, ...); ``first`` and ``speed`` are deprecated
-        names of ``first_leg`` and ``v0``."""
+        ``v0``, ``first_leg``, ``decouple``, ...)."""
     def step(self, torque: float, frequency: float, alpha0: float, leg: LegLike) -> StanceDict: ...
     def run(self, commands: npt.NDArray[np.float64]) -> None: ...
     def sample(self, per_stance: int = 20) -> Dict[str, FloatArray]: ...
