@@ -459,16 +459,10 @@ where
     Y: plotters::coord::ranged1d::Ranged<ValueType = f64>,
 {
     if stable {
-        chart
-            .draw_series(LineSeries::new(
-                pts.iter().copied(),
-                STABLE.stroke_width(LINE),
-            ))
-            .map_err(perr)?;
+        polyline(chart, pts.iter().copied(), STABLE.stroke_width(LINE))
     } else {
-        dashed(chart, pts, UNSTABLE, LINE)?;
+        dashed(chart, pts, UNSTABLE, LINE)
     }
-    Ok(())
 }
 
 /// Draws a solid polyline through `pts`, as [`LineSeries`] does, with each run of consecutive
