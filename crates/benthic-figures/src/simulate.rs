@@ -537,18 +537,52 @@ impl ImpactFigure {
         let (l, u) = (sim.length_unit, sim.speed_unit);
         let (old, new) = (&st[k - 1], &st[k]);
         let p = new.start.position;
-        Ok(ImpactFigure {
+        let mut fig = ImpactFigure {
             body: (p.x / l, p.y / l),
             old_foot: (old.foot.x / l, old.foot.y / l, old.command.leg),
             new_foot: (new.foot.x / l, new.foot.y / l, new.command.leg),
             v_minus: (new.before.velocity.x / u, new.before.velocity.y / u),
             v_plus: (new.start.velocity.x / u, new.start.velocity.y / u),
-            title: format!(
-                "Fig. 2A: the impact at transition {k}: |v⁻| = {}, |v⁺| = {} (ω L)",
-                plot::num(new.before.velocity.norm() / u, 3),
-                plot::num(new.start.velocity.norm() / u, 3)
-            ),
-        })
+            title: String::new(),
+        };
+        let (delta, _, _) = fig.delta_arc(DELTA_ARC_RADIUS);
+        fig.title = format!(
+            "Fig. 2A, transition {k}: δ = {}, |v⁻| = {}, |v⁺| = {} (ω L)",
+            plot::num(delta.abs(), 2),
+            plot::num(new.before.velocity.norm() / u, 3),
+            plot::num(new.start.velocity.norm() / u, 3)
+        );
+        Ok(fig)
+    }
+}
+
+/// Radius of the arc marking δ in Fig. 2A, in leg lengths.
+const DELTA_ARC_RADIUS: f64 = 0.5;
+
+impl ImpactFigure {
+    /// The angle δ between the new leg and the old leg's line through the body (signed, in
+    /// `(-π, π]`: `α₀ − α⁻ − π` of the paper), the arc of radius `r` round the body from that line
+    /// to the new leg, and where its label goes (past the arc's middle).
+    pub fn delta_arc(&self, r: f64) -> (f64, Vec<(f64, f64)>, (f64, f64)) {
+        let b = self.body;
+        let from = (b.1 - self.old_foot.1).atan2(b.0 - self.old_foot.0);
+        let to = (self.new_foot.1 - b.1).atan2(self.new_foot.0 - b.0);
+        let mut delta = to - from;
+        while delta > std::f64::consts::PI {
+            delta -= std::f64::consts::TAU;
+        }
+        while delta <= -std::f64::consts::PI {
+            delta += std::f64::consts::TAU;
+        }
+        let at = |a: f64, r: f64| (b.0 + r * a.cos(), b.1 + r * a.sin());
+        // Few segments: plotters rounds vertices to whole pixels, and a dense short arc zigzags.
+        let n = (delta.abs() * 16.0).ceil().max(2.0) as usize;
+        let arc = (0..=n)
+            .map(|i| at(from + delta * i as f64 / n as f64, r))
+            .collect();
+        // Inside the wedge, far enough out for the letter to fit between the two lines.
+        let label_r = (r + 0.14).max(0.12 / delta.abs().max(1e-3)).min(0.9);
+        (delta, arc, at(from + 0.5 * delta, label_r))
     }
 }
 
@@ -569,12 +603,20 @@ impl Figure for ImpactFigure {
             .add(plot::Mark::Line(ACCENT), "v⁺ after it")
             .add(plot::Mark::Dashed(MUTED), "perpendicular to the new leg")
             .add(
+                plot::Mark::Line(MUTED),
+                "projection v⁻ → v⁺, along the new leg",
+            )
+            .add(
                 plot::Mark::Line(plot::leg_colour(self.new_foot.2)),
                 "new stance leg",
             )
             .add(
                 plot::Mark::Dashed(plot::leg_colour(self.old_foot.2)),
                 "leg lifting off",
+            )
+            .add(
+                plot::Mark::Line(plot::leg_colour(self.old_foot.2)),
+                "its line through the body",
             );
         let rest = plot::title_strip(root, &self.title)?;
         let area = plot::legend_strip(&rest, &legend)?;
@@ -615,9 +657,39 @@ impl Figure for ImpactFigure {
             plot::THIN,
         )?;
         // The projection: from the tip of v⁻ to the tip of v⁺, along the new leg.
-        plot::dashed(&mut chart, &[vm, vp], MUTED, plot::THIN)?;
+        chart
+            .draw_series(std::iter::once(PathElement::new(
+                vec![vm, vp],
+                MUTED.stroke_width(plot::THIN),
+            )))
+            .map_err(perr)?;
         let old = (self.old_foot.0, self.old_foot.1);
         let new = (self.new_foot.0, self.new_foot.1);
+        // δ: the angle between the new leg and the line of the old one through the body.
+        let (_, arc, label_at) = self.delta_arc(DELTA_ARC_RADIUS);
+        let through = (2.0 * b.0 - old.0, 2.0 * b.1 - old.1);
+        chart
+            .draw_series([
+                PathElement::new(
+                    vec![b, through],
+                    plot::leg_colour(self.old_foot.2).stroke_width(plot::THIN),
+                ),
+                PathElement::new(arc, STABLE.stroke_width(plot::LINE)),
+            ])
+            .map_err(perr)?;
+        chart
+            .draw_series(std::iter::once(
+                EmptyElement::at(label_at)
+                    + Text::new(
+                        "δ",
+                        (0, 0),
+                        plot::axis_font().pos(plotters::style::text_anchor::Pos::new(
+                            plotters::style::text_anchor::HPos::Center,
+                            plotters::style::text_anchor::VPos::Center,
+                        )),
+                    ),
+            ))
+            .map_err(perr)?;
         plot::dashed(
             &mut chart,
             &[b, old],
@@ -701,4 +773,61 @@ where
         ])
         .map_err(perr)?;
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use benthic_tasks::simulate::{run, SimulateSettings};
+
+    fn walk() -> Simulation {
+        run(&SimulateSettings {
+            alpha0: 2.25,
+            gamma: 0.1,
+            v0: 1.2,
+            steps: 12,
+            ..SimulateSettings::default()
+        })
+        .unwrap()
+    }
+
+    #[test]
+    fn the_marked_delta_is_the_angle_of_the_impact_law() {
+        let sim = walk();
+        for k in 1..10 {
+            let fig = ImpactFigure::of(&sim, k).unwrap();
+            let (delta, arc, label) = fig.delta_arc(DELTA_ARC_RADIUS);
+            // v⁺ = |cos δ| v⁻ (the paper's eq. 1), with δ read off the drawn legs.
+            let (vm, vp) = (
+                fig.v_minus.0.hypot(fig.v_minus.1),
+                fig.v_plus.0.hypot(fig.v_plus.1),
+            );
+            assert!(
+                (delta.cos().abs() * vm - vp).abs() < 1e-6 * vm.max(1.0),
+                "transition {k}: |cos {delta}| {vm} vs {vp}"
+            );
+            assert!(fig
+                .title
+                .contains(&format!("δ = {}", plot::num(delta.abs(), 2))));
+            // The arc runs at its radius from the old leg's line through the body to the new leg.
+            let b = fig.body;
+            let dir = |p: (f64, f64)| {
+                let (x, y) = (p.0 - b.0, p.1 - b.1);
+                let r = x.hypot(y);
+                assert!((r - DELTA_ARC_RADIUS).abs() < 1e-9);
+                (x / r, y / r)
+            };
+            let unit = |x: f64, y: f64| (x / x.hypot(y), y / x.hypot(y));
+            let (s, e) = (dir(arc[0]), dir(*arc.last().unwrap()));
+            let through = unit(b.0 - fig.old_foot.0, b.1 - fig.old_foot.1);
+            let leg = unit(fig.new_foot.0 - b.0, fig.new_foot.1 - b.1);
+            assert!((s.0 - through.0).abs() < 1e-9 && (s.1 - through.1).abs() < 1e-9);
+            assert!((e.0 - leg.0).abs() < 1e-9 && (e.1 - leg.1).abs() < 1e-9);
+            // The label sits inside the wedge, past the arc.
+            let (lx, ly) = (label.0 - b.0, label.1 - b.1);
+            assert!(lx.hypot(ly) > DELTA_ARC_RADIUS);
+            let cross = |a: (f64, f64), c: (f64, f64)| a.0 * c.1 - a.1 * c.0;
+            assert!(cross(through, (lx, ly)) * cross((lx, ly), leg) > 0.0);
+        }
+    }
 }
