@@ -452,22 +452,11 @@ impl Figure for SnapshotFigure<'_> {
             let scene = WalkerScene::of_simulation(self.sim, idx, true);
             scene.draw(&mut chart)?;
             if k == 0 {
-                // Each annotation: its text, the point it names and its offset in pixels.
-                type Note = (String, (f64, f64), (i32, i32));
-                let mut notes: Vec<Note> = vec![("m, I".into(), scene.body, (12, -24))];
-                if let Some((_, foot)) = scene.stance {
-                    let mid = (0.5 * (scene.body.0 + foot.0), 0.5 * (scene.body.1 + foot.1));
-                    notes.push(("L".into(), mid, (10, -6)));
-                    notes.push(("c".into(), foot, (10, 2)));
-                    notes.push(("T".into(), scene.body, (-30, 6)));
-                }
-                if let Some((_, tip)) = scene.swing {
-                    notes.push((format!("±α₀ = ±{}", plot::num(alpha0, 2)), tip, (8, -4)));
-                }
-                for (text, at, off) in notes {
+                for (text, at, dir, gap) in snapshot_notes(&scene, alpha0) {
+                    let (off, pos) = pushed_off(dir, gap);
                     chart
                         .draw_series(std::iter::once(
-                            EmptyElement::at(at) + Text::new(text, off, plot::axis_font()),
+                            EmptyElement::at(at) + Text::new(text, off, plot::axis_font().pos(pos)),
                         ))
                         .map_err(perr)?;
                 }
@@ -475,6 +464,108 @@ impl Figure for SnapshotFigure<'_> {
         }
         Ok(())
     }
+}
+
+/// An annotation of the Fig. 2B sketch: its text, the point it names, the direction (in data
+/// units, equal scales) it is pushed off that point along, and by how many pixels.
+type Note = (String, (f64, f64), (f64, f64), f64);
+
+/// The annotations of the first snapshot, each placed off the lines it could touch: `m, I` and
+/// `T` at the body in the two widest gaps between the heading, the legs and the path behind;
+/// `L` beside the stance leg's middle on its front side, and `±α₀` (the angle that leg was placed
+/// at) on its rear side; `c` beyond the foot, on the leg's line.
+fn snapshot_notes(scene: &WalkerScene, alpha0: f64) -> Vec<Note> {
+    let b = scene.body;
+    let unit = |x: f64, y: f64| {
+        let r = x.hypot(y);
+        if r > 1e-12 {
+            (x / r, y / r)
+        } else {
+            (0.0, 1.0)
+        }
+    };
+    let forward = (-scene.heading.sin(), scene.heading.cos());
+    let mut rays = vec![forward];
+    if let Some((_, foot)) = scene.stance {
+        rays.push(unit(foot.0 - b.0, foot.1 - b.1));
+    }
+    if let Some((_, tip)) = scene.swing {
+        rays.push(unit(tip.0 - b.0, tip.1 - b.1));
+    }
+    if let Some(p) = scene
+        .trail
+        .iter()
+        .rev()
+        .find(|p| (p.0 - b.0).hypot(p.1 - b.1) > 0.2)
+    {
+        rays.push(unit(p.0 - b.0, p.1 - b.1));
+    }
+    // The gaps between consecutive rays round the body, widest first, by their bisectors.
+    let mut angles: Vec<f64> = rays.iter().map(|r| r.1.atan2(r.0)).collect();
+    angles.sort_by(f64::total_cmp);
+    let mut gaps: Vec<(f64, f64)> = (0..angles.len())
+        .map(|i| {
+            let a = angles[i];
+            let next = if i + 1 < angles.len() {
+                angles[i + 1]
+            } else {
+                angles[0] + std::f64::consts::TAU
+            };
+            (next - a, a + 0.5 * (next - a))
+        })
+        .collect();
+    gaps.sort_by(|x, y| y.0.total_cmp(&x.0));
+    let gap_dir = |i: usize| gaps.get(i).map_or((1.0, 0.0), |g| (g.1.cos(), g.1.sin()));
+    let body_gap = f64::from(plot::MARKER_LARGE) + 6.0;
+    let mut notes: Vec<Note> = vec![
+        ("m, I".into(), b, gap_dir(0), body_gap),
+        ("T".into(), b, gap_dir(1), body_gap),
+    ];
+    if let Some((_, foot)) = scene.stance {
+        let d = unit(foot.0 - b.0, foot.1 - b.1);
+        let mid = (0.5 * (b.0 + foot.0), 0.5 * (b.1 + foot.1));
+        let n = if -d.1 * forward.0 + d.0 * forward.1 >= 0.0 {
+            (-d.1, d.0)
+        } else {
+            (d.1, -d.0)
+        };
+        notes.push(("L".into(), mid, n, 6.0));
+        notes.push((
+            format!("±α₀ = ±{}", plot::num(alpha0, 2)),
+            mid,
+            (-n.0, -n.1),
+            6.0,
+        ));
+        notes.push(("c".into(), foot, d, f64::from(plot::MARKER) + 5.0));
+    }
+    notes
+}
+
+/// The pixel offset and text anchor that put a label `gap` pixels from its point along `dir`
+/// (data units, y up), its near side towards the point.
+fn pushed_off(dir: (f64, f64), gap: f64) -> ((i32, i32), plotters::style::text_anchor::Pos) {
+    use plotters::style::text_anchor::{HPos, Pos, VPos};
+    let r = dir.0.hypot(dir.1).max(1e-12);
+    let (x, y) = (dir.0 / r, dir.1 / r);
+    let h = if x > 0.35 {
+        HPos::Left
+    } else if x < -0.35 {
+        HPos::Right
+    } else {
+        HPos::Center
+    };
+    // Pixel rows run down: a label pushed up (y > 0) hangs from its bottom.
+    let v = if y > 0.35 {
+        VPos::Bottom
+    } else if y < -0.35 {
+        VPos::Top
+    } else {
+        VPos::Center
+    };
+    (
+        ((gap * x).round() as i32, (-gap * y).round() as i32),
+        Pos::new(h, v),
+    )
 }
 
 /// The walk as an animated GIF (Fig. 2B in motion): at most about 150 frames of 600 x 600 pixels.
@@ -829,5 +920,52 @@ mod tests {
             let cross = |a: (f64, f64), c: (f64, f64)| a.0 * c.1 - a.1 * c.0;
             assert!(cross(through, (lx, ly)) * cross((lx, ly), leg) > 0.0);
         }
+    }
+
+    #[test]
+    fn the_placement_angle_is_written_at_the_leg_placed_at_it() {
+        let sim = walk();
+        // A sample at the start of a stance: the stance leg was just placed at α₀.
+        let per = (sim.samples.len() - 1) / sim.walker.stances.len();
+        let idx = 5 * per;
+        let scene = WalkerScene::of_simulation(&sim, idx, true);
+        let (b, (_, foot)) = (scene.body, scene.stance.unwrap());
+        let (_, swing_tip) = scene.swing.unwrap();
+        let rear = (scene.heading.sin(), -scene.heading.cos());
+        let angle = |p: (f64, f64)| {
+            let (x, y) = (p.0 - b.0, p.1 - b.1);
+            ((x * rear.0 + y * rear.1) / x.hypot(y)).acos()
+        };
+        assert!((angle(foot) - 2.25).abs() < 1e-6, "{}", angle(foot));
+        assert!((angle(swing_tip) - 2.25).abs() > 0.1);
+        let notes = snapshot_notes(&scene, 2.25);
+        let find = |t: &str| notes.iter().find(|n| n.0.starts_with(t)).unwrap().clone();
+        let (text, at, dir, _) = find("±α₀");
+        assert_eq!(text, "±α₀ = ±2.25");
+        let mid = (0.5 * (b.0 + foot.0), 0.5 * (b.1 + foot.1));
+        assert!((at.0 - mid.0).abs() < 1e-12 && (at.1 - mid.1).abs() < 1e-12);
+        // Pushed off the leg square to it, opposite to L.
+        let leg = (foot.0 - b.0, foot.1 - b.1);
+        assert!((dir.0 * leg.0 + dir.1 * leg.1).abs() < 1e-9);
+        let (_, _, l_dir, _) = find("L");
+        assert!(l_dir.0 * dir.0 + l_dir.1 * dir.1 < -0.99);
+        // c beyond the foot, on the leg's line, away from the body.
+        let (_, c_at, c_dir, _) = find("c");
+        assert_eq!(c_at, foot);
+        assert!((c_dir.0 * leg.0 + c_dir.1 * leg.1) / leg.0.hypot(leg.1) > 0.999);
+        // m, I and T at the body, off every line there: not along the heading, legs or path.
+        for t in ["m, I", "T"] {
+            let (_, at, d, _) = find(t);
+            assert_eq!(at, b);
+            let a = d.1.atan2(d.0);
+            let f = (-scene.heading.sin(), scene.heading.cos());
+            for p in [foot, swing_tip, (b.0 + f.0, b.1 + f.1)] {
+                let e = (p.1 - b.1).atan2(p.0 - b.0);
+                let gap = (a - e).rem_euclid(std::f64::consts::TAU);
+                assert!(gap.min(std::f64::consts::TAU - gap) > 0.3, "{t}: {gap}");
+            }
+        }
+        let (off, _) = pushed_off((0.0, 1.0), 10.0);
+        assert_eq!(off, (0, -10), "up in data is up in pixels");
     }
 }
