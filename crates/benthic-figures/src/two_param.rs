@@ -183,10 +183,11 @@ impl Figure for RegimeFigure {
             .map(|(tw, _)| tw)
             .max()
             .unwrap_or(240);
-        let (left, right) = root.split_horizontally(w.saturating_sub(widest + 44).max(w / 2));
+        // The title in a strip of its own across the figure, clear of the top tick label.
+        let rest = plot::title_strip(root, &self.title)?;
+        let (left, right) = rest.split_horizontally(w.saturating_sub(widest + 44).max(w / 2));
         let mut chart = ChartBuilder::on(&left)
             .margin(plot::MARGIN)
-            .caption(&self.title, plot::axis_font())
             .x_label_area_size(plot::X_AREA)
             .y_label_area_size(plot::Y_AREA)
             .build_cartesian_2d(
@@ -206,7 +207,7 @@ impl Figure for RegimeFigure {
             .draw()
             .map_err(perr)?;
         h.draw(&mut chart)?;
-        let mut y = 60;
+        let mut y = plot::MARGIN as i32 + 10;
         for (name, c) in &self.legend {
             right
                 .draw(&Rectangle::new([(5, y - 7), (23, y + 7)], c.filled()))
@@ -286,5 +287,52 @@ impl Figure for RegimeFigure {
                 .map_err(perr)?;
         }
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The `y` and `font-size` of the SVG text element whose content is `content`.
+    fn text_at(svg: &str, content: &str) -> (f64, f64) {
+        let lines: Vec<&str> = svg.lines().collect();
+        let i = lines
+            .iter()
+            .position(|l| l.trim() == content)
+            .unwrap_or_else(|| panic!("no text {content:?}"));
+        let attr = |name: &str| -> f64 {
+            let tag = lines[i - 1];
+            let at = tag.find(&format!(" {name}=\"")).unwrap() + name.len() + 3;
+            tag[at..].split('"').next().unwrap().parse().unwrap()
+        };
+        (attr("y"), attr("font-size"))
+    }
+
+    #[test]
+    fn the_title_clears_the_top_tick_label() {
+        let fig = RegimeFigure {
+            heat: HeatMap {
+                nx: 2,
+                ny: 2,
+                x_range: (0.0, 1.5),
+                y_range: (1.8, 2.7),
+                colors: vec![plot::PALE[0]; 4],
+            },
+            legend: vec![("1 stable fixed point".into(), plot::PALE[0])],
+            curves: Vec::new(),
+            cusps: Vec::new(),
+            y_label: "α₀ (rad)".into(),
+            title: "Regimes and bifurcation curves, κ = 0".into(),
+            marker: None,
+        };
+        let svg = crate::to_svg(&fig).unwrap();
+        // The title hangs from its y; the tick label is centred on its y.
+        let (ty, ts) = text_at(&svg, "Regimes and bifurcation curves, κ = 0");
+        let (ky, ks) = text_at(&svg, "2.7");
+        assert!(
+            ty + 1.2 * ts + 4.0 <= ky - 0.5 * ks,
+            "title {ty} + {ts} px against the tick label at {ky}"
+        );
     }
 }
