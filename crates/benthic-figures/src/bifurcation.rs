@@ -118,6 +118,49 @@ impl DiagramFigure {
         }
     }
 
+    /// The legend entry of the special points: only the kinds drawn within the axes, in the order
+    /// SN, SN₀, BP, PD, each with its name; none if no special point is drawn.
+    pub fn special_legend(&self) -> Option<String> {
+        let (x0, x1) = self.x_range;
+        let (y0, y1) = (self.y_range.0, self.top());
+        let mut shown: Vec<&str> = Vec::new();
+        // A period-k point is k marks, its label on the first only.
+        let mut kind = "";
+        for (label, x, y) in &self.marks {
+            if !label.is_empty() {
+                kind = label;
+            }
+            // On the axes counts (the zero-cost fold sits at γ = 0, a round-off either side).
+            let (ex, ey) = (1e-3 * (x1 - x0).abs(), 1e-3 * (y1 - y0).abs());
+            let inside = *x >= x0 - ex && *x <= x1 + ex && *y >= y0 - ey && *y <= y1 + ey;
+            if inside && !kind.is_empty() && !shown.contains(&kind) {
+                shown.push(kind);
+            }
+        }
+        const NAMES: [(&str, &str); 4] = [
+            ("SN", "SN fold"),
+            ("SN₀", "SN₀ zero-cost fold"),
+            ("BP", "BP branch point"),
+            ("PD", "PD period doubling"),
+        ];
+        let mut parts: Vec<String> = NAMES
+            .iter()
+            .filter(|(l, _)| shown.contains(l))
+            .map(|(_, n)| n.to_string())
+            .collect();
+        parts.extend(
+            shown
+                .iter()
+                .filter(|l| !NAMES.iter().any(|(n, _)| n == *l))
+                .map(|l| l.to_string()),
+        );
+        if parts.is_empty() {
+            None
+        } else {
+            Some(parts.join(", "))
+        }
+    }
+
     /// Where a special point's label goes (pixels from the point): beside it, on the side its
     /// branches leave empty.
     fn label_offset(label: &str) -> (i32, i32) {
@@ -142,10 +185,9 @@ impl Figure for DiagramFigure {
         if let Some((label, _)) = &self.overlay {
             legend.push(plot::Mark::Ring(plot::OVERLAY), label.clone());
         }
-        legend.push(
-            plot::Mark::Dot(ACCENT),
-            "SN fold, SN₀ zero-cost fold, PD period doubling",
-        );
+        if let Some(kinds) = self.special_legend() {
+            legend.push(plot::Mark::Dot(ACCENT), kinds);
+        }
         let area = plot::title_strip(root, &self.title)?;
         let area = plot::legend_strip(&area, &legend)?;
         let mut chart = ChartBuilder::on(&area)
@@ -208,5 +250,51 @@ impl Figure for DiagramFigure {
             }
         }
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn figure(marks: &[(&str, f64, f64)]) -> DiagramFigure {
+        DiagramFigure {
+            curves: vec![(true, vec![(0.0, 0.0), (1.5, 1.7)])],
+            marks: marks
+                .iter()
+                .map(|&(l, x, y)| (l.to_string(), x, y))
+                .collect(),
+            overlay: None,
+            x_range: (0.0, 1.5),
+            y_range: (0.0, 3.0),
+            x_label: "γ".into(),
+            title: "Cd = 1".into(),
+        }
+    }
+
+    #[test]
+    fn the_legend_names_only_the_special_points_drawn() {
+        // The Cd = 1 panel: two folds and nothing else.
+        let fig = figure(&[("SN", 0.25, 0.8), ("SN", 0.26, 0.5)]);
+        assert_eq!(fig.special_legend().as_deref(), Some("SN fold"));
+        let svg = crate::to_svg(&fig).unwrap();
+        assert!(svg.contains("SN fold"));
+        assert!(!svg.contains("period doubling") && !svg.contains("zero-cost"));
+        // The learned policy's diagram: a zero-cost fold and a period-2 doubling (two marks, the
+        // label on the first), plus a fold beyond the axes that is not drawn.
+        let fig = figure(&[
+            ("PD", 0.55, 1.6),
+            ("", 0.55, 1.7),
+            ("SN₀", -1e-12, 1.5),
+            ("SN", 2.5, 1.0),
+        ]);
+        assert_eq!(
+            fig.special_legend().as_deref(),
+            Some("SN₀ zero-cost fold, PD period doubling")
+        );
+        // No special point, no entry.
+        let fig = figure(&[]);
+        assert_eq!(fig.special_legend(), None);
+        assert!(!crate::to_svg(&fig).unwrap().contains(" fold"));
     }
 }
