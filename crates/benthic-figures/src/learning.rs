@@ -177,6 +177,11 @@ impl Figure for PathsFigure {
     }
 }
 
+/// The note under Fig. S4's title: the units of the environment's controls.
+pub const CONTROLS_UNITS: &str =
+    "units of the environment: m = L = 1, time t₀ (ω in 1/t₀, T in m L²/t₀²); \
+     a step's nondimensional torque γ = T / (m ω² L²) = T / ω²";
+
 /// Control parameters of the best episode per step (Fig. S4).
 pub struct ControlsFigure {
     pub rows: Vec<StepRow>,
@@ -188,19 +193,41 @@ impl Figure for ControlsFigure {
     where
         DB::ErrorType: 'static,
     {
-        let (top, rest) = root.split_vertically(30);
-        top.draw(&Text::new(self.title.clone(), (20, 5), plot::text_font()))
-            .map_err(perr)?;
-        let areas = rest.split_evenly((4, 1));
+        let rest = plot::title_strip(root, &self.title)?;
+        // What the environment's numbers are (docs/model.md section 5): m = L = 1 and a time unit
+        // t₀ in which ω is given; the torque T is the commanded one, not γ unless ω = 1.
+        let (note, rest) = rest.split_vertically(plot::LEGEND_ROW);
+        note.draw(&Text::new(
+            CONTROLS_UNITS,
+            (plot::Y_AREA as i32, 4),
+            plot::small_font(),
+        ))
+        .map_err(perr)?;
+        // The step axis's label in a strip of its own under the last panel, so that the four
+        // panels' plots are of one height.
+        let (panels, bottom) = rest.split_vertically(rest.dim_in_pixel().1.saturating_sub(24));
+        let areas = panels.split_evenly((4, 1));
         let n = self.rows.len().max(2) as f64 + 0.5;
-        // The environment's units: m, L and its time unit τ (the paper's Tmax = 1).
         let series: [(&str, StepField); 4] = [
-            ("T (m L² / τ²)", |r| r.torque),
-            ("ω (1 / τ)", |r| r.omega),
+            ("torque T", |r| r.torque),
+            ("frequency ω", |r| r.omega),
             ("α₀ (rad)", |r| r.alpha0),
             ("leg (−1 L, +1 R)", |r| r.leg as f64),
         ];
         let last = series.len() - 1;
+        let y_area = plot::Y_AREA + 20;
+        let (w, _) = bottom.dim_in_pixel();
+        let plot_mid = (plot::MARGIN_INSET + y_area + w.saturating_sub(plot::MARGIN)) as i32 / 2;
+        bottom
+            .draw(&Text::new(
+                "step",
+                (plot_mid, 0),
+                plot::text_font().pos(plotters::style::text_anchor::Pos::new(
+                    plotters::style::text_anchor::HPos::Center,
+                    plotters::style::text_anchor::VPos::Top,
+                )),
+            ))
+            .map_err(perr)?;
         for (k, (area, (name, f))) in areas.iter().zip(series.iter()).enumerate() {
             let vals: Vec<f64> = self.rows.iter().map(f).collect();
             let (lo, hi) = vals
@@ -213,17 +240,12 @@ impl Figure for ControlsFigure {
             } else {
                 plot::padded(lo.min(0.0), hi, 0.1)
             };
-            // Only the bottom panel carries the step axis's label; the others have its ticks.
-            let (x_area, x_desc) = if k == last {
-                (plot::X_AREA + 30, "step")
-            } else {
-                (plot::X_AREA_SMALL - 12, "")
-            };
+            let x_area = plot::X_AREA_SMALL - 12;
             let mut chart = ChartBuilder::on(area)
                 .margin(plot::MARGIN_INSET)
                 .margin_right(plot::MARGIN)
                 .x_label_area_size(x_area)
-                .y_label_area_size(plot::Y_AREA + 20)
+                .y_label_area_size(y_area)
                 .build_cartesian_2d(plot::axis(0.5..n)?, plot::axis(range)?)
                 .map_err(perr)?;
             chart
@@ -232,7 +254,6 @@ impl Figure for ControlsFigure {
                 .x_label_formatter(&plot::tick_int)
                 .y_label_formatter(&plot::tick)
                 .y_desc(*name)
-                .x_desc(x_desc)
                 .axis_desc_style(plot::text_font())
                 .label_style(plot::small_font())
                 .y_labels(4)
@@ -386,6 +407,69 @@ mod tests {
             .collect(),
             window: 50,
         }
+    }
+
+    /// The `y` of the SVG text elements whose content is `content`, in document order.
+    fn text_ys(svg: &str, content: &str) -> Vec<f64> {
+        let lines: Vec<&str> = svg.lines().collect();
+        (1..lines.len())
+            .filter(|&i| lines[i].trim() == content)
+            .map(|i| {
+                let tag = lines[i - 1];
+                let at = tag.find(" y=\"").unwrap() + 4;
+                tag[at..].split('"').next().unwrap().parse().unwrap()
+            })
+            .collect()
+    }
+
+    #[test]
+    fn the_controls_are_labelled_in_the_environments_units_and_step_sits_under_its_axis() {
+        let rows = (1..=30)
+            .map(|k| StepRow {
+                step: k,
+                leg: if k % 2 == 0 { 1 } else { -1 },
+                torque: 0.05,
+                omega: 1.0,
+                alpha0: 2.5,
+                gamma: 0.05,
+                v: 2.0,
+                x: 0.0,
+                y: k as f64,
+                vx: 0.0,
+                vy: 1.0,
+                foot_x: 0.0,
+                foot_y: 0.0,
+                reward: 1.0,
+            })
+            .collect();
+        let fig = crate::Sized(
+            &ControlsFigure {
+                rows,
+                title: "learned policy".into(),
+            },
+            (900, 900),
+        );
+        let svg = crate::to_svg(&fig).unwrap();
+        // The controls are T, ω, α₀ and the leg, with the units of the environment spelled out
+        // (docs/learning.md: m = L = 1, time in the units of ω), no unexplained τ.
+        for label in ["torque T", "frequency ω", "α₀ (rad)"] {
+            assert_eq!(text_ys(&svg, label).len(), 1, "{label}");
+        }
+        assert!(svg.contains("m = L = 1, time t₀ (ω in 1/t₀, T in m L²/t₀²)"));
+        assert!(CONTROLS_UNITS.contains("γ = T / (m ω² L²) = T / ω²"));
+        assert!(!svg.contains('τ'));
+        // "step" just under the last panel's tick labels, not floating below them.
+        let step = text_ys(&svg, "step")[0];
+        let ticks = text_ys(&svg, "30");
+        assert_eq!(ticks.len(), 4, "a step axis a panel");
+        let bottom = ticks.iter().copied().fold(f64::MIN, f64::max);
+        assert!(
+            step > bottom && step - bottom < 36.0,
+            "step at {step}, ticks at {bottom}"
+        );
+        // The four step axes equally spaced: the panels' plots are of one height.
+        let gaps: Vec<f64> = ticks.windows(2).map(|w| w[1] - w[0]).collect();
+        assert!(gaps.iter().all(|g| (g - gaps[0]).abs() <= 1.0), "{gaps:?}");
     }
 
     #[test]
