@@ -203,11 +203,17 @@ fn cell_colour(r: Option<&RunResult>) -> RGBColor {
     r.map_or(plot::PAPER, |r| gait_colour(r.converged, r.greedy.gait))
 }
 
+/// The centre of column `j` of a block of the table starting at `x0`.
+fn column_centre(x0: i32, cell_w: i32, j: usize) -> i32 {
+    x0 + j as i32 * cell_w + cell_w / 2
+}
+
 impl Figure for TableFigure<'_> {
     fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<()>
     where
         DB::ErrorType: 'static,
     {
+        use plotters::style::text_anchor::{HPos, Pos, VPos};
         let (w, h) = root.dim_in_pixel();
         let (w, h) = (w as i32, h as i32);
         root.draw(&Text::new(
@@ -236,11 +242,21 @@ impl Figure for TableFigure<'_> {
                 plot::text_font(),
             ))
             .map_err(perr)?;
+            // The column headers: "discount" where the row labels are, each value centred on its
+            // column ("discount = 0.99" a column ran past the grid's right edge).
+            let header_y = y0 - 22 + 7;
+            let centred = |h: HPos| plot::text_font().pos(Pos::new(h, VPos::Center));
+            root.draw(&Text::new(
+                "discount",
+                (x0 - 70, header_y),
+                centred(HPos::Left),
+            ))
+            .map_err(perr)?;
             for (j, d) in DISCOUNT.iter().enumerate() {
                 root.draw(&Text::new(
-                    format!("discount = {d}"),
-                    (x0 + j as i32 * cell_w + cell_w / 2 - 25, y0 - 22),
-                    plot::text_font(),
+                    plot::tick(d),
+                    (column_centre(x0, cell_w, j), header_y),
+                    centred(HPos::Center),
                 ))
                 .map_err(perr)?;
             }
@@ -378,5 +394,45 @@ mod tests {
             let svg = crate::to_svg(&crate::Sized(&fig, (w, h))).unwrap();
             assert!(svg.contains(&format!("run {}", n - 1)));
         }
+    }
+
+    #[test]
+    fn the_table_headers_fit_their_columns() {
+        let fig = TableFigure {
+            runs: Vec::new(),
+            by_lr: Vec::new(),
+            episodes: 5000,
+        };
+        let (w, h) = (1350, 500);
+        let svg = crate::to_svg(&crate::Sized(&fig, (w, h))).unwrap();
+        assert!(!svg.contains("discount = "));
+        // As draw lays the blocks out.
+        let block_w = (w as i32 - 60) / 3;
+        let cell_w = (block_w - 90) / 3;
+        let font = plot::text_font();
+        let lines: Vec<&str> = svg.lines().collect();
+        for (j, d) in DISCOUNT.iter().enumerate() {
+            let label = plot::tick(d);
+            let (tw, _) = font.font.box_size(&label).unwrap();
+            assert!(
+                tw as i32 <= cell_w - 8,
+                "{label}: {tw} px in a {cell_w} px column"
+            );
+            // Centred on its column in each of the three blocks.
+            let xs: Vec<i32> = (1..lines.len())
+                .filter(|&i| lines[i].trim() == label)
+                .map(|i| {
+                    let tag = lines[i - 1];
+                    assert!(tag.contains("text-anchor=\"middle\""), "{tag}");
+                    let at = tag.find(" x=\"").unwrap() + 4;
+                    tag[at..].split('"').next().unwrap().parse().unwrap()
+                })
+                .collect();
+            let want: Vec<i32> = (0..3)
+                .map(|b| column_centre(30 + b * block_w + 80, cell_w, j))
+                .collect();
+            assert_eq!(xs, want, "{label}");
+        }
+        assert_eq!(svg.matches(">\ndiscount\n<").count(), 3);
     }
 }
