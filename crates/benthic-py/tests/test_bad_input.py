@@ -473,10 +473,12 @@ def test_ctrl_c_during_a_long_task_is_a_keyboard_interrupt():
     # A Ctrl-C pending when a task returned reached rust-numpy's first read of NumPy's C API,
     # which panicked ("Failed to access NumPy array API capsule"): a PanicException, not a
     # KeyboardInterrupt. The module now reads it on import. The task (seconds in a debug build)
-    # is still running when the timer sends the signal.
+    # is still running when the timer sends the signal. Python's own handler is installed first:
+    # a process started from a background job inherits SIGINT ignored, and the signal would be lost.
     code = textwrap.dedent(
         """
         import os, signal, threading, benthic
+        signal.signal(signal.SIGINT, signal.default_int_handler)
         threading.Timer(0.5, lambda: os.kill(os.getpid(), signal.SIGINT)).start()
         try:
             benthic.basins(grid=[400, 400], max_steps=10000)
