@@ -42,18 +42,82 @@ fn track_of(t: &Trial, len: f64, label: String) -> Track {
     Track { label, path, feet }
 }
 
-/// Fig. 6C: every trial's measured speed at the gamma the rig applied, over the model's diagram
-/// at the rig's alpha0, with trajectories of three trials below at one scale.
+/// Fig. 6C: for each target gamma and start kind the mean measured speed with a bar of ± one
+/// standard deviation ([`trial_groups`]), at the mean gamma the rig applied, over the model's
+/// diagram at the rig's alpha0; every trial as a faint small mark behind; trajectories of three
+/// trials below at one scale.
 pub struct Fig6c {
     base: DiagramFigure,
     points: Vec<TrialPoint>,
+    groups: Vec<TrialGroup>,
     tracks: Vec<Track>,
     title: String,
     note: String,
     /// The legend of the flying starts: the rig's mean and spread of their speeds.
     flying: String,
+    /// The legend of the bars: what they are and of how many trials (none if no group has two).
+    bars: Option<String>,
     /// Top of the speed axis: the fastest trial or the skate's band, with room for the note.
     v_top: f64,
+}
+
+/// The trials of one target gamma and start kind, as Fig. 6C summarises them (the paper's "5
+/// independent robot experiments per error bar").
+#[derive(Debug, Clone, PartialEq)]
+pub struct TrialGroup {
+    /// Target `gamma`.
+    pub gamma: f64,
+    /// From rest (else flying starts).
+    pub from_rest: bool,
+    /// Trials with a measured speed.
+    pub n: usize,
+    /// Mean measured speed.
+    pub mean: f64,
+    /// Sample standard deviation of the speeds (0 for one trial), as `summary.csv` writes it.
+    pub sd: f64,
+    /// Mean applied `gamma`: where the group is drawn.
+    pub applied_gamma: f64,
+    /// Every trial's speed had settled.
+    pub settled: bool,
+}
+
+impl TrialGroup {
+    /// The error bar, `mean ± sd`; none for a single trial, whose spread is unknown.
+    pub fn bar(&self) -> Option<(f64, f64)> {
+        (self.n > 1).then_some((self.mean - self.sd, self.mean + self.sd))
+    }
+}
+
+/// The trials grouped by target gamma and start kind, in the order each group first appears
+/// (the protocol's: gamma, then rest before flying), with the mean and sample standard deviation
+/// of their speeds ([`benthic_robot::protocol::mean_sd`], the numbers of `summary.csv`).
+pub fn trial_groups(points: &[TrialPoint]) -> Vec<TrialGroup> {
+    let mut keys: Vec<(f64, bool)> = Vec::new();
+    for p in points {
+        if !keys.contains(&(p.gamma, p.from_rest)) {
+            keys.push((p.gamma, p.from_rest));
+        }
+    }
+    keys.into_iter()
+        .map(|(gamma, from_rest)| {
+            let at: Vec<&TrialPoint> = points
+                .iter()
+                .filter(|p| p.gamma == gamma && p.from_rest == from_rest)
+                .collect();
+            let speeds: Vec<f64> = at.iter().map(|p| p.speed).collect();
+            let applied: Vec<f64> = at.iter().map(|p| p.applied_gamma).collect();
+            let (mean, sd) = benthic_robot::protocol::mean_sd(&speeds);
+            TrialGroup {
+                gamma,
+                from_rest,
+                n: at.len(),
+                mean,
+                sd,
+                applied_gamma: benthic_robot::protocol::mean_sd(&applied).0,
+                settled: at.iter().all(|p| p.converged),
+            }
+        })
+        .collect()
 }
 
 /// The smallest target gamma at which most trials from rest end on the fast gait.
@@ -131,16 +195,30 @@ impl Fig6c {
                 "from rest the rig never reaches the fast gait here (paper: above γ = {paper_jump})"
             ),
         };
+        let groups = trial_groups(&r.points);
         let v_top = r
             .points
             .iter()
             .map(|p| p.speed)
+            .chain(groups.iter().filter_map(|g| g.bar()).map(|b| b.1))
             .fold(skate_band().1, f64::max)
             * 1.2;
+        // The trials per bar: one number, or the range if some trials had no measured speed.
+        let (n_lo, n_hi) = groups
+            .iter()
+            .filter(|g| g.bar().is_some())
+            .fold((usize::MAX, 0), |(a, b), g| (a.min(g.n), b.max(g.n)));
+        let bars = match n_hi {
+            0 => None,
+            n if n_lo == n => Some(format!("mean ± s.d. of {n} trials")),
+            n => Some(format!("mean ± s.d. of {n_lo}–{n} trials")),
+        };
         Ok(Fig6c {
             v_top,
             base,
             points: r.points.clone(),
+            groups,
+            bars,
             tracks,
             title: format!(
                 "Simulated robot, α₀ = {}, {} trials per γ and start, back-EMF {}",
@@ -150,11 +228,18 @@ impl Fig6c {
             ),
             note,
             flying: format!(
-                "flying start {} ± {}",
+                "flying start, v₀ = {} ± {}",
                 plot::num(c.noise.flying_mean, 3),
                 plot::num(c.noise.flying_sd, 3)
             ),
         })
+    }
+}
+
+impl Fig6c {
+    /// The groups of trials drawn as means with error bars ([`trial_groups`] of the result).
+    pub fn groups(&self) -> &[TrialGroup] {
+        &self.groups
     }
 }
 
@@ -179,7 +264,11 @@ impl Figure for Fig6c {
         plot::branch_legend(&mut legend);
         legend.push(plot::Mark::Dot(STABLE), "from rest");
         legend.push(plot::Mark::Triangle(ACCENT), self.flying.clone());
-        legend.push(plot::Mark::Ring(MUTED), "open: speed not settled");
+        if let Some(bars) = &self.bars {
+            legend.push(plot::Mark::Bar(STABLE), bars.clone());
+        }
+        legend.push(plot::Mark::SmallDot(plot::faint(STABLE)), "one trial");
+        legend.push(plot::Mark::Ring(MUTED), "open: not every trial settled");
         legend.push(plot::Mark::Line(MUTED), "line: back to the target γ");
         let area = plot::legend_strip(&top, &legend)?;
         let (x0, x1) = self.base.x_range;
@@ -200,51 +289,78 @@ impl Figure for Fig6c {
         for (stable, pts) in &self.base.curves {
             plot::branch(&mut chart, pts, *stable)?;
         }
-        // Each trial at the torque it got, with a line back to the torque asked for.
+        let colour = |from_rest: bool| if from_rest { STABLE } else { ACCENT };
+        // Behind: each trial, small and pale, at the torque it got.
         for p in &self.points {
+            let style = if p.converged {
+                plot::faint(colour(p.from_rest)).filled()
+            } else {
+                plot::faint(colour(p.from_rest)).stroke_width(plot::THIN)
+            };
             chart
-                .draw_series(std::iter::once(PathElement::new(
-                    vec![(p.gamma, p.speed), (p.applied_gamma, p.speed)],
-                    MUTED.mix(0.6).stroke_width(plot::THIN),
-                )))
-                .map_err(perr)?;
-            chart
-                .draw_series(std::iter::once(PathElement::new(
-                    vec![(p.gamma, p.speed - 0.04), (p.gamma, p.speed + 0.04)],
-                    MUTED.stroke_width(plot::THIN),
+                .draw_series(std::iter::once(Circle::new(
+                    (p.applied_gamma, p.speed),
+                    plot::MARKER_SMALL,
+                    style,
                 )))
                 .map_err(perr)?;
         }
-        for p in &self.points {
-            let at = (p.applied_gamma, p.speed);
-            let (col, r) = if p.from_rest {
-                (STABLE, plot::MARKER)
+        // Each group at its mean applied torque, with a line back to the torque asked for.
+        for g in &self.groups {
+            chart
+                .draw_series(std::iter::once(PathElement::new(
+                    vec![(g.gamma, g.mean), (g.applied_gamma, g.mean)],
+                    MUTED.stroke_width(plot::THIN),
+                )))
+                .map_err(perr)?;
+            chart
+                .draw_series(std::iter::once(
+                    EmptyElement::at((g.gamma, g.mean))
+                        + PathElement::new(vec![(0, -4), (0, 4)], MUTED.stroke_width(plot::THIN)),
+                ))
+                .map_err(perr)?;
+        }
+        for g in &self.groups {
+            if let Some((lo, hi)) = g.bar() {
+                plot::error_bar(&mut chart, g.applied_gamma, lo, hi, colour(g.from_rest))?;
+            }
+        }
+        for g in &self.groups {
+            let at = (g.applied_gamma, g.mean);
+            let col = colour(g.from_rest);
+            let r = if g.from_rest {
+                plot::MARKER
             } else {
-                (ACCENT, plot::MARKER + 1)
+                plot::MARKER + 1
             };
-            let style = if p.converged {
-                col.filled()
-            } else {
-                col.stroke_width(plot::LINE)
-            };
-            if p.from_rest {
+            // Open markers on white, so that the bar does not run through them.
+            if g.from_rest {
+                if !g.settled {
+                    chart
+                        .draw_series(std::iter::once(Circle::new(at, r, plot::PAPER.filled())))
+                        .map_err(perr)?;
+                }
+                let style = if g.settled {
+                    col.filled()
+                } else {
+                    col.stroke_width(plot::LINE)
+                };
                 chart
                     .draw_series(std::iter::once(Circle::new(at, r, style)))
                     .map_err(perr)?;
-            } else if p.converged {
+            } else if g.settled {
                 chart
-                    .draw_series(std::iter::once(TriangleMarker::new(at, r, style)))
+                    .draw_series(std::iter::once(TriangleMarker::new(at, r, col.filled())))
                     .map_err(perr)?;
             } else {
                 // An open triangle (plotters fills its triangle markers).
                 let (h, w) = (r, (f64::from(r) * 0.87) as i32);
+                let tri = vec![(0, -h), (w, h / 2), (-w, h / 2), (0, -h)];
                 chart
                     .draw_series(std::iter::once(
                         EmptyElement::at(at)
-                            + PathElement::new(
-                                vec![(0, -h), (w, h / 2), (-w, h / 2), (0, -h)],
-                                style,
-                            ),
+                            + Polygon::new(tri.clone(), plot::PAPER.filled())
+                            + PathElement::new(tri, col.stroke_width(plot::LINE)),
                     ))
                     .map_err(perr)?;
             }
@@ -480,5 +596,52 @@ impl Figure for Fig6b {
             .map_err(perr)?;
         }
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn point(gamma: f64, applied_gamma: f64, speed: f64, from_rest: bool) -> TrialPoint {
+        TrialPoint {
+            gamma,
+            applied_gamma,
+            speed,
+            from_rest,
+            converged: true,
+            fast: speed > 1.0,
+        }
+    }
+
+    #[test]
+    fn groups_are_per_gamma_and_start_with_the_mean_and_sample_sd_of_their_speeds() {
+        let mut points = vec![
+            point(0.1, 0.08, 0.1, true),
+            point(0.1, 0.07, 0.2, true),
+            point(0.1, 0.09, 1.4, false),
+            point(0.1, 0.06, 0.3, true),
+            point(0.2, 0.18, 1.5, true),
+            point(0.1, 0.10, 0.6, true),
+        ];
+        points[3].converged = false;
+        let g = trial_groups(&points);
+        let keys: Vec<(f64, bool, usize)> = g.iter().map(|g| (g.gamma, g.from_rest, g.n)).collect();
+        assert_eq!(keys, vec![(0.1, true, 4), (0.1, false, 1), (0.2, true, 1)]);
+        // Speeds 0.1, 0.2, 0.3, 0.6: mean 0.3, squared deviations 0.04 + 0.01 + 0 + 0.09.
+        let rest = &g[0];
+        let sd = (0.14f64 / 3.0).sqrt();
+        assert!((rest.mean - 0.3).abs() < 1e-12, "{}", rest.mean);
+        assert!((rest.sd - sd).abs() < 1e-12, "{}", rest.sd);
+        assert!((rest.applied_gamma - 0.0775).abs() < 1e-12);
+        assert!(!rest.settled, "one of its trials had not settled");
+        let (lo, hi) = rest.bar().expect("four trials draw a bar");
+        assert!((0.5 * (lo + hi) - 0.3).abs() < 1e-12, "centre at the mean");
+        assert!((0.5 * (hi - lo) - sd).abs() < 1e-12, "half-length one s.d.");
+        // A group of one trial: its speed, no spread, and no bar.
+        assert_eq!((g[1].mean, g[1].sd, g[1].bar()), (1.4, 0.0, None));
+        assert!(g[1].settled);
+        assert_eq!(g[2].bar(), None);
+        assert!(trial_groups(&[]).is_empty());
     }
 }

@@ -64,6 +64,14 @@ pub const BAND: RGBColor = RGBColor(196, 229, 247);
 /// White, for backgrounds.
 pub const PAPER: RGBColor = WHITE;
 
+/// A colour paled towards white, for data drawn behind a summary of it (the single trials
+/// behind their means): `colour` a third of the way, the rest white. An opaque colour rather than
+/// a transparent one, so that a legend mark shows the same shade as the plot.
+pub fn faint(colour: RGBColor) -> RGBColor {
+    let pale = |c: u8| (f64::from(c) + (255.0 - f64::from(c)) * 0.62).round() as u8;
+    RGBColor(pale(colour.0), pale(colour.1), pale(colour.2))
+}
+
 /// Pale fills for categories (regimes, outcomes, gaits): Okabe-Ito hues lightened, plus a grey.
 pub const PALE: [RGBColor; 6] = [
     RGBColor(179, 214, 236), // blue
@@ -115,6 +123,8 @@ pub const MARKER: i32 = 5;
 pub const MARKER_SMALL: i32 = 3;
 /// Large marker radius: the walker's body mass, the chosen point of a map.
 pub const MARKER_LARGE: i32 = 9;
+/// Half-width of the caps of an error bar ([`error_bar`], px at 1x).
+pub const CAP: i32 = 5;
 /// Dash and gap of unstable branches (px).
 pub const DASH: (u32, u32) = (7, 5);
 /// Margin around a chart.
@@ -298,6 +308,10 @@ pub enum Mark {
     Cross(RGBColor),
     /// A filled square (a colour of a map or band).
     Patch(RGBColor),
+    /// A small filled circle ([`MARKER_SMALL`]): single samples behind their summary.
+    SmallDot(RGBColor),
+    /// A vertical error bar with its caps, as [`error_bar`] draws it.
+    Bar(RGBColor),
 }
 
 /// A legend: entries in one or more rows, drawn in a strip of its own.
@@ -393,6 +407,23 @@ where
             [(x - 9, y - 7), (x + 9, y + 7)],
             ShapeStyle::from(&col).filled(),
         )),
+        Mark::SmallDot(col) => area.draw(&Circle::new(c, MARKER_SMALL, col.filled())),
+        Mark::Bar(col) => {
+            let style = col.stroke_width(LINE);
+            area.draw(&PathElement::new(vec![(x, y - 9), (x, y + 9)], style))
+                .and_then(|_| {
+                    area.draw(&PathElement::new(
+                        vec![(x - CAP, y - 9), (x + CAP, y - 9)],
+                        style,
+                    ))
+                })
+                .and_then(|_| {
+                    area.draw(&PathElement::new(
+                        vec![(x - CAP, y + 9), (x + CAP, y + 9)],
+                        style,
+                    ))
+                })
+        }
     }
     .map_err(perr)
 }
@@ -463,6 +494,43 @@ where
     } else {
         dashed(chart, pts, UNSTABLE, LINE)
     }
+}
+
+/// Draws a vertical error bar at `x` from `lo` to `hi` in `colour`: a line of [`LINE`] width
+/// with a cap [`CAP`] pixels either side at each end (a mean ± one standard deviation passes
+/// `mean - sd` and `mean + sd`; the mean's own marker is the caller's). A bar with an end that is
+/// not finite, or of no length (a single sample), is not drawn.
+pub fn error_bar<'a, DB, X, Y>(
+    chart: &mut ChartContext<'a, DB, Cartesian2d<X, Y>>,
+    x: f64,
+    lo: f64,
+    hi: f64,
+    colour: RGBColor,
+) -> Result<()>
+where
+    DB: DrawingBackend + 'a,
+    DB::ErrorType: 'static,
+    X: plotters::coord::ranged1d::Ranged<ValueType = f64>,
+    Y: plotters::coord::ranged1d::Ranged<ValueType = f64>,
+{
+    if !(x.is_finite() && lo.is_finite() && hi.is_finite()) || lo == hi {
+        return Ok(());
+    }
+    let style = colour.stroke_width(LINE);
+    chart
+        .draw_series(std::iter::once(PathElement::new(
+            vec![(x, lo), (x, hi)],
+            style,
+        )))
+        .map_err(perr)?;
+    chart
+        .draw_series(
+            [lo, hi].into_iter().map(|y| {
+                EmptyElement::at((x, y)) + PathElement::new(vec![(-CAP, 0), (CAP, 0)], style)
+            }),
+        )
+        .map_err(perr)?;
+    Ok(())
 }
 
 /// Draws a solid polyline through `pts`, as [`LineSeries`] does, with each run of consecutive
@@ -775,6 +843,85 @@ mod tests {
         let uy = (y.end - y.start) / 250.0;
         assert!((ux - uy).abs() < 1e-12);
         assert!(x.start <= 0.0 && x.end >= 10.0 && y.start <= -1.0 && y.end >= 1.0);
+    }
+
+    /// A chart with one error bar in purple (no other purple), recording the pixels of its ends.
+    struct Bar {
+        lo: f64,
+        hi: f64,
+        ends: std::cell::Cell<((i32, i32), (i32, i32))>,
+    }
+
+    impl crate::Figure for Bar {
+        fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<()>
+        where
+            DB::ErrorType: 'static,
+        {
+            let mut chart = ChartBuilder::on(root)
+                .margin(MARGIN)
+                .x_label_area_size(X_AREA)
+                .y_label_area_size(Y_AREA)
+                .build_cartesian_2d(axis(0.0..1.0)?, axis(0.0..10.0)?)
+                .map_err(perr)?;
+            axes(&mut chart, "x", "y")?;
+            self.ends.set((
+                chart.backend_coord(&(0.5, self.lo)),
+                chart.backend_coord(&(0.5, self.hi)),
+            ));
+            error_bar(&mut chart, 0.5, self.lo, self.hi, OI_PURPLE)
+        }
+    }
+
+    /// The point lists of the SVG's polylines stroked in `colour`.
+    fn polylines(svg: &str, colour: &str) -> Vec<Vec<(i32, i32)>> {
+        svg.split("<polyline")
+            .skip(1)
+            .filter(|t| t.contains(&format!("stroke=\"{colour}\"")))
+            .map(|t| {
+                let points = t.split("points=\"").nth(1).unwrap();
+                points[..points.find('"').unwrap()]
+                    .split_whitespace()
+                    .map(|p| {
+                        let (x, y) = p.split_once(',').unwrap();
+                        (x.parse().unwrap(), y.parse().unwrap())
+                    })
+                    .collect()
+            })
+            .collect()
+    }
+
+    #[test]
+    fn an_error_bar_spans_its_ends_with_a_cap_at_each() {
+        // Mean 4, s.d. 2.
+        let fig = Bar {
+            lo: 2.0,
+            hi: 6.0,
+            ends: Default::default(),
+        };
+        let svg = crate::to_svg(&fig).unwrap();
+        let (lo, hi) = fig.ends.get();
+        let mut lines = polylines(&svg, "#CC79A7");
+        lines.sort();
+        let mut want = vec![
+            vec![lo, hi],
+            vec![(lo.0 - CAP, lo.1), (lo.0 + CAP, lo.1)],
+            vec![(hi.0 - CAP, hi.1), (hi.0 + CAP, hi.1)],
+        ];
+        want.sort();
+        assert_eq!(lines, want);
+        assert!(
+            lo.1 > hi.1 + 100,
+            "the bar is drawn upwards from lo: {lo:?} {hi:?}"
+        );
+        // No spread (a single sample), or no finite end: nothing drawn.
+        for (lo, hi) in [(3.0, 3.0), (f64::NAN, 1.0)] {
+            let fig = Bar {
+                lo,
+                hi,
+                ends: Default::default(),
+            };
+            assert!(polylines(&crate::to_svg(&fig).unwrap(), "#CC79A7").is_empty());
+        }
     }
 
     #[test]
