@@ -41,9 +41,10 @@ pub fn run(a: &Args) -> Result<()> {
         |script: &std::path::Path| crate::errln!("building the explorer: {}", script.display());
     // A TaskError is classified by `is_input_error`: a bad page or port exits 2.
     let explorer = explore::start(&settings, &on_build)?;
-    let mut out = std::io::stdout();
+    let mut out = crate::output::stdout();
     writeln!(out, "benthic explorer: {} (Ctrl-C stops)", explorer.url())?;
     out.flush()?;
+    drop(out); // stdout's lock, not held while serving
     explorer.serve();
     Ok(())
 }

@@ -105,6 +105,9 @@ fn whole_number_error(e: &clap::Error) -> Option<String> {
 }
 
 fn main() -> ExitCode {
+    // Before anything is written: a stdout the shell closed (`>&-`) is not passed off as success.
+    #[cfg(unix)]
+    output::note_stdout_closed_at_start();
     let cli = match Cli::try_parse_from(arguments()) {
         Ok(cli) => cli,
         Err(e) => {
@@ -112,16 +115,18 @@ fn main() -> ExitCode {
             match e.kind() {
                 ErrorKind::DisplayHelp | ErrorKind::DisplayVersion => {
                     // A help that could not be written (`--help >/dev/full`) is not a success.
-                    return match e.print() {
+                    return match output::stdout_open().and_then(|()| e.print()) {
                         Ok(()) => ExitCode::SUCCESS,
-                        Err(w) if w.kind() == std::io::ErrorKind::BrokenPipe => {
-                            say(BROKEN_PIPE);
-                            ExitCode::from(2)
-                        }
-                        Err(w) => {
-                            say(&format!("error: writing to stdout: {w}"));
-                            ExitCode::FAILURE
-                        }
+                        Err(w) => match output::closed_stdout_line(&w) {
+                            Some(line) => {
+                                say(line);
+                                ExitCode::from(2)
+                            }
+                            None => {
+                                say(&format!("error: writing to stdout: {w}"));
+                                ExitCode::FAILURE
+                            }
+                        },
                     };
                 }
                 ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand => {
@@ -181,39 +186,34 @@ fn main() -> ExitCode {
         Command::Study(a) => cmd::study::run(&a),
         Command::Explore(a) => explore::run(&a),
     };
-    match result {
-        Ok(()) => ExitCode::SUCCESS,
-        // The reader went away (`benthic ... | head -1`): the output is incomplete, so it is
-        // said, as any other failed input is, and not passed off as success.
-        Err(e) if output::is_broken_pipe(&e) => {
-            say(BROKEN_PIPE);
-            ExitCode::from(2)
-        }
-        Err(e) if cmd::is_interrupted(&e) => {
-            say(&format!(
-                "stopped: {}",
-                benthic_io::message_line(&format!("{e:#}"))
-            ));
-            // 128 + SIGTERM, as a shell reports a process ended by it.
-            ExitCode::from(143)
-        }
-        Err(e) => {
-            say(&format!(
-                "error: {}",
-                benthic_io::message_line(&format!("{e:#}"))
-            ));
-            if cmd::is_input_error(&e) {
-                ExitCode::from(2)
-            } else {
-                ExitCode::FAILURE
-            }
-        }
+    let Err(e) = result else {
+        return ExitCode::SUCCESS;
+    };
+    // The reader went away (`benthic ... | head -1`), or stdout was closed from the start (`>&-`):
+    // the output is incomplete, so it is said, as any other failed input is, and not passed off as
+    // success.
+    if let Some(line) = output::closed_stdout(&e) {
+        say(line);
+        return ExitCode::from(2);
+    }
+    if cmd::is_interrupted(&e) {
+        say(&format!(
+            "stopped: {}",
+            benthic_io::message_line(&format!("{e:#}"))
+        ));
+        // 128 + SIGTERM, as a shell reports a process ended by it.
+        return ExitCode::from(143);
+    }
+    say(&format!(
+        "error: {}",
+        benthic_io::message_line(&format!("{e:#}"))
+    ));
+    if cmd::is_input_error(&e) {
+        ExitCode::from(2)
+    } else {
+        ExitCode::FAILURE
     }
 }
-
-/// What a closed stdout (`benthic ... | head -1`) is said as.
-const BROKEN_PIPE: &str =
-    "error: stdout was closed before all the output was written (broken pipe)";
 
 /// One line on stderr; a closed stderr is ignored (`eprintln!` would panic on it): see [`errln!`].
 fn say(line: &str) {

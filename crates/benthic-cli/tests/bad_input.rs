@@ -1017,6 +1017,68 @@ fn a_full_stdout_fails_with_one_line_naming_it() {
     }
 }
 
+/// `benthic <args> <redirection>` run by `sh`: a closed stdout (`>&-`) cannot be made with
+/// `std::process::Command`, which always gives the child an fd 1.
+#[cfg(unix)]
+fn through_sh(args: &[&str], redirection: &str) -> std::process::Output {
+    std::process::Command::new("sh")
+        .arg("-c")
+        .arg(format!("\"$0\" \"$@\" {redirection}"))
+        .arg(env!("CARGO_BIN_EXE_benthic"))
+        .args(args)
+        .output()
+        .unwrap()
+}
+
+/// A stdout the shell closed (`benthic ... >&-`) ends a command that prints with exit code 2 and
+/// one line naming stdout, not exit 0: Rust's runtime reopens the closed fd 1 on /dev/null, where
+/// every write succeeded. The help, which clap prints, too; a command that fails before printing
+/// keeps its own message.
+#[cfg(unix)]
+#[test]
+fn a_stdout_closed_from_the_start_exits_2_with_one_line() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().display().to_string();
+    for args in [
+        &["simulate", "--steps", "5", "--json", "--out", &out][..],
+        &["iterate", "--gamma", "0.1", "--steps", "5"][..],
+        &["--help"][..],
+    ] {
+        let r = through_sh(args, ">&-");
+        let err = String::from_utf8_lossy(&r.stderr);
+        assert_eq!(r.status.code(), Some(2), "{args:?}: {err}");
+        assert_eq!(err.lines().count(), 1, "{args:?}: {err}");
+        assert!(
+            err.starts_with("error: stdout is closed"),
+            "{args:?}: {err}"
+        );
+        assert!(!err.contains("panicked"), "{args:?}: {err}");
+    }
+    let r = through_sh(&["iterate", "--no-such-option"], ">&-");
+    let err = String::from_utf8_lossy(&r.stderr);
+    assert_eq!(r.status.code(), Some(2), "{err}");
+    assert_eq!(err.trim().lines().count(), 1, "{err}");
+    assert!(err.contains("--no-such-option"), "{err}");
+}
+
+/// The same commands with stdout sent to /dev/null on purpose (`>/dev/null`, opened write-only,
+/// unlike the runtime's read-write replacement for a closed stdout) still succeed.
+#[cfg(unix)]
+#[test]
+fn a_stdout_redirected_to_dev_null_is_still_a_success() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().display().to_string();
+    for args in [
+        &["simulate", "--steps", "5", "--json", "--out", &out][..],
+        &["--help"][..],
+    ] {
+        let r = through_sh(args, ">/dev/null");
+        let err = String::from_utf8_lossy(&r.stderr);
+        assert_eq!(r.status.code(), Some(0), "{args:?}: {err}");
+        assert!(!err.contains("error"), "{args:?}: {err}");
+    }
+}
+
 /// An output folder that is a file: the reason is said once, not twice.
 #[test]
 fn an_output_folder_that_is_a_file_says_why_once() {
