@@ -179,7 +179,8 @@ impl Figure for CurvesFigure {
 }
 
 /// The hyperparameter grid as a table: one 3 x 3 block (noise x discount) per learning rate,
-/// each cell the run's greedy gait and final running average.
+/// each cell the run's greedy gait and final running average, coloured by its outcome; the
+/// colours' legend in a strip under the title, above the blocks.
 pub struct TableFigure<'a> {
     pub runs: Vec<&'a RunResult>,
     pub by_lr: Vec<Group>,
@@ -203,6 +204,23 @@ fn cell_colour(r: Option<&RunResult>) -> RGBColor {
     r.map_or(plot::PAPER, |r| gait_colour(r.converged, r.greedy.gait))
 }
 
+/// The colours of the table's cells, as its legend names them: (name, converged, gait).
+const TABLE_LEGEND: [(&str, bool, GaitKind); 5] = [
+    ("converged", true, GaitKind::AlternatingPeriodic),
+    (
+        "alternating, not settled",
+        false,
+        GaitKind::AlternatingPeriodic,
+    ),
+    ("two-legged irregular", false, GaitKind::TwoLeggedIrregular),
+    ("one-legged", false, GaitKind::OneLegged),
+    ("no locomotion", false, GaitKind::NoLocomotion),
+];
+
+/// The top of the table's cells below the title and legend strips: room for each block's title
+/// and its column headers.
+const TABLE_TOP: i32 = 62;
+
 /// The centre of column `j` of a block of the table starting at `x0`.
 fn column_centre(x0: i32, cell_w: i32, j: usize) -> i32 {
     x0 + j as i32 * cell_w + cell_w / 2
@@ -214,20 +232,25 @@ impl Figure for TableFigure<'_> {
         DB::ErrorType: 'static,
     {
         use plotters::style::text_anchor::{HPos, Pos, VPos};
-        let (w, h) = root.dim_in_pixel();
-        let (w, h) = (w as i32, h as i32);
-        root.draw(&Text::new(
-            format!(
+        let (w, _) = root.dim_in_pixel();
+        let w = w as i32;
+        // The title, then the colours' legend in a strip under it, then the blocks.
+        let rest = plot::title_strip(
+            root,
+            &format!(
                 "Hyperparameter study, {} episodes per run: greedy gait and final running average of each run",
                 self.episodes
             ),
-            (20, 12),
-            plot::axis_font(),
-        ))
-        .map_err(perr)?;
+        )?;
+        let mut legend = plot::Legend::new();
+        for (name, converged, gait) in TABLE_LEGEND {
+            legend.push(plot::Mark::Swatch(gait_colour(converged, gait)), name);
+        }
+        let root = plot::legend_strip(&rest, &legend)?;
         let block_w = (w - 60) / 3;
         let (cell_w, cell_h) = ((block_w - 90) / 3, 105);
-        let y0 = 100;
+        // The top of the cells, under each block's title and column headers.
+        let y0 = TABLE_TOP;
         for (b, &lr) in LEARNING_RATE.iter().enumerate() {
             let x0 = 30 + b as i32 * block_w + 80;
             let g = self.by_lr.get(b);
@@ -302,39 +325,6 @@ impl Figure for TableFigure<'_> {
                 }
             }
         }
-        let legend = [
-            ("converged", Some(true), GaitKind::AlternatingPeriodic),
-            (
-                "alternating, not settled",
-                Some(false),
-                GaitKind::AlternatingPeriodic,
-            ),
-            (
-                "two-legged irregular",
-                Some(false),
-                GaitKind::TwoLeggedIrregular,
-            ),
-            ("one-legged", Some(false), GaitKind::OneLegged),
-            ("no locomotion", Some(false), GaitKind::NoLocomotion),
-        ];
-        let ly = h - 45;
-        for (k, &(name, conv, gait)) in legend.iter().enumerate() {
-            let c = gait_colour(conv == Some(true), gait);
-            let lx = 30 + k as i32 * 250;
-            root.draw(&Rectangle::new([(lx, ly), (lx + 22, ly + 18)], c.filled()))
-                .map_err(perr)?;
-            root.draw(&Rectangle::new(
-                [(lx, ly), (lx + 22, ly + 18)],
-                STABLE.stroke_width(plot::THIN),
-            ))
-            .map_err(perr)?;
-            root.draw(&Text::new(
-                name.to_string(),
-                (lx + 30, ly + 2),
-                plot::text_font(),
-            ))
-            .map_err(perr)?;
-        }
         Ok(())
     }
 }
@@ -394,6 +384,72 @@ mod tests {
             let svg = crate::to_svg(&crate::Sized(&fig, (w, h))).unwrap();
             assert!(svg.contains(&format!("run {}", n - 1)));
         }
+    }
+
+    /// Each text of an SVG: the x and y of its tag and its content.
+    fn texts(svg: &str) -> Vec<(i32, i32, String)> {
+        let lines: Vec<&str> = svg.lines().collect();
+        let attr = |tag: &str, name: &str| -> i32 {
+            let at = tag.find(&format!(" {name}=\"")).unwrap() + name.len() + 3;
+            tag[at..].split('"').next().unwrap().parse().unwrap()
+        };
+        (1..lines.len())
+            .filter(|&i| lines[i - 1].trim_start().starts_with("<text"))
+            .map(|i| {
+                let tag = lines[i - 1];
+                (attr(tag, "x"), attr(tag, "y"), lines[i].trim().to_string())
+            })
+            .collect()
+    }
+
+    #[test]
+    fn the_table_legend_is_one_row_between_the_title_and_the_blocks() {
+        let fig = TableFigure {
+            runs: Vec::new(),
+            by_lr: Vec::new(),
+            episodes: 5000,
+        };
+        let (w, h) = (1350, 500);
+        let t = texts(&crate::to_svg(&crate::Sized(&fig, (w, h))).unwrap());
+        let box_of = |font: TextStyle, s: &str| {
+            let (bw, bh) = font.font.box_size(s).unwrap();
+            (bw as i32, bh as i32)
+        };
+        // The title's top is its y; the blocks' titles too.
+        let title = t
+            .iter()
+            .find(|x| x.2.starts_with("Hyperparameter study"))
+            .unwrap();
+        let title_bottom = title.1 + box_of(plot::title_font(), &title.2).1;
+        let blocks: Vec<i32> = t
+            .iter()
+            .filter(|x| x.2.starts_with("learning rate"))
+            .map(|x| x.1)
+            .collect();
+        assert_eq!(blocks.len(), 3);
+        let blocks_top = *blocks.iter().min().unwrap();
+        // The legend's entries are centred on their y.
+        let mut entries: Vec<(i32, i32, i32)> = TABLE_LEGEND
+            .iter()
+            .map(|&(name, _, _)| {
+                let at: Vec<&(i32, i32, String)> = t.iter().filter(|x| x.2 == name).collect();
+                assert_eq!(at.len(), 1, "{name}");
+                let (tw, th) = box_of(plot::text_font(), name);
+                let (x, y) = (at[0].0, at[0].1);
+                assert!(
+                    y - th / 2 > title_bottom && y + th / 2 < blocks_top,
+                    "{name} at y = {y}: title ends at {title_bottom}, blocks start at {blocks_top}"
+                );
+                (x, x + tw, y)
+            })
+            .collect();
+        assert!(entries.iter().all(|e| e.2 == entries[0].2), "one row");
+        entries.sort();
+        for pair in entries.windows(2) {
+            // The next entry's mark sits 30 px before its text.
+            assert!(pair[0].1 < pair[1].0 - 30, "{pair:?}");
+        }
+        assert!(entries.last().unwrap().1 < w as i32);
     }
 
     #[test]

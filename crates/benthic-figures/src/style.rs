@@ -308,6 +308,9 @@ pub enum Mark {
     Cross(RGBColor),
     /// A filled square (a colour of a map or band).
     Patch(RGBColor),
+    /// A filled square outlined thin in black: the colour of a table's cells, whose pale fills
+    /// need the outline on white.
+    Swatch(RGBColor),
     /// A small filled circle ([`MARKER_SMALL`]): single samples behind their summary.
     SmallDot(RGBColor),
     /// A vertical error bar with its caps, as [`error_bar`] draws it.
@@ -407,6 +410,11 @@ where
             [(x - 9, y - 7), (x + 9, y + 7)],
             ShapeStyle::from(&col).filled(),
         )),
+        Mark::Swatch(col) => {
+            let square = [(x - 9, y - 7), (x + 9, y + 7)];
+            area.draw(&Rectangle::new(square, col.filled()))
+                .and_then(|_| area.draw(&Rectangle::new(square, STABLE.stroke_width(THIN))))
+        }
         Mark::SmallDot(col) => area.draw(&Circle::new(c, MARKER_SMALL, col.filled())),
         Mark::Bar(col) => {
             let style = col.stroke_width(LINE);
