@@ -3,6 +3,7 @@
 
 use crate::convert::{as_f64_array, leg_of_number, number, value_err};
 use crate::figure::{render, PyFigure};
+use crate::interrupt;
 use crate::result::{report_err, task_err, PyProgress, PyTaskResult};
 use crate::settings::{json_to_py, kwargs_val, to_py, Val};
 use benthic_figures::style::SIZE;
@@ -132,9 +133,9 @@ pub fn robot(
         c.motor.back_emf = crate::settings::from_val("robot back_emf", b)?;
     }
     let progress = PyProgress::new(progress)?;
-    let r = py.detach(|| t::robot::run_with(&c, &progress));
-    progress.finish()?;
-    let r = Arc::new(r.map_err(task_err)?);
+    let r = interrupt::detach(py, || t::robot::run_with(&c, &progress))?
+        .outcome(py, progress, task_err)?;
+    let r = Arc::new(r);
     let summary = benthic_report::robot::summary_json(&r.experiment);
     let data = PyDict::new(py);
     if let Some(rows) = summary.get("results") {
@@ -336,7 +337,7 @@ pub fn train(
         (s, t::train::Start::Fresh)
     };
     let progress = PyProgress::new(progress)?;
-    let r = py.detach(|| {
+    let r = interrupt::detach(py, || {
         t::train::run(&s, &out, start, &mut |p| {
             progress.call_with(|py| {
                 let stats = PyDict::new(py);
@@ -347,9 +348,8 @@ pub fn train(
                 (p.episode, p.episodes, stats).into_pyobject(py)
             })
         })
-    });
-    progress.finish()?;
-    let r = r.map_err(task_err)?;
+    })?
+    .outcome(py, progress, task_err)?;
     let (written, summary) = py
         .detach(|| benthic_report::learning::write_outputs(&r, &out))
         .map_err(report_err)?;
@@ -636,10 +636,10 @@ pub fn study(
                 (name, run, info).into_pyobject(py)
             })
         };
-        let r = py.detach(|| t::study::run(sweep, shard, threads, &on_event));
-        (r.map_err(task_err)?, settings)
+        let r = interrupt::detach(py, || t::study::run(sweep, shard, threads, &on_event))?
+            .outcome(py, progress, task_err)?;
+        (r, settings)
     };
-    progress.finish()?;
     let written = py
         .detach(|| benthic_report::study::write_outputs(&r))
         .map_err(report_err)?;
@@ -694,9 +694,8 @@ pub fn reproduce<'py>(
     }
     s.items().map_err(report_err)?;
     let progress = PyProgress::new(progress)?;
-    let r = py.detach(|| benthic_report::reproduce::run(&s, &progress));
-    progress.finish()?;
-    let r = r.map_err(report_err)?;
+    let r = interrupt::detach(py, || benthic_report::reproduce::run(&s, &progress))?
+        .outcome(py, progress, report_err)?;
     let summary = json!({"entries": r.entries, "index": r.index});
     let data = PyDict::new(py);
     data.set_item("index", r.index.clone())?;

@@ -14,6 +14,7 @@ mod drag;
 mod env;
 mod explore;
 mod figure;
+mod interrupt;
 mod kinematics;
 mod result;
 mod settings;

@@ -8,7 +8,7 @@ use crate::figure::PyFigure;
 use crate::settings::json_to_py;
 use benthic_io::Written;
 use benthic_report::ReportError;
-use pyo3::exceptions::{PyAttributeError, PyKeyError, PyRuntimeError};
+use pyo3::exceptions::{PyAttributeError, PyKeyError, PyKeyboardInterrupt, PyRuntimeError};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use std::any::Any;
@@ -19,9 +19,12 @@ use std::sync::{Arc, Mutex};
 pub type SaveFn = Arc<dyn Fn(&Path, bool) -> Result<Written, ReportError> + Send + Sync>;
 
 /// A task's error as a Python exception: `ValueError` for bad input (the one-line message of the
-/// settings' `validate()`), `RuntimeError` for a failure.
+/// settings' `validate()`), `RuntimeError` for a failure, `KeyboardInterrupt` (with the task's
+/// message: what was kept, how to resume) for a run stopped on request (`crate::interrupt`).
 pub fn task_err(e: benthic_tasks::TaskError) -> PyErr {
-    if e.is_input() {
+    if e.is_interrupted() {
+        PyKeyboardInterrupt::new_err(benthic_io::message_line(&e.to_string()))
+    } else if e.is_input() {
         value_err(e)
     } else {
         PyRuntimeError::new_err(benthic_io::message_line(&e.to_string()))
@@ -30,7 +33,9 @@ pub fn task_err(e: benthic_tasks::TaskError) -> PyErr {
 
 /// A report's error as a Python exception (see [`task_err`]).
 pub fn report_err(e: ReportError) -> PyErr {
-    if e.is_input() {
+    if e.is_interrupted() {
+        PyKeyboardInterrupt::new_err(benthic_io::message_line(&e.to_string()))
+    } else if e.is_input() {
         value_err(e)
     } else {
         PyRuntimeError::new_err(benthic_io::message_line(&e.to_string()))
@@ -233,8 +238,10 @@ impl PyTaskResult {
 }
 
 /// Progress reports of a task sent to a Python callable `progress(done, total, message)`, called
-/// with the GIL from whichever thread reports. The first exception it raises is kept and raised
-/// when the task returns (a task cannot be interrupted from its progress reports).
+/// with the GIL from whichever thread reports. The first exception it raises is kept, asks the
+/// task to stop at its next stop point (`crate::interrupt`: a training run after its current
+/// episode, with its checkpoint written) and is raised when the task returns; later reports are
+/// not sent.
 pub struct PyProgress {
     callback: Option<Py<PyAny>>,
     error: Mutex<Option<PyErr>>,
@@ -276,17 +283,22 @@ impl PyProgress {
         }
         Python::attach(|py| {
             if let Err(e) = cb.call1(py, args) {
-                if let Ok(mut slot) = self.error.lock() {
-                    slot.get_or_insert(e);
-                }
+                self.keep(e);
             }
         });
+    }
+
+    /// Keeps the callback's first error and asks the task to stop.
+    fn keep(&self, e: PyErr) {
+        if let Ok(mut slot) = self.error.lock() {
+            slot.get_or_insert(e);
+        }
+        benthic_rl::interrupt::request_stop();
     }
 }
 
 impl PyProgress {
-    /// Calls the callback with the arguments `args` builds (GIL taken), keeping its first error
-    /// (a `KeyboardInterrupt` included).
+    /// Calls the callback with the arguments `args` builds (GIL taken), keeping its first error.
     pub fn call_with<F>(&self, args: F)
     where
         F: for<'py> FnOnce(Python<'py>) -> PyResult<Bound<'py, pyo3::types::PyTuple>>,
@@ -296,13 +308,8 @@ impl PyProgress {
             return;
         }
         Python::attach(|py| {
-            let r = args(py)
-                .and_then(|a| cb.bind(py).call1(a))
-                .and_then(|_| py.check_signals());
-            if let Err(e) = r {
-                if let Ok(mut slot) = self.error.lock() {
-                    slot.get_or_insert(e);
-                }
+            if let Err(e) = args(py).and_then(|a| cb.bind(py).call1(a)) {
+                self.keep(e);
             }
         });
     }

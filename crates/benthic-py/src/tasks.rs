@@ -6,6 +6,7 @@
 use crate::analysis::{branch_dict, fixed_point_dict, special_dict};
 use crate::convert::number;
 use crate::figure::{render, PyFigure};
+use crate::interrupt;
 use crate::result::{task_err, PyProgress, PyTaskResult};
 use crate::settings::{kwargs_val, to_py, Val};
 use crate::walker::{footfalls, samples_dict, stances_dict, PyWalker};
@@ -310,9 +311,9 @@ pub fn drag(
         );
     }
     let progress = PyProgress::new(progress)?;
-    let r = py.detach(|| t::drag::run_with(&s, &progress));
-    progress.finish()?;
-    let r = Arc::new(r.map_err(task_err)?);
+    let r = interrupt::detach(py, || t::drag::run_with(&s, &progress))?
+        .outcome(py, progress, task_err)?;
+    let r = Arc::new(r);
     let summary = benthic_report::drag::summary_json(&r);
     let data = PyDict::new(py);
     let cases = r
@@ -356,9 +357,9 @@ pub fn two_param(
 ) -> PyResult<PyTaskResult> {
     let s: t::two_param::TwoParamSettings = crate::settings::settings("two_param", settings)?;
     let progress = PyProgress::new(progress)?;
-    let t = py.detach(|| t::two_param::run_with(&s, &progress));
-    progress.finish()?;
-    let t = Arc::new(t.map_err(task_err)?);
+    let t = interrupt::detach(py, || t::two_param::run_with(&s, &progress))?
+        .outcome(py, progress, task_err)?;
+    let t = Arc::new(t);
     let summary = benthic_report::two_param::summary_json(&t);
     let data = PyDict::new(py);
     let (nx, ny) = (t.xs.len(), t.ys.len());
@@ -477,9 +478,9 @@ pub fn orbit_diagram(
     let s: t::orbit_diagram::OrbitDiagramSettings =
         crate::settings::settings("orbit_diagram", settings)?;
     let progress = PyProgress::new(progress)?;
-    let r = py.detach(|| t::orbit_diagram::run_with(&s, &progress));
-    progress.finish()?;
-    let r = Arc::new(r.map_err(task_err)?);
+    let r = interrupt::detach(py, || t::orbit_diagram::run_with(&s, &progress))?
+        .outcome(py, progress, task_err)?;
+    let r = Arc::new(r);
     let summary = benthic_report::orbit_diagram::summary_json(&r);
     let data = PyDict::new(py);
     let cols = &r.columns;

@@ -3,7 +3,10 @@ robot, kinematics, reproduce) against the CLI with tiny settings."""
 
 import json
 import pathlib
+import re
 import subprocess
+import sys
+import textwrap
 
 import numpy as np
 import pytest
@@ -147,3 +150,73 @@ def test_env_obs_scale_default_is_the_agents(tmp_path):
     agent = tomllib.loads((tmp_path / "config.toml").read_text())["agent"]
     assert agent["obs_scale"] == SkateWalkEnv().settings["obs_scale"] == [1.0, 0.0, 1.0, 1.0]
     assert agent["algorithm"] == "ddpg"
+
+
+def test_a_progress_callback_that_raises_stops_training_at_that_episode(tmp_path):
+    # The callback's exception asks the trainer to stop: it writes its checkpoint after the
+    # episode reported and returns, instead of training on to the end with its reports dropped.
+    class Enough(Exception):
+        pass
+
+    def progress(episode, total, stats):
+        if episode == 3:
+            raise Enough("found what I wanted")
+
+    with pytest.raises(Enough, match="^found what I wanted$"):
+        benthic.train(out=tmp_path / "stopped", episodes=1_000_000, seed=5, progress=progress)
+    # Nothing is lost: resumed to 5 episodes, the run equals one that went straight to 5.
+    r = benthic.train(out=tmp_path / "stopped", resume=True, episodes=5)
+    assert r.curve["episode"].tolist() == [1, 2, 3, 4, 5]
+    benthic.train(out=tmp_path / "straight", episodes=5, seed=5)
+    for name in ["learning_curve.csv", "evaluations.csv", "policy.json"]:
+        assert (tmp_path / "stopped" / name).read_bytes() == (tmp_path / "straight" / name).read_bytes(), name
+
+
+def test_ctrl_c_stops_training_after_its_episode_with_the_checkpoint_written(tmp_path):
+    # The training runs without the GIL, so Python's SIGINT handler used to run only when it
+    # returned: here, after a million episodes. Now the waiting thread sees the signal within
+    # 50 ms and the trainer stops after its current episode. The signal is sent from the first
+    # progress report, so training is under way; Python's handler is installed first, as a
+    # process started from a background job inherits SIGINT ignored.
+    out = tmp_path / "run"
+    code = textwrap.dedent(
+        f"""
+        import os, signal, benthic
+        signal.signal(signal.SIGINT, signal.default_int_handler)
+        sent = []
+        def progress(episode, total, stats):
+            if not sent:
+                sent.append(episode)
+                os.kill(os.getpid(), signal.SIGINT)
+        try:
+            benthic.train(out={str(out)!r}, episodes=1_000_000, seed=5, progress=progress)
+        except KeyboardInterrupt as e:
+            print("KeyboardInterrupt:", e)
+        """
+    )
+    p = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=600)
+    assert p.returncode == 0, p.stderr[-800:]
+    m = re.fullmatch(
+        r"KeyboardInterrupt: stopped at episode (\d+) on request; the checkpoint is written, resume to go on",
+        p.stdout.strip(),
+    )
+    assert m, (p.stdout, p.stderr[-800:])
+    stopped = int(m.group(1))
+    assert 1 <= stopped < 1_000_000
+    r = benthic.train(out=out, resume=True, episodes=stopped + 1)
+    assert r.curve["episode"].tolist() == list(range(1, stopped + 2))
+
+
+def test_a_progress_callback_that_raises_stops_reproduce_before_the_next_item(tmp_path):
+    reports = []
+
+    def progress(done, total, message):
+        reports.append((done, total))
+        if done == 1:
+            raise RuntimeError("enough")
+
+    with pytest.raises(RuntimeError, match="^enough$"):
+        benthic.reproduce(tmp_path, only=["orbit-diagram", "basins"], progress=progress)
+    assert reports == [(0, 2), (1, 2)]
+    # Items run in the registry's order (the basins, then the orbit diagram); no index is written.
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["basins"]

@@ -41,6 +41,17 @@ pub enum ReportError {
     /// A file the report reads back (a committed dataset, a result) could not be read.
     #[error("{0}")]
     Read(String),
+    /// A stop was requested (`benthic_rl::interrupt`: a signal, or Python's Ctrl-C) and the
+    /// items already made are kept; the rest, and the index, are not made.
+    #[error("stopped on request after {done} of {total} items (their files are in {out}); run again to make them all")]
+    Interrupted {
+        /// Items finished.
+        done: usize,
+        /// Items asked for.
+        total: usize,
+        /// The output folder.
+        out: String,
+    },
 }
 
 impl From<std::io::Error> for ReportError {
@@ -56,9 +67,13 @@ impl From<serde_json::Error> for ReportError {
 }
 
 impl ReportError {
-    /// Whether a training run stopped on request after writing its checkpoint.
+    /// Whether a run stopped on request (a training run after writing its checkpoint).
     pub fn is_interrupted(&self) -> bool {
-        matches!(self, ReportError::Task(e) if e.is_interrupted())
+        match self {
+            ReportError::Task(e) => e.is_interrupted(),
+            ReportError::Interrupted { .. } => true,
+            _ => false,
+        }
     }
 
     /// Whether the error is the user's input.
@@ -68,6 +83,7 @@ impl ReportError {
             // An output path the user chose cannot be written: their input too.
             ReportError::Io(_) => true,
             ReportError::Figure(_) | ReportError::Read(_) => false,
+            ReportError::Interrupted { .. } => true,
         }
     }
 }

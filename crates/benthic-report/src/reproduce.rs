@@ -516,6 +516,11 @@ pub struct ReproduceResult {
 }
 
 /// Makes every item asked for into `out` and writes the index, reporting one unit per item.
+///
+/// A stop request (`benthic_rl::interrupt`: SIGINT or SIGTERM in the CLI, Ctrl-C in Python) is
+/// honoured between items, and inside the learning items after their current episode: the run
+/// returns [`ReportError::Interrupted`] (or the learning run's own interruption) with the finished
+/// items' files in place.
 pub fn run(
     s: &ReproduceSettings,
     progress: &dyn benthic_tasks::Progress,
@@ -529,6 +534,15 @@ pub fn run(
     let mut entries = Vec::new();
     for (k, item) in items.iter().enumerate() {
         progress.update(k as u64, n, item.title);
+        // After the report, so that a stop its receiver asks for (a Python callback that
+        // raises) is honoured before the item is made.
+        if benthic_rl::interrupt::stop_requested() {
+            return Err(crate::ReportError::Interrupted {
+                done: k,
+                total: items.len(),
+                out: s.out.display().to_string(),
+            });
+        }
         entries.extend((item.make)(&s.out, s.quick)?);
     }
     progress.update(n, n, "done");
