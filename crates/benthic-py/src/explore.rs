@@ -2,11 +2,12 @@
 //! (`benthic_tasks::explore`) from a background thread and returns an `Explorer` that shows the
 //! page inline in Jupyter and stops when asked, when its `with` block ends, or when it is dropped.
 
-use crate::convert::number;
+use crate::convert::{number, value_err};
 use crate::result::task_err;
 use crate::settings::Val;
 use benthic_tasks::explore::Explorer;
 use benthic_tasks::explore::{start, ExploreSettings};
+use pyo3::exceptions::PyOverflowError;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use std::sync::{Arc, Mutex};
@@ -100,6 +101,22 @@ impl Drop for PyExplorer {
     }
 }
 
+/// `port`: an integer as every integer argument takes it ([`number`]: a bool or a float raises
+/// `TypeError`). One that does not fit 64 bits (`2**63`, `-2**70`), for which PyO3's conversion
+/// raised an `OverflowError` naming nothing, gets the `ValueError` that the settings give one
+/// outside `u16` (`70000`, `-1`): "explore: port: invalid value: integer `70000`, expected u16".
+fn port_number(v: &Bound<'_, PyAny>) -> PyResult<i64> {
+    number::<i64>(v).or_else(|e| {
+        if !e.is_instance_of::<PyOverflowError>(v.py()) {
+            return Err(e);
+        }
+        let n = v.py().import("operator")?.call_method1("index", (v,))?;
+        Err(value_err(format!(
+            "explore: port: invalid value: integer `{n}`, expected u16"
+        )))
+    })
+}
+
 /// Serves the interactive explorer (`benthic explore`; docs/explore.md) on 127.0.0.1 from a
 /// background thread and returns an `Explorer` (its `url`; displayed inline in Jupyter; `stop()`,
 /// or use it in a `with` block). Keywords: the settings of `benthic_tasks::explore`: `port` (here
@@ -111,7 +128,7 @@ impl Drop for PyExplorer {
 #[pyo3(signature = (*, port = 0, **settings))]
 pub fn explore(
     py: Python<'_>,
-    #[pyo3(from_py_with = number)] port: i64,
+    #[pyo3(from_py_with = port_number)] port: i64,
     settings: Option<&Bound<'_, PyDict>>,
 ) -> PyResult<PyExplorer> {
     let s: ExploreSettings =

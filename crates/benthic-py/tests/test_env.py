@@ -11,7 +11,7 @@ import pytest
 from gymnasium.utils.env_checker import check_env
 
 import benthic
-from benthic.envs import SkateWalkEnv, SkateWalkVectorEnv, observation_bounds
+from benthic.envs import SkateWalkEnv, SkateWalkVectorEnv, _observation_bounds
 from conftest import DATA
 
 # The Python spelling of tests/data/env_custom.toml's [env] section (all three range forms).
@@ -114,7 +114,7 @@ def test_observation_scale_is_the_agents():
 
 def test_spaces_bound_every_observation():
     env = SkateWalkEnv()
-    b = observation_bounds(env.settings)
+    b = _observation_bounds(env.settings)
     assert env.observation_space.contains(env.reset()[0])
     rng = np.random.default_rng(3)
     for _ in range(20):
@@ -340,3 +340,14 @@ def test_sb3_example_uses_the_agents_observation():
     a = m.parse_args([])
     assert a.obs_scale == SkateWalkEnv().settings["obs_scale"] == [1.0, 0.0, 1.0, 1.0]
     assert m.parse_args(["--obs-scale", "1", "1", "1", "1"]).obs_scale == [1.0] * 4
+
+
+def test_observation_bounds_is_internal():
+    # An unchecked helper over the engine's complete config (a partial dict raised KeyError,
+    # a string 'max_steps' gave a wrong bound): internal, the bounds are observation_space's.
+    import benthic.envs
+
+    assert "observation_bounds" not in benthic.envs.__all__
+    assert not hasattr(benthic.envs, "observation_bounds")
+    env = SkateWalkEnv()
+    assert np.array_equal(env.observation_space.high, _observation_bounds(env.settings))

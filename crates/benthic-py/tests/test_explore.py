@@ -52,3 +52,27 @@ def test_it_refuses_what_the_cli_refuses(tmp_path):
         benthic.explore(dir=tmp_path, colour="red")
     with pytest.raises(ValueError, match="port"):
         benthic.explore(port=70000)
+
+
+@pytest.mark.parametrize(
+    "port", [70000, 65536, -1, 2**63 - 1, -(2**63), 2**63, 2**64, 2**200, -(2**63) - 1, -(2**70)]
+)
+def test_every_port_out_of_range_is_the_same_value_error(tmp_path, port):
+    # Past 64 bits PyO3's conversion raised an OverflowError ("Python int too large to convert
+    # to C long") naming neither the keyword nor what it allows.
+    with pytest.raises(ValueError) as e:
+        benthic.explore(port=port, dir=page(tmp_path), build="never")
+    assert str(e.value) == f"explore: port: invalid value: integer `{port}`, expected u16"
+
+
+def test_a_numpy_port_out_of_range_is_the_same_value_error(tmp_path):
+    np = pytest.importorskip("numpy")
+    with pytest.raises(ValueError) as e:
+        benthic.explore(port=np.uint64(2**63), dir=page(tmp_path), build="never")
+    assert str(e.value) == "explore: port: invalid value: integer `9223372036854775808`, expected u16"
+
+
+@pytest.mark.parametrize("port", [True, 8000.0, "8000", None])
+def test_a_port_that_is_not_an_integer_is_a_type_error(tmp_path, port):
+    with pytest.raises(TypeError):
+        benthic.explore(port=port, dir=page(tmp_path), build="never")

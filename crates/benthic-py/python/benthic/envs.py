@@ -39,7 +39,7 @@ from gymnasium.vector.utils import batch_space
 
 from benthic import _benthic
 
-__all__ = ["SkateWalkEnv", "SkateWalkVectorEnv", "ENV_ID", "observation_bounds"]
+__all__ = ["SkateWalkEnv", "SkateWalkVectorEnv", "ENV_ID"]
 
 #: The canonical id.
 ENV_ID = "benthic/SkateWalk-v0"
@@ -64,12 +64,16 @@ def _check_render(render_mode: Optional[str], render_size: Sequence[int]) -> Tup
     return width, height
 
 
-def observation_bounds(config: dict) -> np.ndarray:
+def _observation_bounds(config: dict) -> np.ndarray:
     """Bounds ``b`` with ``|obs| <= b`` for every reachable observation of an environment with
     these settings (``m = L = 1``): ``|x| <= lateral_bound + 2`` (the step that leaves the bound
     starts inside it; foot and body are each within a leg length), ``|y| <= 2 max_steps`` (a stance
     moves the body along a chord of its unit circle), ``|v| <= max_steps Tmax / omega_min`` (an
-    impact never adds speed; a stance adds at most ``T / omega``), each times ``|obs_scale|``."""
+    impact never adds speed; a stance adds at most ``T / omega``), each times ``|obs_scale|``.
+
+    Internal: ``config`` is the complete ``EnvConfig`` of an engine (``Env.config``, every setting
+    filled in and validated in Rust); a partial or hand-written dict is not checked here. The
+    bounds are public as ``observation_space.high``."""
     n = float(config["max_steps"])
     v = n * config["torque"]["hi"] / config["omega"]["lo"]
     b = np.array([config["lateral_bound"] + 2.0, 2.0 * n, v, v], dtype=np.float64)
@@ -78,7 +82,7 @@ def observation_bounds(config: dict) -> np.ndarray:
 
 
 def _spaces(config: dict) -> Tuple[spaces.Box, spaces.Box]:
-    b = observation_bounds(config)
+    b = _observation_bounds(config)
     obs = spaces.Box(low=-b, high=b, shape=(4,), dtype=np.float64)
     act = spaces.Box(low=-1.0, high=1.0, shape=(4,), dtype=np.float32)
     return obs, act
