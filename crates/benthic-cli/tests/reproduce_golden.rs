@@ -15,7 +15,8 @@
 //! `drag.json` holding the `body` as `benthic drag --json` does (its other keys unchanged), and
 //! `learning_curve.csv` leaving `critic_loss` empty, not `NaN`, before the first update, and
 //! `index.md` linking each skate's series and steps, showing the back-EMF rig's Fig. 6B, saying
-//! more of the Fig. 3 circles and listing the items not reproduced.
+//! more of the Fig. 3 circles and listing the items not reproduced, and `index.md` describing
+//! Fig. 6C's markers as the means and standard deviations of each gamma's trials.
 //!
 //! To record a new reference after an intended change of the numbers:
 //! `BENTHIC_BLESS=1 cargo test -p benthic-cli --test reproduce_golden`; to record it from an

@@ -187,6 +187,35 @@ pub struct TableFigure<'a> {
     pub episodes: usize,
 }
 
+/// The table's width (px at 1x): three blocks of three columns.
+const TABLE_WIDTH: u32 = 1350;
+
+/// A row of cells (px): three lines of text.
+const TABLE_CELL_HEIGHT: i32 = 105;
+
+/// Room under the last row of cells (px).
+const TABLE_BOTTOM: u32 = 20;
+
+impl TableFigure<'_> {
+    /// Its size in pixels: the title and legend strips, the blocks' headers, three rows of cells
+    /// and a margin, so no band is left empty under the blocks.
+    pub fn pixels(&self) -> (u32, u32) {
+        let legend_rows = table_legend().rows(TABLE_WIDTH - 16);
+        let strips = plot::TITLE_ROW + legend_rows * plot::LEGEND_ROW + 6;
+        let cells = TABLE_TOP as u32 + NOISE.len() as u32 * TABLE_CELL_HEIGHT as u32;
+        (TABLE_WIDTH, strips + cells + TABLE_BOTTOM)
+    }
+}
+
+/// The colours' legend of the table.
+fn table_legend() -> plot::Legend {
+    let mut legend = plot::Legend::new();
+    for (name, converged, gait) in TABLE_LEGEND {
+        legend.push(plot::Mark::Swatch(gait_colour(converged, gait)), name);
+    }
+    legend
+}
+
 fn gait_colour(converged: bool, gait: GaitKind) -> RGBColor {
     // Converged: green; the rest pale and distinct from it (no second green).
     if converged {
@@ -242,13 +271,9 @@ impl Figure for TableFigure<'_> {
                 self.episodes
             ),
         )?;
-        let mut legend = plot::Legend::new();
-        for (name, converged, gait) in TABLE_LEGEND {
-            legend.push(plot::Mark::Swatch(gait_colour(converged, gait)), name);
-        }
-        let root = plot::legend_strip(&rest, &legend)?;
+        let root = plot::legend_strip(&rest, &table_legend())?;
         let block_w = (w - 60) / 3;
-        let (cell_w, cell_h) = ((block_w - 90) / 3, 105);
+        let (cell_w, cell_h) = ((block_w - 90) / 3, TABLE_CELL_HEIGHT);
         // The top of the cells, under each block's title and column headers.
         let y0 = TABLE_TOP;
         for (b, &lr) in LEARNING_RATE.iter().enumerate() {
@@ -409,7 +434,7 @@ mod tests {
             by_lr: Vec::new(),
             episodes: 5000,
         };
-        let (w, h) = (1350, 500);
+        let (w, h) = fig.pixels();
         let t = texts(&crate::to_svg(&crate::Sized(&fig, (w, h))).unwrap());
         let box_of = |font: TextStyle, s: &str| {
             let (bw, bh) = font.font.box_size(s).unwrap();
@@ -453,13 +478,44 @@ mod tests {
     }
 
     #[test]
+    fn the_table_ends_a_margin_under_its_last_row_of_cells() {
+        // At a fixed 1350 x 500 the blocks left a 60 px band empty under them.
+        let fig = TableFigure {
+            runs: Vec::new(),
+            by_lr: Vec::new(),
+            episodes: 5000,
+        };
+        let (w, h) = fig.pixels();
+        assert_eq!(w, TABLE_WIDTH);
+        let svg = crate::to_svg(&crate::Sized(&fig, (w, h))).unwrap();
+        let attr = |tag: &str, name: &str| -> i32 {
+            let at = tag.find(&format!(" {name}=\"")).unwrap() + name.len() + 3;
+            tag[at..].split('"').next().unwrap().parse().unwrap()
+        };
+        // The cells' outlines: black rectangles as tall as a row (the legend's swatches are
+        // smaller, the background larger).
+        let bottoms: Vec<i32> = svg
+            .lines()
+            .filter(|l| l.trim_start().starts_with("<rect") && l.contains("stroke=\"#000000\""))
+            .filter(|l| (attr(l, "height") - TABLE_CELL_HEIGHT).abs() <= 1)
+            .map(|l| attr(l, "y") + attr(l, "height"))
+            .collect();
+        assert_eq!(bottoms.len(), 27, "3 blocks of 3 x 3 cells");
+        let last = *bottoms.iter().max().unwrap();
+        assert!(
+            (h as i32 - TABLE_BOTTOM as i32 - last).abs() <= 1,
+            "the cells end at {last} of {h} px"
+        );
+    }
+
+    #[test]
     fn the_table_headers_fit_their_columns() {
         let fig = TableFigure {
             runs: Vec::new(),
             by_lr: Vec::new(),
             episodes: 5000,
         };
-        let (w, h) = (1350, 500);
+        let (w, h) = fig.pixels();
         let svg = crate::to_svg(&crate::Sized(&fig, (w, h))).unwrap();
         assert!(!svg.contains("discount = "));
         // As draw lays the blocks out.

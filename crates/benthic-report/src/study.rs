@@ -155,12 +155,8 @@ pub fn write_outputs_to(
                 .collect(),
             episodes: plan.episodes,
         };
-        save_figure(
-            &mut w,
-            &fig,
-            &dir.join("table_hyperparameters"),
-            (1350, 500),
-        )?;
+        let size = fig.pixels();
+        save_figure(&mut w, &fig, &dir.join("table_hyperparameters"), size)?;
     }
     Ok(w)
 }
