@@ -78,3 +78,44 @@ fn sigterm_checkpoints_and_the_resumed_run_equals_an_unstopped_one() {
         );
     }
 }
+
+#[test]
+fn sigint_stops_reproduce_between_items_keeping_the_finished_ones() {
+    // One signal used to be ignored until a learning item looked at it: with none left,
+    // `reproduce` ran to the end and exited 0.
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("made");
+    let child = benthic()
+        .args(["reproduce", "--only", "basins,orbit-diagram", "--out"])
+        .arg(&out)
+        .stdout(Stdio::null())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    // The folder is made after the signal handlers are registered and before the first item
+    // (the basins, seconds long), so the signal arrives while that item is being made.
+    let mut waited = 0;
+    while !out.is_dir() {
+        assert!(waited < 60_000, "reproduce made no folder in a minute");
+        std::thread::sleep(Duration::from_millis(10));
+        waited += 10;
+    }
+    assert!(Command::new("kill")
+        .args(["-INT", &child.id().to_string()])
+        .status()
+        .unwrap()
+        .success());
+    let done = child.wait_with_output().unwrap();
+    let err = String::from_utf8_lossy(&done.stderr);
+    assert_eq!(done.status.code(), Some(143), "{err}");
+    assert!(
+        err.lines()
+            .any(|l| l.starts_with("stopped: stopped on request after 1 of 2 items")),
+        "{err}"
+    );
+    let made: Vec<String> = std::fs::read_dir(&out)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    assert_eq!(made, vec!["basins".to_string()], "{err}");
+}
