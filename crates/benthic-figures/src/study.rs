@@ -411,13 +411,24 @@ mod tests {
         }
     }
 
+    /// The integer attribute `name` of an SVG tag.
+    fn attr(tag: &str, name: &str) -> i32 {
+        let at = tag.find(&format!(" {name}=\"")).unwrap() + name.len() + 3;
+        tag[at..].split('"').next().unwrap().parse().unwrap()
+    }
+
+    /// The table with no runs, as the layout tests draw it.
+    fn empty_table() -> TableFigure<'static> {
+        TableFigure {
+            runs: Vec::new(),
+            by_lr: Vec::new(),
+            episodes: 5000,
+        }
+    }
+
     /// Each text of an SVG: the x and y of its tag and its content.
     fn texts(svg: &str) -> Vec<(i32, i32, String)> {
         let lines: Vec<&str> = svg.lines().collect();
-        let attr = |tag: &str, name: &str| -> i32 {
-            let at = tag.find(&format!(" {name}=\"")).unwrap() + name.len() + 3;
-            tag[at..].split('"').next().unwrap().parse().unwrap()
-        };
         (1..lines.len())
             .filter(|&i| lines[i - 1].trim_start().starts_with("<text"))
             .map(|i| {
@@ -429,11 +440,7 @@ mod tests {
 
     #[test]
     fn the_table_legend_is_one_row_between_the_title_and_the_blocks() {
-        let fig = TableFigure {
-            runs: Vec::new(),
-            by_lr: Vec::new(),
-            episodes: 5000,
-        };
+        let fig = empty_table();
         let (w, h) = fig.pixels();
         let t = texts(&crate::to_svg(&crate::Sized(&fig, (w, h))).unwrap());
         let box_of = |font: TextStyle, s: &str| {
@@ -480,18 +487,10 @@ mod tests {
     #[test]
     fn the_table_ends_a_margin_under_its_last_row_of_cells() {
         // At a fixed 1350 x 500 the blocks left a 60 px band empty under them.
-        let fig = TableFigure {
-            runs: Vec::new(),
-            by_lr: Vec::new(),
-            episodes: 5000,
-        };
+        let fig = empty_table();
         let (w, h) = fig.pixels();
         assert_eq!(w, TABLE_WIDTH);
         let svg = crate::to_svg(&crate::Sized(&fig, (w, h))).unwrap();
-        let attr = |tag: &str, name: &str| -> i32 {
-            let at = tag.find(&format!(" {name}=\"")).unwrap() + name.len() + 3;
-            tag[at..].split('"').next().unwrap().parse().unwrap()
-        };
         // The cells' outlines: black rectangles as tall as a row (the legend's swatches are
         // smaller, the background larger).
         let bottoms: Vec<i32> = svg
@@ -510,11 +509,7 @@ mod tests {
 
     #[test]
     fn the_table_headers_fit_their_columns() {
-        let fig = TableFigure {
-            runs: Vec::new(),
-            by_lr: Vec::new(),
-            episodes: 5000,
-        };
+        let fig = empty_table();
         let (w, h) = fig.pixels();
         let svg = crate::to_svg(&crate::Sized(&fig, (w, h))).unwrap();
         assert!(!svg.contains("discount = "));
@@ -536,8 +531,7 @@ mod tests {
                 .map(|i| {
                     let tag = lines[i - 1];
                     assert!(tag.contains("text-anchor=\"middle\""), "{tag}");
-                    let at = tag.find(" x=\"").unwrap() + 4;
-                    tag[at..].split('"').next().unwrap().parse().unwrap()
+                    attr(tag, "x")
                 })
                 .collect();
             let want: Vec<i32> = (0..3)
