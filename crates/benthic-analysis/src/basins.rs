@@ -176,7 +176,9 @@ pub struct BasinSettings {
 }
 
 /// The basin picture over `gammas` (rows) by initial speeds `v0s` (columns), row-major, in
-/// parallel (bit-for-bit independent of the thread count).
+/// parallel (bit-for-bit independent of the thread count). After a stop request
+/// ([`benthic_interrupt`]) the cells not yet computed stay blank (aperiodic, 0 steps): the caller
+/// looks at the request and discards the grid.
 pub fn basin_grid(map: &StepMap, gammas: &[f64], v0s: &[f64], s: &BasinSettings) -> Vec<BasinCell> {
     let blank = BasinCell {
         outcome: Outcome::Aperiodic,
@@ -191,6 +193,9 @@ pub fn basin_grid(map: &StepMap, gammas: &[f64], v0s: &[f64], s: &BasinSettings)
             let m = map.with_gamma(g);
             let mut trace = Vec::with_capacity(s.max_steps + 1);
             for (cell, &v0) in row.iter_mut().zip(v0s) {
+                if benthic_interrupt::stop_requested() {
+                    return;
+                }
                 *cell = basin_cell(&m, v0, s, &mut trace);
             }
         });

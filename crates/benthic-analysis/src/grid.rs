@@ -33,7 +33,9 @@ pub struct CellOutcome {
 }
 
 /// Iterates `map` at every `gamma` (rows) from every `v0` (columns) for `steps` steps.
-/// Returns row-major outcomes (`gammas.len() * v0s.len()`).
+/// Returns row-major outcomes (`gammas.len() * v0s.len()`). After a stop request
+/// ([`benthic_interrupt`]) the cells not yet computed stay blank (speed 0, step 0): the caller
+/// looks at the request and discards the grid.
 pub fn iterate_grid(
     map: &StepMap,
     gammas: &[f64],
@@ -54,6 +56,10 @@ pub fn iterate_grid(
             let m = map.with_gamma(g);
             let mut trace = vec![0.0; steps + 1];
             for (cell, &v0) in row.iter_mut().zip(v0s) {
+                // After a stop request the rest stay blank; the caller discards the grid.
+                if benthic_interrupt::stop_requested() {
+                    return;
+                }
                 let mut v = v0;
                 trace[0] = v;
                 for t in trace.iter_mut().skip(1) {

@@ -145,7 +145,9 @@ pub struct OrbitColumn {
 }
 
 /// The orbit diagram of `map` over `gammas` from the initial speed `v0` (in parallel; each column
-/// depends only on its own inputs, so the result does not depend on the thread count).
+/// depends only on its own inputs, so the result does not depend on the thread count). After a
+/// stop request ([`benthic_interrupt`]) the columns not yet computed are empty (no period, no
+/// points, Lyapunov exponent NaN): the caller looks at the request and discards the diagram.
 pub fn orbit_diagram(
     map: &StepMap,
     gammas: &[f64],
@@ -156,7 +158,15 @@ pub fn orbit_diagram(
         .par_iter()
         .map(|&g| OrbitColumn {
             gamma: g,
-            attractor: attractor(&map.with_gamma(g), v0, s),
+            attractor: if benthic_interrupt::stop_requested() {
+                Attractor {
+                    period: None,
+                    lyapunov: f64::NAN,
+                    points: Vec::new(),
+                }
+            } else {
+                attractor(&map.with_gamma(g), v0, s)
+            },
         })
         .collect()
 }

@@ -160,6 +160,8 @@ pub fn regime_of(map: &StepMap, s: &RegimeSettings) -> RegimeCell {
 }
 
 /// The regime map over `xs` (columns, parameter `x`) by `ys` (rows, parameter `y`), row-major.
+/// After a stop request ([`benthic_interrupt`]) the cells not yet computed stay blank (no fixed
+/// points, period 0): the caller looks at the request and discards the map.
 ///
 /// ```
 /// use benthic_analysis::orbit::Parameter;
@@ -192,6 +194,10 @@ pub fn regime_map(
         .for_each(|(row, &yv)| {
             let my = y.set(map, yv);
             for (cell, &xv) in row.iter_mut().zip(xs) {
+                // After a stop request the rest stay blank; the caller discards the map.
+                if benthic_interrupt::stop_requested() {
+                    return;
+                }
                 *cell = regime_of(&x.set(&my, xv), s);
             }
         });

@@ -86,14 +86,15 @@ fn sigint_stops_reproduce_between_items_keeping_the_finished_ones() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("made");
     let child = benthic()
-        .args(["reproduce", "--only", "basins,orbit-diagram", "--out"])
+        .args(["reproduce", "--only", "table1,orbit-diagram", "--out"])
         .arg(&out)
         .stdout(Stdio::null())
         .stderr(Stdio::piped())
         .spawn()
         .unwrap();
     // The folder is made after the signal handlers are registered and before the first item
-    // (the basins, seconds long), so the signal arrives while that item is being made.
+    // (the kinematics of Table 1, which has no stop point of its own), so the signal arrives
+    // while that item is being made.
     let mut waited = 0;
     while !out.is_dir() {
         assert!(waited < 60_000, "reproduce made no folder in a minute");
@@ -117,5 +118,6 @@ fn sigint_stops_reproduce_between_items_keeping_the_finished_ones() {
         .unwrap()
         .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
         .collect();
-    assert_eq!(made, vec!["basins".to_string()], "{err}");
+    assert_eq!(made.len(), 1, "{made:?} {err}");
+    assert!(!made.iter().any(|m| m.contains("orbit")), "{made:?}");
 }

@@ -5,14 +5,15 @@
 //! does, so a Ctrl-C used to be raised only when the task returned, minutes later for `train`.
 //! [`detach`] runs the task on a worker thread instead, while the calling thread waits without
 //! the GIL and looks at the signals every [`POLL`]. When one raises (Ctrl-C: `KeyboardInterrupt`),
-//! it asks the libraries' long loops to stop (`benthic_rl::interrupt`, the flag the CLI's SIGINT
+//! it asks the libraries' long loops to stop (`benthic_interrupt`, the flag the CLI's SIGINT
 //! and SIGTERM handlers set): training writes its checkpoint after the current episode,
-//! `reproduce` stops between items; then it waits for the task to return and raises.
+//! `reproduce` stops between items, the analysis grids at their next cell; then it waits for the
+//! task to return and raises.
 //!
 //! The stop request is process-wide, as the CLI's is: a Ctrl-C, or a progress callback that
 //! raises, stops every task running in the process at the time (other threads' tasks raise their
-//! interruption too). Tasks with no stop points (the analyses, a few seconds at their defaults)
-//! finish first.
+//! interruption too). Tasks with no stop points (simulations, the kinematics, the bifurcation
+//! diagrams: seconds at their defaults) finish first.
 
 use std::sync::mpsc;
 use std::time::Duration;

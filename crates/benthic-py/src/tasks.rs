@@ -426,7 +426,12 @@ pub fn two_param(
 #[pyo3(signature = (**settings))]
 pub fn basins(py: Python<'_>, settings: Option<&Bound<'_, PyDict>>) -> PyResult<PyTaskResult> {
     let s: t::basins::BasinsSettings = crate::settings::settings("basins", settings)?;
-    let r = Arc::new(py.detach(|| t::basins::run(&s)).map_err(task_err)?);
+    let r = interrupt::detach(py, || t::basins::run(&s))?.outcome(
+        py,
+        PyProgress::new(None)?,
+        task_err,
+    )?;
+    let r = Arc::new(r);
     let summary = benthic_report::basins::summary_json(&r);
     let data = PyDict::new(py);
     let (ng, nv) = (r.gammas.len(), r.v0s.len());

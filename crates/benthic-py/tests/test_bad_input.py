@@ -491,6 +491,28 @@ def test_ctrl_c_during_a_long_task_is_a_keyboard_interrupt():
     assert (p.returncode, p.stdout.strip()) == (0, "KeyboardInterrupt"), (p.returncode, p.stdout, p.stderr[-500:])
 
 
+def test_ctrl_c_stops_the_basins_grid_at_its_next_cell():
+    # The grid's cells look at the stop request (benthic_interrupt), so a Ctrl-C ends a picture
+    # of 4 million cells (minutes in this debug build) at once, with the task's message, instead
+    # of when it returns. The signal is sent once the call is under way.
+    code = textwrap.dedent(
+        """
+        import os, signal, threading, time, benthic
+        signal.signal(signal.SIGINT, signal.default_int_handler)
+        threading.Timer(1.0, lambda: os.kill(os.getpid(), signal.SIGINT)).start()
+        try:
+            benthic.basins(grid=[2000, 2000], max_steps=5000)
+        except KeyboardInterrupt as e:
+            print("KeyboardInterrupt:", e)
+        """
+    )
+    p = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=300)
+    assert p.returncode == 0, p.stderr[-500:]
+    assert p.stdout.strip() == (
+        "KeyboardInterrupt: stopped on request during the basins; nothing of it is kept, run it again"
+    ), (p.stdout, p.stderr[-500:])
+
+
 def test_a_malformed_movement_dataset_is_refused_by_name():
     # xarray's KeyError (an individual the dataset lacks, no y coordinate) and TypeError
     # ("iteration over a 0-d array", a dimension selected away) named nothing of ours.

@@ -29,7 +29,7 @@
 pub mod ddpg;
 pub mod env;
 pub mod gait;
-pub mod interrupt;
+pub use benthic_interrupt as interrupt;
 pub mod mlp;
 pub mod real;
 pub mod sac;

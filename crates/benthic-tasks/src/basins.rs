@@ -135,6 +135,7 @@ pub fn run(a: &BasinsSettings) -> Result<BasinResult> {
         split_speed: split,
     };
     let cells = basin_grid(&map, &gammas, &v0s, &settings);
+    crate::stop_point("basins")?;
     Ok(BasinResult {
         map,
         threshold,

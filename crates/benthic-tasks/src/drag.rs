@@ -299,6 +299,7 @@ pub fn run_with(s: &DragSettings, progress: &dyn Progress) -> Result<DragResult>
     let n = pairs.len() as u64;
     for (i, (cd, kappa)) in pairs.into_iter().enumerate() {
         progress.update(i as u64, n, &format!("diagram at kappa = {kappa:.4}"));
+        crate::stop_point("drag diagrams")?;
         let map = StepMap::new(s.alpha0, 0.0, kappa, s.sweep, ImpactRule::Magnitude)?;
         let diagram = bifurcation_diagram(&map, &DiagramSettings::gamma(s.gamma_max, s.v_max))?;
         cases.push(DragCase { cd, kappa, diagram });

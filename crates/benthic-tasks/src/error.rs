@@ -31,12 +31,18 @@ pub enum TaskError {
     /// A computation failed for a reason that is not the input's.
     #[error("{0}")]
     Failed(String),
+    /// A stop was requested ([`benthic_interrupt`]: a signal, Python's Ctrl-C) while the task
+    /// named here ran; nothing of it is kept.
+    #[error("stopped on request during the {0}; nothing of it is kept, run it again")]
+    Interrupted(&'static str),
 }
 
 impl TaskError {
-    /// Whether a training run stopped on request (a signal) after writing its checkpoint.
+    /// Whether the task stopped on request (a signal): a training run after writing its
+    /// checkpoint, another task at one of its stop points.
     pub fn is_interrupted(&self) -> bool {
         match self {
+            TaskError::Interrupted(_) => true,
             #[cfg(feature = "learning")]
             TaskError::Learning(benthic_rl::RlError::Interrupted { .. }) => true,
             #[cfg(feature = "learning")]
@@ -57,6 +63,17 @@ impl TaskError {
             TaskError::Study(e) => !matches!(e, benthic_rl::study::SweepError::Io(_)),
             _ => true,
         }
+    }
+}
+
+/// A stop point: [`TaskError::Interrupted`] (naming `task`) if a stop was requested
+/// ([`benthic_interrupt`]). Called after the grids of `benthic_analysis`, which leave the cells
+/// they did not compute blank once a stop is requested, so that no such grid is returned.
+pub fn stop_point(task: &'static str) -> Result<(), TaskError> {
+    if benthic_interrupt::stop_requested() {
+        Err(TaskError::Interrupted(task))
+    } else {
+        Ok(())
     }
 }
 

@@ -42,7 +42,8 @@ pub mod train;
 pub mod two_param;
 
 pub use error::{
-    check_count, check_evaluations, check_interval, check_range, input, TaskError, MAX_EVALUATIONS,
+    check_count, check_evaluations, check_interval, check_range, input, stop_point, TaskError,
+    MAX_EVALUATIONS,
 };
 
 /// The result type of every task.

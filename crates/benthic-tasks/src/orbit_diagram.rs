@@ -111,6 +111,7 @@ pub fn run_with(a: &OrbitDiagramSettings, progress: &dyn Progress) -> Result<Orb
         ..Default::default()
     };
     let columns = orbit_diagram(&map, &gammas, a.v0, &s);
+    crate::stop_point("orbit diagram")?;
     progress.update(1, 2, "period-doubling cascade by continuation");
     let cascade = cascade(&map, a.gamma_range[1].max(0.1), 4.0, a.max_period)?;
     let summary = summarize(&columns, 1e-3, 3);

@@ -253,6 +253,7 @@ pub fn run_with(a: &TwoParamSettings, progress: &dyn Progress) -> Result<TwoPara
         &ys,
         &regime_settings(a),
     );
+    crate::stop_point("regime map")?;
     progress.update(2, 2, "done");
     Ok(TwoParam {
         map: base,
