@@ -469,48 +469,45 @@ def test_a_subnormal_drag_has_a_finite_terminal_speed():
     assert benthic.terminal_speed(0.1, 0.0) == np.inf  # no drag: documented infinite
 
 
-def test_ctrl_c_during_a_long_task_is_a_keyboard_interrupt():
-    # A Ctrl-C pending when a task returned reached rust-numpy's first read of NumPy's C API,
-    # which panicked ("Failed to access NumPy array API capsule"): a PanicException, not a
-    # KeyboardInterrupt. The module now reads it on import. The task (seconds in a debug build)
-    # is still running when the timer sends the signal. Python's own handler is installed first:
-    # a process started from a background job inherits SIGINT ignored, and the signal would be lost.
+def interrupted(call, after):
+    """Runs `call` (Python source) in a fresh interpreter that sends itself SIGINT `after` seconds
+    in, and returns its exit code and what it printed: "KeyboardInterrupt: <message>" if the call
+    raised it. Python's own handler is installed first: a process started from a background job
+    inherits SIGINT ignored, and the signal would be lost."""
     code = textwrap.dedent(
-        """
+        f"""
         import os, signal, threading, benthic
         signal.signal(signal.SIGINT, signal.default_int_handler)
-        threading.Timer(0.5, lambda: os.kill(os.getpid(), signal.SIGINT)).start()
+        threading.Timer({after}, lambda: os.kill(os.getpid(), signal.SIGINT)).start()
         try:
-            benthic.basins(grid=[400, 400], max_steps=10000)
-        except KeyboardInterrupt:
-            print("KeyboardInterrupt")
-        """
-    )
-    p = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=300)
-    assert "PanicException" not in p.stderr and "panicked" not in p.stderr, p.stderr[-500:]
-    assert (p.returncode, p.stdout.strip()) == (0, "KeyboardInterrupt"), (p.returncode, p.stdout, p.stderr[-500:])
-
-
-def test_ctrl_c_stops_the_basins_grid_at_its_next_cell():
-    # The grid's cells look at the stop request (benthic_interrupt), so a Ctrl-C ends a picture
-    # of 4 million cells (minutes in this debug build) at once, with the task's message, instead
-    # of when it returns. The signal is sent once the call is under way.
-    code = textwrap.dedent(
-        """
-        import os, signal, threading, time, benthic
-        signal.signal(signal.SIGINT, signal.default_int_handler)
-        threading.Timer(1.0, lambda: os.kill(os.getpid(), signal.SIGINT)).start()
-        try:
-            benthic.basins(grid=[2000, 2000], max_steps=5000)
+            {call}
         except KeyboardInterrupt as e:
             print("KeyboardInterrupt:", e)
         """
     )
     p = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=300)
-    assert p.returncode == 0, p.stderr[-500:]
-    assert p.stdout.strip() == (
-        "KeyboardInterrupt: stopped on request during the basins; nothing of it is kept, run it again"
-    ), (p.stdout, p.stderr[-500:])
+    assert "PanicException" not in p.stderr and "panicked" not in p.stderr, p.stderr[-500:]
+    return p.returncode, p.stdout.strip(), p.stderr[-500:]
+
+
+def test_ctrl_c_during_a_long_task_is_a_keyboard_interrupt():
+    # A Ctrl-C pending when a task returned reached rust-numpy's first read of NumPy's C API,
+    # which panicked ("Failed to access NumPy array API capsule"): a PanicException, not a
+    # KeyboardInterrupt. The module now reads it on import. The simulation (several seconds in a
+    # debug build) has no stop point, so the signal is pending when it returns.
+    code, out, err = interrupted("benthic.simulate(steps=50_000)", after=0.5)
+    assert (code, out) == (0, "KeyboardInterrupt:"), (code, out, err)
+
+
+def test_ctrl_c_stops_the_basins_grid_at_its_next_cell():
+    # The grid's cells look at the stop request (benthic_interrupt), so a Ctrl-C ends a picture
+    # of 4 million cells (minutes in this debug build) at once, with the task's message, instead
+    # of when it returns.
+    code, out, err = interrupted("benthic.basins(grid=[2000, 2000], max_steps=5000)", after=1.0)
+    assert (code, out) == (
+        0,
+        "KeyboardInterrupt: stopped on request during the basins; nothing of it is kept, run it again",
+    ), (code, out, err)
 
 
 def test_a_malformed_movement_dataset_is_refused_by_name():
